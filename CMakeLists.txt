@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(sph_shock_tube VERSION 0.1 LANGUAGES CXX)
+
+# A course in smoothed particle hydrodynamics: one library (src/), one small
+# executable per lesson (lessons/NN_topic/), one doctest suite per lesson
+# (tests/test_NN_topic.cpp, ctest label lessonNN).
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+add_compile_options(-Wall -Wextra)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Every dependency is a Debian 12 package (see README.md).
+find_package(PkgConfig REQUIRED)
+# OSMesa only: libGL (OpenGL::GL) beside it would take over the gl* symbols.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Freetype REQUIRED)
+find_file(SPH_FONT_REGULAR DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED NO_DEFAULT_PATH)
+find_file(SPH_FONT_BOLD DejaVuSans-Bold.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED NO_DEFAULT_PATH)
+
+# Where the lessons write their figures unless told otherwise: the committed
+# expected figures in the source tree.
+set(SPH_FIGURES_DIR ${CMAKE_SOURCE_DIR}/figures)
+
+add_library(sph
+  src/sph/atomic_file.cpp
+  src/sph/csv.cpp
+  src/sph/lesson_main.cpp
+  src/plot/canvas.cpp
+  src/plot/figure.cpp
+  src/plot/png.cpp
+  src/plot/text.cpp
+)
+target_include_directories(sph PUBLIC src)
+target_compile_definitions(sph
+  PRIVATE SPH_FONT_REGULAR="${SPH_FONT_REGULAR}" SPH_FONT_BOLD="${SPH_FONT_BOLD}"
+  PUBLIC SPH_FIGURES_DIR="${SPH_FIGURES_DIR}")
+target_link_libraries(sph PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
+
+# One executable per lesson: lessons/01_kernel/main.cpp -> build/bin/lesson01_kernel.
+file(GLOB lesson_dirs RELATIVE ${CMAKE_SOURCE_DIR}/lessons CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lessons/*)
+list(SORT lesson_dirs)
+set(SPH_LESSONS "")
+foreach(dir IN LISTS lesson_dirs)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/lessons/${dir}/main.cpp)
+    set(target lesson${dir})
+    add_executable(${target} lessons/${dir}/main.cpp)
+    target_link_libraries(${target} PRIVATE sph)
+    list(APPEND SPH_LESSONS ${target})
+  endif()
+endforeach()
+
+# `cmake --build build --target figures` regenerates every figure in figures/.
+add_custom_target(figures)
+foreach(lesson IN LISTS SPH_LESSONS)
+  add_custom_command(TARGET figures POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E env MESA_SHADER_CACHE_DISABLE=true $<TARGET_FILE:${lesson}> ${SPH_FIGURES_DIR}
+    COMMENT "Regenerating the figures of ${lesson}")
+  add_dependencies(figures ${lesson})
+endforeach()
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

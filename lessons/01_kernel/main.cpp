@@ -1,0 +1,90 @@
+// Lesson 01: the smoothing kernel W(r, h), eq. (10), and what it does to the
+// worksheet's density step.
+//
+//   build/bin/lesson01_kernel [FIGURES_DIR]
+//
+// Figures: lesson01_kernel.png (W and dW/dr, with the source's misprint),
+//          lesson01_interpolant.png (the initial density step smoothed by W).
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "plot/figure.hpp"
+#include "sph/interpolant.hpp"
+#include "sph/kernel.hpp"
+#include "sph/lesson_main.hpp"
+#include "sph/shock_tube.hpp"
+
+constexpr int N = 200;                                 // coarse, so that the smoothing is visible
+constexpr double h_over_dx[] = {1.2, 2.0, 4.0};        // a few smoothing lengths
+constexpr int samples = 2001;                          // points on each curve
+
+int main(int argc, char** argv) {
+    return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
+        // The kernel in units of h: W h and dW/dr h^2 against q = r / h.
+        std::vector<double> q, Wh, dWh2, misprint;
+        for (int k = 0; k < samples; ++k) {
+            q.push_back(-2.5 + 5.0 * k / (samples - 1));
+            Wh.push_back(sph::W(q.back(), 1.0));
+            dWh2.push_back(sph::dW(q.back(), 1.0));
+            const double a = std::abs(q.back());   // the source's second branch, (2 - q^3) / 4
+            misprint.push_back(a >= 1.0 && a < 2.0 ? 2.0 / 3.0 * 0.25 * (2.0 - a * a * a) : std::nan(""));
+        }
+        plot::Figure kernel(1400, 620, 2);
+        kernel.metadata = {{"Lesson", "01"}, {"Kernel", "M4 cubic spline, eq. (10)"}};
+        auto& pW = kernel.add_panel("The kernel, eq. (10)", "q = r / h", "W(r, h) · h");
+        pW.add(plot::line("M4 cubic spline", q, Wh, plot::blue, 3.0f));
+        pW.add(plot::line("as printed: (2 − q³)/4 for 1 ≤ q < 2", q, misprint, plot::vermilion, 2.0f));
+        pW.y.min = -1.2;
+        pW.y.max = 1.0;
+        auto& pdW = kernel.add_panel("Its derivative", "q = r / h", "dW/dr · h²");
+        pdW.add(plot::line("dW/dr", q, dWh2, plot::blue, 3.0f));
+        pdW.legend = plot::Corner::bottom_right;
+        plot::save_png(kernel, figures / "lesson01_kernel.png");
+
+        // The worksheet's particles: evenly spaced, m_j = rho_j dx, eq. (3).
+        const auto& tube = sph::worksheet_tube;
+        const double dx = (tube.x_max - tube.x_min) / N;
+        const std::vector<double> x_j = sph::lattice_positions(tube, N);
+        std::vector<double> m_j, rho_j;
+        for (double x : x_j) {
+            rho_j.push_back(tube.state_at(x).rho);                  // (1)
+            m_j.push_back(rho_j.back() * dx);                        // (3)
+        }
+        plot::Figure smooth(1400, 620, 2);
+        smooth.metadata = {{"Lesson", "01"}, {"N", std::to_string(N)}, {"h/dx", "1.2 2 4"}};
+        auto& whole = smooth.add_panel("The whole tube", "x", "ρ");
+        auto& zoom = smooth.add_panel("Near the interface", "x", "ρ");
+        const plot::Rgb colours[] = {plot::orange, plot::blue, plot::green};
+        std::vector<double> xs_whole, xs_zoom, step_whole, step_zoom;
+        for (int k = 0; k < samples; ++k) {
+            xs_whole.push_back(-0.55 + 1.1 * k / (samples - 1));
+            xs_zoom.push_back(-0.06 + 0.12 * k / (samples - 1));
+            step_whole.push_back(std::abs(xs_whole.back()) > 0.5 ? 0.0 : tube.state_at(xs_whole.back()).rho);
+            step_zoom.push_back(tube.state_at(xs_zoom.back()).rho);
+        }
+        whole.add(plot::line("", xs_whole, step_whole, plot::black, 2.0f));
+        zoom.add(plot::line("exact step", xs_zoom, step_zoom, plot::black, 2.0f));
+        for (int c = 0; c < 3; ++c) {
+            const double h = h_over_dx[c] * dx;
+            std::vector<double> rho_whole, rho_zoom;
+            for (double x : xs_whole) rho_whole.push_back(sph::interpolate_density(x, x_j, m_j, h));
+            for (double x : xs_zoom) rho_zoom.push_back(sph::interpolate_density(x, x_j, m_j, h));
+            char label[64];
+            std::snprintf(label, sizeof label, "Σ m_j W(x − x_j, h), h = %.1f dx", h_over_dx[c]);
+            whole.add(plot::line("", xs_whole, rho_whole, colours[c], 2.5f));   // legend: right panel
+            zoom.add(plot::line(label, xs_zoom, rho_zoom, colours[c], 2.5f));
+        }
+        std::vector<double> x_zoom_particles, rho_zoom_particles;
+        for (int j = 0; j < N; ++j)
+            if (std::abs(x_j[j]) < 0.06) { x_zoom_particles.push_back(x_j[j]); rho_zoom_particles.push_back(rho_j[j]); }
+        zoom.add(plot::markers("particles (x_j, ρ_j)", x_zoom_particles, rho_zoom_particles, plot::grey, 7.0f));
+        whole.y.min = zoom.y.min = 0.0;
+        whole.y.max = zoom.y.max = 1.2;
+        zoom.x.min = -0.06;
+        zoom.x.max = 0.06;
+        zoom.legend = plot::Corner::top_right;   // the curves are low there
+        plot::save_png(smooth, figures / "lesson01_interpolant.png");
+        std::printf("lesson01: kernel and interpolant figures written to %s\n", figures.c_str());
+    });
+}

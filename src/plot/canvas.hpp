@@ -1,0 +1,48 @@
+// Lesson 01 (support): the off-screen GL canvas that every figure is drawn on.
+// One OSMesa context (OpenGL 3.3 core profile, llvmpipe on the CPU) per
+// process, made on first use and reused for every figure. Coordinates are in
+// pixels, origin at the top left, y down, as in the finished image.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "plot/image.hpp"
+
+namespace plot {
+
+struct Rgba { float r, g, b, a = 1.0f; };
+
+// A pixel rectangle [x0, x1) x [y0, y1).
+struct Rect { int x0, y0, x1, y1; };
+
+class Canvas {
+public:
+    // The process's canvas. Throws std::runtime_error, with what to try, when
+    // no OSMesa context can be made.
+    static Canvas& get();
+
+    // A canvas asking for OpenGL major.minor core profile; for tests of the
+    // error path. Throws as get() does.
+    static std::unique_ptr<Canvas> create(int major, int minor);
+
+    ~Canvas();
+    Canvas(const Canvas&) = delete;
+    Canvas& operator=(const Canvas&) = delete;
+
+    void begin(int width, int height, Rgba background);
+    void fill_rect(Rect r, Rgba colour);
+    // A polyline through points (x0, y0, x1, y1, ...), anti-aliased, clipped to clip.
+    void polyline(const std::vector<float>& xy, float width, Rgba colour, Rect clip);
+    // Round markers of diameter size centred on the points, clipped to clip.
+    void markers(const std::vector<float>& xy, float size, Rgba colour, Rect clip);
+    Image finish();
+
+private:
+    Canvas(int major, int minor);
+    void draw(unsigned mode, const std::vector<float>& xya, Rgba colour, float size, bool round, float half_width);
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace plot

@@ -1,0 +1,283 @@
+#include "plot/figure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "plot/canvas.hpp"
+
+namespace plot {
+namespace {
+
+// Text sizes in pixels: read comfortably at 100 % zoom on a 1200-pixel figure.
+constexpr int tick_size = 17;
+constexpr int label_size = 20;
+constexpr int title_size = 21;
+constexpr int figure_title_size = 23;
+constexpr int legend_size = 17;
+constexpr int tick_length = 6;
+
+constexpr Rgb text_colour{30, 30, 30};
+constexpr Rgba frame_colour{0.25f, 0.25f, 0.25f, 1.0f};
+constexpr Rgba grid_colour{0.90f, 0.90f, 0.90f, 1.0f};
+
+Rgba rgba(Rgb c, float a = 1.0f) { return {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, a}; }
+
+Font& font() {
+    static Font f;
+    return f;
+}
+
+struct Range { double lo, hi; };
+
+Range data_range(const Panel& p, bool along_x) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& s : p.series)
+        for (double v : along_x ? s.x : s.y)
+            if (std::isfinite(v)) { lo = std::min(lo, v); hi = std::max(hi, v); }
+    if (!(lo <= hi)) return {0.0, 1.0};
+    if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
+        const double d = std::max(0.1 * std::abs(hi), 0.5);
+        return {lo - d, hi + d};
+    }
+    // A margin of 4 % keeps markers at the extremes clear of the frame.
+    const double m = 0.04 * (hi - lo);
+    return {lo - m, hi + m};
+}
+
+Range axis_range(const Panel& p, const Axis& a, bool along_x) {
+    Range r = data_range(p, along_x);
+    if (a.min) r.lo = *a.min;
+    if (a.max) r.hi = *a.max;
+    return r;
+}
+
+// One panel laid out in pixels.
+struct Layout {
+    Rect plot;
+    Range xr, yr;
+    std::vector<double> xt, yt;
+    double px(double x) const { return plot.x0 + (x - xr.lo) / (xr.hi - xr.lo) * (plot.x1 - plot.x0); }
+    double py(double y) const { return plot.y1 - (y - yr.lo) / (yr.hi - yr.lo) * (plot.y1 - plot.y0); }
+};
+
+double tick_step(const std::vector<double>& t) { return t.size() > 1 ? t[1] - t[0] : 1.0; }
+
+Layout lay_out(const Panel& p, Rect cell) {
+    Layout L;
+    L.xr = axis_range(p, p.x, true);
+    L.yr = axis_range(p, p.y, false);
+    L.xt = nice_ticks(L.xr.lo, L.xr.hi, 7);
+    L.yt = nice_ticks(L.yr.lo, L.yr.hi, 6);
+    int widest = 0;
+    for (double v : L.yt)
+        widest = std::max(widest, font().render(tick_label(v, tick_step(L.yt)), tick_size).width);
+    const int text_h = font().render("0", tick_size).height;
+    const int label_h = font().render("x", label_size).height;
+    const int title_h = p.title.empty() ? 0 : font().render(p.title, title_size, true).height;
+    L.plot.x0 = cell.x0 + 14 + label_h + 10 + widest + tick_length + 4;
+    L.plot.x1 = cell.x1 - 28;
+    L.plot.y0 = cell.y0 + 12 + title_h + 10;
+    L.plot.y1 = cell.y1 - 12 - label_h - 6 - text_h - tick_length - 4;
+    return L;
+}
+
+std::vector<float> to_pixels(const Layout& L, const std::vector<double>& x, const std::vector<double>& y,
+                             std::size_t begin, std::size_t end) {
+    std::vector<float> xy;
+    xy.reserve(2 * (end - begin));
+    for (std::size_t k = begin; k < end; ++k) {
+        xy.push_back(float(L.px(x[k])));
+        xy.push_back(float(L.py(y[k])));
+    }
+    return xy;
+}
+
+struct LegendBox { Rect box; int row_h; };
+
+LegendBox legend_box(const Panel& p, const Layout& L) {
+    int widest = 0, rows = 0;
+    for (const auto& s : p.series)
+        if (!s.label.empty()) { widest = std::max(widest, font().render(s.label, legend_size).width); ++rows; }
+    const int row_h = legend_size + 9, pad = 9, sample = 34;
+    const int w = pad + sample + 8 + widest + pad, h = pad + rows * row_h + pad - 6;
+    const int inset = 12;
+    const bool left = p.legend == Corner::top_left || p.legend == Corner::bottom_left;
+    const bool top = p.legend == Corner::top_left || p.legend == Corner::top_right;
+    const int x0 = left ? L.plot.x0 + inset : L.plot.x1 - inset - w;
+    const int y0 = top ? L.plot.y0 + inset : L.plot.y1 - inset - h;
+    return {{x0, y0, x0 + w, y0 + h}, rows ? row_h : 0};
+}
+
+void draw_panel_gl(Canvas& c, const Panel& p, const Layout& L) {
+    const Rect& r = L.plot;
+    // Grid at the ticks, under everything else; one-pixel rectangles stay crisp.
+    for (double t : L.xt) {
+        const int x = int(std::floor(L.px(t)));
+        c.fill_rect({x, r.y0, x + 1, r.y1}, grid_colour);
+    }
+    for (double t : L.yt) {
+        const int y = int(std::floor(L.py(t)));
+        c.fill_rect({r.x0, y, r.x1, y + 1}, grid_colour);
+    }
+    for (const auto& s : p.series) {
+        const Rgba colour = rgba(s.colour, s.opacity);
+        if (s.style == Series::Style::markers) {
+            c.markers(to_pixels(L, s.x, s.y, 0, s.x.size()), s.size, colour, r);
+            continue;
+        }
+        // A line breaks where a value is not finite.
+        std::size_t begin = 0;
+        for (std::size_t k = 0; k <= s.x.size(); ++k) {
+            if (k == s.x.size() || !std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) {
+                if (k - begin >= 2) c.polyline(to_pixels(L, s.x, s.y, begin, k), s.size, colour, r);
+                begin = k + 1;
+            }
+        }
+    }
+    // Frame and outward ticks.
+    c.fill_rect({r.x0 - 1, r.y0 - 1, r.x1 + 1, r.y0}, frame_colour);
+    c.fill_rect({r.x0 - 1, r.y1, r.x1 + 1, r.y1 + 1}, frame_colour);
+    c.fill_rect({r.x0 - 1, r.y0 - 1, r.x0, r.y1 + 1}, frame_colour);
+    c.fill_rect({r.x1, r.y0 - 1, r.x1 + 1, r.y1 + 1}, frame_colour);
+    for (double t : L.xt) {
+        const int x = int(std::floor(L.px(t)));
+        c.fill_rect({x, r.y1 + 1, x + 1, r.y1 + 1 + tick_length}, frame_colour);
+    }
+    for (double t : L.yt) {
+        const int y = int(std::floor(L.py(t)));
+        c.fill_rect({r.x0 - 1 - tick_length, y, r.x0 - 1, y + 1}, frame_colour);
+    }
+    // Legend: a light box over the data, one sample per labelled series.
+    const LegendBox lb = legend_box(p, L);
+    if (lb.row_h == 0) return;
+    const Rect& b = lb.box;
+    c.fill_rect(b, {1.0f, 1.0f, 1.0f, 0.92f});
+    const Rgba edge{0.75f, 0.75f, 0.75f, 1.0f};
+    c.fill_rect({b.x0, b.y0, b.x1, b.y0 + 1}, edge);
+    c.fill_rect({b.x0, b.y1 - 1, b.x1, b.y1}, edge);
+    c.fill_rect({b.x0, b.y0, b.x0 + 1, b.y1}, edge);
+    c.fill_rect({b.x1 - 1, b.y0, b.x1, b.y1}, edge);
+    int row = 0;
+    for (const auto& s : p.series) {
+        if (s.label.empty()) continue;
+        const float y = float(b.y0 + 9 + row * lb.row_h + legend_size / 2 + 2);
+        const float x0 = float(b.x0 + 9), x1 = x0 + 34.0f;
+        const Rgba colour = rgba(s.colour, s.opacity);
+        if (s.style == Series::Style::markers) {
+            // Larger than on the plot, so that a tiny particle marker still reads.
+            c.markers({(x0 + x1) / 2, y}, std::max(s.size, 8.0f), colour, b);
+        } else {
+            c.polyline({x0, y, x1, y}, s.size, colour, b);
+        }
+        ++row;
+    }
+}
+
+void draw_panel_text(Image& image, const Panel& p, const Layout& L) {
+    const Rect& r = L.plot;
+    const double xs = tick_step(L.xt), ys = tick_step(L.yt);
+    for (double t : L.xt)
+        draw_text(image, font().render(tick_label(t, xs), tick_size), int(std::floor(L.px(t))) + 1,
+                  r.y1 + tick_length + 4, Align::centre, Align::start, text_colour);
+    for (double t : L.yt)
+        draw_text(image, font().render(tick_label(t, ys), tick_size), r.x0 - tick_length - 5,
+                  int(std::floor(L.py(t))) + 1, Align::end, Align::centre, text_colour);
+    const auto xl = font().render(p.x.label, label_size);
+    draw_text(image, xl, (r.x0 + r.x1) / 2, r.y1 + tick_length + 4 + font().render("0", tick_size).height + 6,
+              Align::centre, Align::start, text_colour);
+    int widest = 0;
+    for (double t : L.yt) widest = std::max(widest, font().render(tick_label(t, ys), tick_size).width);
+    const auto yl = font().render(p.y.label, label_size);
+    draw_text(image, yl, r.x0 - tick_length - 5 - widest - 10, (r.y0 + r.y1) / 2, Align::end, Align::centre,
+              text_colour, true);
+    if (!p.title.empty())
+        draw_text(image, font().render(p.title, title_size, true), (r.x0 + r.x1) / 2, r.y0 - 10, Align::centre,
+                  Align::end, text_colour);
+    const LegendBox lb = legend_box(p, L);
+    int row = 0;
+    for (const auto& s : p.series) {
+        if (s.label.empty()) continue;
+        const int y = lb.box.y0 + 9 + row * lb.row_h + legend_size / 2 + 2;
+        draw_text(image, font().render(s.label, legend_size), lb.box.x0 + 9 + 34 + 8, y, Align::start,
+                  Align::centre, text_colour);
+        ++row;
+    }
+}
+
+}  // namespace
+
+Series line(std::string label, std::vector<double> x, std::vector<double> y, Rgb colour, float width) {
+    return {std::move(label), std::move(x), std::move(y), Series::Style::line, colour, width, 1.0f};
+}
+
+Series markers(std::string label, std::vector<double> x, std::vector<double> y, Rgb colour, float diameter) {
+    return {std::move(label), std::move(x), std::move(y), Series::Style::markers, colour, diameter, 1.0f};
+}
+
+Panel& Figure::add_panel(std::string title, std::string x_label, std::string y_label) {
+    Panel p;
+    p.title = std::move(title);
+    p.x.label = std::move(x_label);
+    p.y.label = std::move(y_label);
+    panels.push_back(std::move(p));
+    return panels.back();
+}
+
+std::vector<double> nice_ticks(double lo, double hi, int target) {
+    // Heckbert's nice numbers ("Nice numbers for graph labels", Graphics Gems,
+    // 1990), applied to the step directly so that short ranges get enough ticks.
+    auto nice = [](double x) {
+        const double e = std::floor(std::log10(x));
+        const double f = x / std::pow(10.0, e);
+        const double n = f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10;
+        return n * std::pow(10.0, e);
+    };
+    std::vector<double> ticks;
+    if (!(hi > lo) || target < 2) return ticks;
+    const double step = nice((hi - lo) / (target - 1));
+    const double first = std::ceil(lo / step - 1e-9) * step;
+    for (double t = first; t <= hi + 1e-9 * step; t += step) {
+        const double snapped = std::round(t / step) * step;   // no 0.30000000000000004
+        ticks.push_back(std::abs(snapped) < 1e-12 * step ? 0.0 : snapped);
+    }
+    return ticks;
+}
+
+std::string tick_label(double value, double step) {
+    const int decimals = std::max(0, -int(std::floor(std::log10(step) + 1e-9)));
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+    std::string s = buf;
+    if (s.find_first_not_of("-0.") == std::string::npos) return std::string(1, '0');  // never "-0.0"
+    return s;
+}
+
+Image render(const Figure& figure) {
+    Canvas& c = Canvas::get();
+    c.begin(figure.width, figure.height, {1.0f, 1.0f, 1.0f, 1.0f});
+    const int columns = std::max(1, figure.columns);
+    const int rows = (int(figure.panels.size()) + columns - 1) / columns;
+    const int top = figure.title.empty() ? 0 : font().render(figure.title, figure_title_size, true).height + 16;
+    std::vector<Layout> layouts;
+    for (std::size_t k = 0; k < figure.panels.size(); ++k) {
+        const int col = int(k) % columns, row = int(k) / columns;
+        const int cw = figure.width / columns, ch = (figure.height - top) / std::max(rows, 1);
+        const Rect cell{col * cw, top + row * ch, (col + 1) * cw, top + (row + 1) * ch};
+        layouts.push_back(lay_out(figure.panels[k], cell));
+        draw_panel_gl(c, figure.panels[k], layouts.back());
+    }
+    Image image = c.finish();
+    if (!figure.title.empty())
+        draw_text(image, font().render(figure.title, figure_title_size, true), figure.width / 2, 12,
+                  Align::centre, Align::start, text_colour);
+    for (std::size_t k = 0; k < figure.panels.size(); ++k) draw_panel_text(image, figure.panels[k], layouts[k]);
+    return image;
+}
+
+void save_png(const Figure& figure, const std::filesystem::path& path) {
+    write_png(path, render(figure), figure.metadata);
+}
+
+}  // namespace plot

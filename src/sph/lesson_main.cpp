@@ -1,0 +1,26 @@
+#include "sph/lesson_main.hpp"
+
+#include <exception>
+#include <iostream>
+#include <string>
+
+namespace sph {
+
+int run_lesson(int argc, char** argv, const std::function<void(const std::filesystem::path&)>& body) {
+    const std::string program = std::filesystem::path(argv[0]).filename().string();
+    if (argc > 2 || (argc == 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help"))) {
+        std::cerr << "usage: " << program << " [FIGURES_DIR]   (default: " << SPH_FIGURES_DIR << ")\n";
+        return argc > 2 ? 2 : 0;
+    }
+    const std::filesystem::path figures = argc == 2 ? argv[1] : SPH_FIGURES_DIR;
+    try {
+        std::filesystem::create_directories(figures);
+        body(figures);
+    } catch (const std::exception& e) {
+        std::cerr << program << ": error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace sph

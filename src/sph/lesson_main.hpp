@@ -1,0 +1,17 @@
+// Lesson 01 (support): what every lesson's main does around its physics.
+//
+//   build/bin/lessonNN_topic [FIGURES_DIR]
+//
+// writes the lesson's figures into FIGURES_DIR (default: the source tree's
+// figures/, the committed expected figures). An error becomes one line on
+// stderr naming the program and a non-zero exit status, never a crash.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+
+namespace sph {
+
+int run_lesson(int argc, char** argv, const std::function<void(const std::filesystem::path& figures)>& body);
+
+}  // namespace sph
