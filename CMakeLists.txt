@@ -31,6 +31,9 @@ set(SPH_FIGURES_DIR ${CMAKE_SOURCE_DIR}/figures)
 add_library(sph
   src/sph/atomic_file.cpp
   src/sph/csv.cpp
+  src/sph/density.cpp
+  src/sph/neighbours.cpp
+  src/sph/particles.cpp
   src/sph/lesson_main.cpp
   src/plot/canvas.cpp
   src/plot/figure.cpp

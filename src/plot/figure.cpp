@@ -237,11 +237,11 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
     std::vector<double> ticks;
     if (!(hi > lo) || target < 2) return ticks;
     const double step = nice((hi - lo) / (target - 1));
-    const double first = std::ceil(lo / step - 1e-9) * step;
-    for (double t = first; t <= hi + 1e-9 * step; t += step) {
-        const double snapped = std::round(t / step) * step;   // no 0.30000000000000004
-        ticks.push_back(std::abs(snapped) < 1e-12 * step ? 0.0 : snapped);
-    }
+    // Tick k is k * step; for steps below one it is k / (1 / step), which is
+    // the nearest double to the decimal (0.6, not 0.6000000000000001).
+    const double inverse = step < 1.0 ? std::round(1.0 / step) : 0.0;
+    for (double k = std::ceil(lo / step - 1e-9); k <= std::floor(hi / step + 1e-9); k += 1.0)
+        ticks.push_back(k == 0.0 ? 0.0 : inverse > 0.0 ? k / inverse : k * step);
     return ticks;
 }
 

@@ -1,0 +1,47 @@
+// Lesson 02: particles, one Eigen array per quantity.
+// The arrays hold the real particles and, on either side, the boundary
+// particles; all stay ordered by x. Real particles are [first, last).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "sph/shock_tube.hpp"
+
+namespace sph {
+
+using Array = Eigen::ArrayXd;
+using Index = Eigen::Index;
+
+struct Particles {
+    Array x;     // position
+    Array v;     // velocity
+    Array m;     // mass
+    Array rho;   // density
+    Array eps;   // specific internal energy
+    Array h;     // smoothing length
+    Index first = 0, last = 0;   // the real particles
+
+    Index size() const { return x.size(); }
+    Index real_count() const { return last - first; }
+    bool is_real(Index i) const { return i >= first && i < last; }
+};
+
+// How the ends of the tube are treated.
+//   none:  the particle lattice simply stops. The end particles miss the
+//          neighbours beyond the end and their density drops (to 1/2 of the
+//          ambient value and less): a wall of low density that pushes inwards.
+//   fixed: the lattice continues past each end for the reach of the kernel
+//          with boundary particles that keep their initial state for ever.
+//          The worksheet's waves never reach the ends (by t = 0.2 the fastest
+//          is 0.2 from them), so the gas there stays in its initial state and
+//          the fixed particles are exactly the rest of an undisturbed, longer
+//          tube. (A reflecting wall would model a closed tube instead: a
+//          different problem, needed once waves reach the ends.)
+enum class Boundary { none, fixed };
+
+// The worksheet's initial condition on N evenly spaced particles: rho, eps from
+// eqs. (1), (2), v = 0, m_j = rho_j dx from eq. (3), h = h_over_dx * dx. The
+// density is the initial state's; lesson 02's summation density replaces it.
+Particles make_particles(const ShockTube& tube, int N, double h_over_dx, Boundary boundary);
+
+}  // namespace sph

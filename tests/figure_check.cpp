@@ -1,0 +1,58 @@
+#include "figure_check.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
+#include "plot/png.hpp"
+
+namespace sph::test {
+
+std::string run_lesson(const std::string& executable, const std::string& lesson) {
+    const std::filesystem::path dir = std::filesystem::path(SPH_TEST_OUTPUT_DIR) / lesson;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const std::string command = "MESA_SHADER_CACHE_DISABLE=true '" + executable + "' '" + dir.string() +
+                                "' > '" + (dir / "stdout.txt").string() + "'";
+    const int status = std::system(command.c_str());
+    INFO("command: " << command);
+    REQUIRE(status == 0);
+    return dir.string();
+}
+
+FigureDifference compare_with_expected(const std::string& new_dir, const std::string& name) {
+    const std::filesystem::path expected_path = std::filesystem::path(SPH_FIGURES_DIR) / name;
+    const std::filesystem::path new_path = std::filesystem::path(new_dir) / name;
+    REQUIRE_MESSAGE(std::filesystem::exists(expected_path), "no expected figure " << expected_path);
+    REQUIRE_MESSAGE(std::filesystem::exists(new_path), "the lesson did not write " << new_path);
+    const plot::Image expected = plot::read_png(expected_path);
+    const plot::Image got = plot::read_png(new_path);
+    FigureDifference d{name, 1.0, ""};
+    if (expected.width != got.width || expected.height != got.height) return d;
+    plot::Image diff(got.width, got.height);
+    std::size_t differing = 0;
+    for (int y = 0; y < got.height; ++y)
+        for (int x = 0; x < got.width; ++x) {
+            const auto* a = expected.at(x, y);
+            const auto* b = got.at(x, y);
+            int worst = 0;
+            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(a[c]) - int(b[c])));
+            auto* o = diff.at(x, y);
+            if (worst > channel_tolerance) {
+                ++differing;
+                o[0] = 255; o[1] = 0; o[2] = 0;
+            } else {
+                for (int c = 0; c < 3; ++c) o[c] = std::uint8_t(255 - (255 - a[c]) / 4);
+            }
+        }
+    d.fraction = double(differing) / (double(got.width) * got.height);
+    if (d.fraction > pixel_fraction) {
+        d.diff_path = (std::filesystem::path(new_dir) / (name + ".diff.png")).string();
+        plot::write_png(d.diff_path, diff);
+    }
+    return d;
+}
+
+}  // namespace sph::test

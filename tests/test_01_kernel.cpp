@@ -1,0 +1,151 @@
+// Lesson 01 checks: the M4 kernel of eq. (10), its derivative, the renderer.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "figure_check.hpp"
+#include "plot/canvas.hpp"
+#include "plot/figure.hpp"
+#include "sph/kernel.hpp"
+
+using sph::dW;
+using sph::W;
+
+namespace {
+
+// Composite Simpson's rule with `panels` panels on [a, b].
+template <class F>
+double simpson(F f, double a, double b, int panels) {
+    const double d = (b - a) / panels;
+    double s = f(a) + f(b);
+    for (int k = 1; k < panels; ++k) s += (k % 2 ? 4.0 : 2.0) * f(a + k * d);
+    return s * d / 3.0;
+}
+
+// sum_j dx W(j dx + offset, h): the density that a uniform lattice of unit
+// density gives at a particle (offset 0).
+double lattice_sum(double h_over_dx, double offset = 0.0) {
+    const double dx = 1.0, h = h_over_dx * dx;
+    double s = 0.0;
+    for (int j = -10; j <= 10; ++j) s += dx * W(j * dx + offset, h);
+    return s;
+}
+
+}  // namespace
+
+TEST_SUITE("lesson01") {
+
+TEST_CASE("(10) W integrates to one") {
+    // Simpson's rule is exact for cubics, and W is a cubic on each of
+    // [-2h,-h], [-h,0], [0,h], [h,2h]; integrating piece by piece leaves only
+    // round-off, so 1e-14 is the tolerance. The misprinted branch (2 - q^3)
+    // would give 1 - 0.25, far outside it.
+    for (double h : {0.01, 1.0, 3.7}) {
+        double integral = 0.0;
+        for (int piece = -2; piece < 2; ++piece)
+            integral += simpson([h](double r) { return W(r, h); }, piece * h, (piece + 1) * h, 2);
+        CHECK(integral == doctest::Approx(1.0).epsilon(1e-14));
+    }
+}
+
+TEST_CASE("(10) W is non-negative, even, continuous, and zero from 2h on") {
+    const double h = 0.7;
+    for (int k = 0; k <= 3000; ++k) {
+        const double r = 3.0 * h * k / 3000;
+        CHECK(W(r, h) >= 0.0);
+        CHECK(W(r, h) == W(-r, h));   // exactly: W sees only |r|
+        if (r >= 2.0 * h) CHECK(W(r, h) == 0.0);
+    }
+    // Continuity at the branch joins q = 1 and q = 2, to round-off (1e-12 of
+    // the peak 2/(3h)). The printed (2 - q^3) would jump by 1/(6h) at q = 1.
+    for (double q : {1.0, 2.0}) CHECK(W((q - 1e-13) * h, h) == doctest::Approx(W((q + 1e-13) * h, h)).epsilon(1e-12));
+    CHECK(W(h, h) == doctest::Approx(1.0 / (6.0 * h)).epsilon(1e-14));
+}
+
+TEST_CASE("dW/dr against a centred finite difference of W") {
+    // (W(r + d) - W(r - d)) / 2d has error d^2 W'''/6 ~ 1e-12 / h^2 for
+    // d = 1e-6 h, and round-off ~ 1e-16 / d ~ 1e-10 / h^2: a tolerance of
+    // 1e-8 / h^2 covers both with room, and any slip in a coefficient of
+    // dW is larger than 1e-3 / h^2.
+    for (double h : {0.02, 1.0}) {
+        const double d = 1e-6 * h;
+        for (int k = -260; k <= 260; ++k) {
+            const double r = 2.6 * h * k / 260 + 1e-3 * h;   // off the joins
+            const double fd = (W(r + d, h) - W(r - d, h)) / (2.0 * d);
+            CHECK(std::abs(dW(r, h) - fd) * h * h < 1e-8);
+        }
+    }
+    CHECK(dW(0.0, 1.0) == 0.0);
+    CHECK(dW(0.5, 1.0) == -dW(-0.5, 1.0));    // odd: equal and opposite pair forces
+}
+
+TEST_CASE("uniform lattice sum for h/dx = 1.2, 1.5, 2") {
+    // The M4 sum over a unit-density lattice is not exactly one: the bias of
+    // the worksheet notes, +0.18 % at 1.2 dx, +0.41 % at 1.5, none at 2. The
+    // reference values have five decimals, hence 5e-6.
+    CHECK(lattice_sum(1.2) == doctest::Approx(1.00180).epsilon(5e-6));
+    CHECK(lattice_sum(1.5) == doctest::Approx(1.00412).epsilon(5e-6));
+    CHECK(lattice_sum(2.0) == doctest::Approx(1.00000).epsilon(5e-6));
+    // At h = 2 dx the sum is one at every offset, not only at the particles.
+    for (double offset : {0.1, 0.25, 0.5}) CHECK(lattice_sum(2.0, offset) == doctest::Approx(1.0).epsilon(1e-12));
+}
+
+TEST_CASE("nice-number ticks and their labels") {
+    const auto t = plot::nice_ticks(-0.55, 0.55, 7);
+    REQUIRE(t.size() == 5);
+    CHECK(t.front() == -0.4);
+    CHECK(t.back() == 0.4);
+    CHECK(plot::tick_label(t[2], t[1] - t[0]) == "0");
+    CHECK(plot::tick_label(0.25, 0.05) == "0.25");
+    CHECK(plot::tick_label(-1e-17, 0.5) == "0");
+    CHECK(plot::nice_ticks(0.0, 1.0, 6) == std::vector<double>{0.0, 0.2, 0.4, 0.6, 0.8, 1.0});
+}
+
+TEST_CASE("renderer: an impossible GL version gives a clear error, not a crash") {
+    try {
+        plot::Canvas::create(9, 9);
+        FAIL("a 9.9 core profile context was made");
+    } catch (const std::runtime_error& e) {
+        CHECK(std::string(e.what()).find("cannot create an OSMesa context") != std::string::npos);
+    }
+}
+
+TEST_CASE("renderer: same figure, same bytes; markers land where the data says") {
+    plot::Figure fig(400, 300);
+    auto& p = fig.add_panel("t", "x", "y");
+    p.add(plot::markers("", {0.0, 1.0}, {0.0, 1.0}, plot::blue, 9.0f));
+    p.x.min = p.y.min = -1.0;
+    p.x.max = p.y.max = 2.0;
+    const plot::Image a = plot::render(fig), b = plot::render(fig);
+    CHECK(a.rgb == b.rgb);
+    // Data (0, 0) is a third of the way along both axes of the plot area: find
+    // the blue marker's centre by its colour and check it sits left of and
+    // below the marker at (1, 1).
+    double sx[2] = {0, 0}, sy[2] = {0, 0}, n[2] = {0, 0};
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            const auto* c = a.at(x, y);
+            if (c[0] < 40 && c[1] > 90 && c[1] < 140 && c[2] > 150) {
+                const int which = x < a.width / 2 ? 0 : 1;
+                sx[which] += x; sy[which] += y; n[which] += 1;
+            }
+        }
+    REQUIRE(n[0] > 30);
+    REQUIRE(n[1] > 30);
+    CHECK(n[0] == n[1]);                       // same size: nothing clipped
+    CHECK(sx[0] / n[0] < sx[1] / n[1]);
+    CHECK(sy[0] / n[0] > sy[1] / n[1]);        // image y grows downwards
+}
+
+TEST_CASE("figures match the committed expected figures") {
+    const std::string dir = sph::test::run_lesson(SPH_LESSON_EXECUTABLE, "lesson01");
+    for (const char* name : {"lesson01_kernel.png", "lesson01_interpolant.png"}) {
+        const auto d = sph::test::compare_with_expected(dir, name);
+        INFO(std::string(name) << ": " << 100.0 * d.fraction << " % of pixels differ; diff image: " << d.diff_path);
+        CHECK(d.fraction <= sph::test::pixel_fraction);
+    }
+}
+
+}  // TEST_SUITE

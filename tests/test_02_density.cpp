@@ -1,0 +1,137 @@
+// Lesson 02 checks: particles, the neighbour search, summation density, the
+// boundary particles.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+#include <stdexcept>
+#include <utility>
+
+#include "figure_check.hpp"
+#include "sph/density.hpp"
+#include "sph/kernel.hpp"
+#include "sph/neighbours.hpp"
+#include "sph/particles.hpp"
+
+namespace {
+
+constexpr int N = 1000;   // the lesson's
+
+sph::Particles worksheet(double h_over_dx, sph::Boundary b, int n = N) {
+    sph::Particles p = sph::make_particles(sph::worksheet_tube, n, h_over_dx, b);
+    sph::summation_density(p, sph::find_pairs(p.x, p.h));
+    return p;
+}
+
+}  // namespace
+
+TEST_SUITE("lesson02") {
+
+TEST_CASE("(3) the worksheet's particles: evenly spaced, m = rho dx, total mass 0.625") {
+    const auto p = sph::make_particles(sph::worksheet_tube, N, 2.0, sph::Boundary::fixed);
+    CHECK(p.real_count() == N);
+    const double dx = 1.0 / N;
+    for (sph::Index i = 1; i < p.size(); ++i) CHECK(p.x[i] - p.x[i - 1] == doctest::Approx(dx).epsilon(1e-9));
+    CHECK(p.x[p.first] == doctest::Approx(-0.5 + dx / 2).epsilon(1e-12));
+    // Mass of the tube: 1 x 0.5 + 0.25 x 0.5, summed over 1000 terms: round-off 1e-13.
+    CHECK(p.m.segment(p.first, N).sum() == doctest::Approx(0.625).epsilon(1e-13));
+    for (sph::Index i = 0; i < p.size(); ++i) CHECK(p.m[i] == doctest::Approx(p.rho[i] * dx).epsilon(1e-15));
+}
+
+TEST_CASE("uniform lattice: rho = rho0 times the lattice sum") {
+    // Both sides at rho0 = 0.8: every real particle, the ends included (the
+    // boundary particles complete the lattice), has rho0 times the lattice sum
+    // computed here independently; ten terms of round-off, so 1e-12.
+    const sph::ShockTube uniform{-0.5, 0.5, 0.0, 1.4, {0.8, 0.0, 1.0}, {0.8, 0.0, 1.0}};
+    for (double h_over_dx : {1.2, 1.5, 2.0}) {
+        double sum = 0.0;
+        for (int j = -4; j <= 4; ++j) sum += sph::W(j, h_over_dx);
+        auto p = sph::make_particles(uniform, 200, h_over_dx, sph::Boundary::fixed);
+        sph::summation_density(p, sph::find_pairs(p.x, p.h));
+        for (sph::Index i = p.first; i < p.last; ++i) CHECK(p.rho[i] == doctest::Approx(0.8 * sum).epsilon(1e-12));
+    }
+}
+
+TEST_CASE("(1) the worksheet state: 1 and 0.25 away from the jump") {
+    // At h = 2 dx the lattice sum is exactly one, so beyond 2h from the jump
+    // the density is the initial state's to round-off (1e-12 relative).
+    const auto p = worksheet(2.0, sph::Boundary::fixed);
+    int checked = 0;
+    for (sph::Index i = p.first; i < p.last; ++i) {
+        if (std::abs(p.x[i]) <= 2.0 * p.h[i]) continue;
+        CHECK(p.rho[i] == doctest::Approx(p.x[i] <= 0 ? 1.0 : 0.25).epsilon(1e-12));
+        ++checked;
+    }
+    CHECK(checked == N - 8);   // 4 particles each side of the jump are within 2h
+}
+
+TEST_CASE("boundary particles keep the end densities within 0.5 % of ambient") {
+    const auto held = worksheet(2.0, sph::Boundary::fixed);
+    CHECK(std::abs(held.rho[held.first] / 1.0 - 1.0) < 0.005);
+    CHECK(std::abs(held.rho[held.last - 1] / 0.25 - 1.0) < 0.005);
+    // Without them the end particle sees one side only: at h = 2 dx,
+    // (dx/h)(2/3)(1 + 0.71875 + 0.25 + 0.03125) = 2/3 of ambient, far outside
+    // the 0.5 %. This is what the lesson's figure shows.
+    const auto bare = worksheet(2.0, sph::Boundary::none);
+    CHECK(bare.rho[0] == doctest::Approx(2.0 / 3.0).epsilon(1e-12));
+    CHECK(bare.rho[N - 1] == doctest::Approx(0.25 * 2.0 / 3.0).epsilon(1e-12));
+    // With h = 1.2 dx the lattice bias is +0.18 %, still within 0.5 %.
+    const auto biased = worksheet(1.2, sph::Boundary::fixed);
+    CHECK(std::abs(biased.rho[biased.first] - 1.0) < 0.005);
+}
+
+TEST_CASE("summation density conserves mass: the interpolant integrates to sum m") {
+    // The SPH density field rho(x) = sum_j m_j W(x - x_j, h) carries exactly
+    // the particles' mass. Trapezoidal rule on a grid of dx/50 over a
+    // piecewise cubic: error ~ (dx/50)^2 / h^2 x 1e-2 ~ 1e-9, so 1e-8.
+    const auto p = worksheet(2.0, sph::Boundary::none, 100);
+    const double a = -0.5 - 0.05, b = 0.5 + 0.05;
+    const int n = 100 * 50 * 11 / 10;
+    double integral = 0.0;
+    for (int k = 0; k <= n; ++k) {
+        const double x = a + (b - a) * k / n;
+        double rho = 0.0;
+        for (sph::Index j = 0; j < p.size(); ++j) rho += p.m[j] * sph::W(x - p.x[j], p.h[j]);
+        integral += (k == 0 || k == n ? 0.5 : 1.0) * rho * (b - a) / n;
+    }
+    CHECK(integral == doctest::Approx(p.m.sum()).epsilon(1e-8));
+}
+
+TEST_CASE("the sorted sweep finds exactly the brute-force pairs") {
+    std::mt19937 rng(15);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int trial = 0; trial < 20; ++trial) {
+        const int n = 50 + trial * 17;
+        sph::Array x(n), h(n);
+        for (int i = 0; i < n; ++i) { x[i] = u(rng); h[i] = 0.002 + 0.02 * u(rng); }
+        std::sort(x.data(), x.data() + n);
+        if (trial == 0) x[5] = x[4];   // a tie is ordered too
+        std::set<std::pair<sph::Index, sph::Index>> brute, sweep;
+        for (int i = 0; i < n; ++i)
+            for (int j = i + 1; j < n; ++j)
+                if (std::abs(x[i] - x[j]) < sph::kernel_support * std::max(h[i], h[j])) brute.insert({i, j});
+        const auto pairs = sph::find_pairs(x, h);
+        for (std::size_t k = 0; k < pairs.size(); ++k) sweep.insert({pairs.i[k], pairs.j[k]});
+        CHECK(pairs.size() == sweep.size());   // no pair twice
+        CHECK(sweep == brute);
+    }
+}
+
+TEST_CASE("the neighbour search refuses particles out of order") {
+    sph::Array x(3), h = sph::Array::Constant(3, 0.1);
+    x << 0.0, 0.2, 0.1;
+    CHECK_THROWS_WITH_AS(sph::find_pairs(x, h), doctest::Contains("out of order: x[2]"), std::runtime_error);
+}
+
+TEST_CASE("figures match the committed expected figures") {
+    const std::string dir = sph::test::run_lesson(SPH_LESSON_EXECUTABLE, "lesson02");
+    for (const char* name : {"figure1_density.png", "lesson02_boundaries.png"}) {
+        const auto d = sph::test::compare_with_expected(dir, name);
+        INFO(std::string(name) << ": " << 100.0 * d.fraction << " % of pixels differ; diff image: " << d.diff_path);
+        CHECK(d.fraction <= sph::test::pixel_fraction);
+    }
+}
+
+}  // TEST_SUITE
