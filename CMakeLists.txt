@@ -32,8 +32,13 @@ add_library(sph
   src/sph/atomic_file.cpp
   src/sph/csv.cpp
   src/sph/density.cpp
+  src/sph/figures.cpp
+  src/sph/forces.cpp
+  src/sph/integrate.cpp
+  src/sph/leapfrog.cpp
   src/sph/neighbours.cpp
   src/sph/particles.cpp
+  src/sph/riemann.cpp
   src/sph/lesson_main.cpp
   src/plot/canvas.cpp
   src/plot/figure.cpp

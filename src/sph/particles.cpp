@@ -31,6 +31,10 @@ Particles make_particles(const ShockTube& tube, int N, double h_over_dx, Boundar
     p.rho.resize(n);
     p.eps.resize(n);
     p.h = Array::Constant(n, h);
+    p.P = Array::Zero(n);
+    p.c_s = Array::Zero(n);
+    p.a = Array::Zero(n);
+    p.deps = Array::Zero(n);
     for (Index i = 0; i < n; ++i) {
         const GasState& s = tube.state_at(p.x[i]);
         p.rho[i] = s.rho;          // (1)

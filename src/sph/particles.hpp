@@ -19,6 +19,11 @@ struct Particles {
     Array rho;   // density
     Array eps;   // specific internal energy
     Array h;     // smoothing length
+    // Lesson 03 adds what the forces need and what they give:
+    Array P;     // pressure, eq. (6)
+    Array c_s;   // sound speed, eq. (5)
+    Array a;     // acceleration dv/dt, eq. (8)
+    Array deps;  // d eps / dt, eq. (12)
     Index first = 0, last = 0;   // the real particles
 
     Index size() const { return x.size(); }

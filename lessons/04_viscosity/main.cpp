@@ -1,0 +1,74 @@
+// Lesson 04: artificial viscosity. Lesson 03's run again, with Monaghan's
+// Pi_ij (alpha = 1, beta = 2, eta^2 = 0.01 h^2) in eqs. (8) and (12).
+//
+//   build/bin/lesson04_viscosity [FIGURES_DIR]
+//
+// Figure: lesson04_viscosity.png. Top: both runs just before the unviscous
+// one breaks down, close to the interface. Bottom: the viscous run at t = 0.2.
+#include <cstdio>
+
+#include "plot/figure.hpp"
+#include "sph/conserved.hpp"
+#include "sph/errors.hpp"
+#include "sph/figures.hpp"
+#include "sph/integrate.hpp"
+#include "sph/lesson_main.hpp"
+#include "sph/particles.hpp"
+#include "sph/viscosity.hpp"
+
+constexpr int N = 1000;
+constexpr double h_over_dx = 2.0;
+constexpr double cfl = 0.25;
+constexpr double t_end = 0.2;
+constexpr sph::Viscosity viscosity = sph::monaghan_viscosity;   // alpha = 1, beta = 2
+
+int main(int argc, char** argv) {
+    return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
+        const auto& tube = sph::worksheet_tube;
+        const auto exact = sph::exact_solution(tube);
+        sph::Particles start = sph::make_particles(tube, N, h_over_dx, sph::Boundary::fixed);
+        sph::update_density(start, tube.gamma);
+        const double dt = sph::cfl_time_step(start, cfl);
+        const double E0 = sph::total_energy(start, start.v);
+
+        // Without viscosity: as far as it gets.
+        sph::Particles bare = start;
+        const sph::Run broke = sph::run_symplectic_euler(bare, tube.gamma, dt, t_end);
+        // With viscosity, to the same moment, then to the end.
+        sph::Particles early = start;
+        sph::run_symplectic_euler(early, tube.gamma, dt, broke.t, viscosity);
+        sph::Particles p = start;
+        const sph::Run run = sph::run_symplectic_euler(p, tube.gamma, dt, t_end, viscosity);
+
+        plot::Figure fig(1400, 1160, 2);
+        fig.metadata = {{"Lesson", "04"},
+                        {"Parameters", "N=1000 h/dx=2 CFL=0.25 symplectic Euler, alpha=1 beta=2 eta2=0.01h2"}};
+        char when[64];
+        std::snprintf(when, sizeof when, "t = %.4f", broke.t);
+        const sph::Quantity top[] = {sph::Quantity::rho, sph::Quantity::v};
+        const char* names[] = {"Density", "Velocity"};
+        for (int k = 0; k < 2; ++k) {
+            auto& panel = sph::add_solution_panel(fig, std::string(names[k]) + " at " + when, top[k], bare, bare.v,
+                                                  exact, broke.t, -0.03, 0.03, "no viscosity", plot::vermilion);
+            const auto& q = k == 0 ? early.rho : early.v;
+            panel.add(plot::markers("with Π_ij", std::vector<double>(early.x.data() + early.first, early.x.data() + early.last),
+                                    std::vector<double>(q.data() + early.first, q.data() + early.last), plot::blue, 7.0f));
+            panel.series[1].size = 7.0f;
+            panel.legend = k == 0 ? plot::Corner::top_right : plot::Corner::top_left;
+        }
+        std::snprintf(when, sizeof when, "t = %.3f", run.t);
+        auto& rho = sph::add_solution_panel(fig, std::string("With Π_ij: density at ") + when, sph::Quantity::rho, p,
+                                            p.v, exact, run.t, -0.5, 0.5);
+        rho.y.min = 0.0;
+        rho.y.max = 1.15;
+        auto& v = sph::add_solution_panel(fig, std::string("With Π_ij: velocity at ") + when, sph::Quantity::v, p, p.v,
+                                          exact, run.t, -0.5, 0.5);
+        v.legend = plot::Corner::top_left;
+        plot::save_png(fig, figures / "lesson04_viscosity.png");
+
+        std::printf("lesson04: N = %d, %ld steps to t = %.4f with viscosity%s%s; L1(rho) on [-0.4, 0.4] = %.4g; "
+                    "energy drift %.2e of E0\n",
+                    N, run.steps, run.t, run.stopped.empty() ? "" : ", ", run.stopped.c_str(),
+                    sph::l1_density_error(p, exact, run.t, -0.4, 0.4), (sph::total_energy(p, p.v) - E0) / E0);
+    });
+}

@@ -1,0 +1,88 @@
+// Lesson 05: the worksheet's leap-frog, eqs. (4), (7), (9), (11), (13), with
+// the viscosity of lesson 04: the whole solver. It regenerates the worksheet's
+// Figures 2-5 (density at four times) and Figure 6 (the solution at t = 0.2).
+//
+//   build/bin/lesson05_leapfrog [FIGURES_DIR]
+//
+// Figures: figure2_density.png ... figure5_density.png, figure6_solution.png,
+// each with its data as .csv.
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "plot/figure.hpp"
+#include "sph/conserved.hpp"
+#include "sph/errors.hpp"
+#include "sph/figures.hpp"
+#include "sph/integrate.hpp"
+#include "sph/leapfrog.hpp"
+#include "sph/lesson_main.hpp"
+#include "sph/particles.hpp"
+#include "sph/viscosity.hpp"
+
+constexpr int N = 1000;
+constexpr double h_over_dx = 2.0;
+constexpr double cfl = 0.25;
+constexpr sph::Viscosity viscosity = sph::monaghan_viscosity;
+constexpr double figure_times[] = {0.025, 0.063, 0.127, 0.2};   // Figures 2, 3, 4, 5
+
+int main(int argc, char** argv) {
+    return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
+        const auto& tube = sph::worksheet_tube;
+        const auto exact = sph::exact_solution(tube);
+        sph::Particles p = sph::make_particles(tube, N, h_over_dx, sph::Boundary::fixed);
+        sph::Pairs pairs = sph::update_density(p, tube.gamma);
+        sph::LeapFrog clock;
+        clock.cfl = cfl;
+        const double E0 = sph::total_energy(p, p.v);
+        const std::string params = "N=1000 h/dx=2 CFL=0.25 leap-frog, alpha=1 beta=2 eta2=0.01h2, fixed boundary";
+        double seconds = 0.0;
+
+        for (int k = 0; k < 4; ++k) {
+            const double t_out = figure_times[k];
+            const auto started = std::chrono::steady_clock::now();
+            const auto stopped = sph::advance_to(p, pairs, clock, t_out, tube.gamma, viscosity);
+            seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+            if (stopped) throw std::runtime_error(*stopped);
+            const sph::Array v = sph::velocity_at_time(p, clock);
+
+            const std::string name = "figure" + std::to_string(k + 2);
+            char title[80];
+            std::snprintf(title, sizeof title, "Figure %d: density at t = %g", k + 2, t_out);
+            plot::Figure fig(1200, 760);
+            fig.metadata = {{"Figure", "worksheet Figure " + std::to_string(k + 2)}, {"Parameters", params}};
+            auto& panel = sph::add_solution_panel(fig, title, sph::Quantity::rho, p, v, exact, clock.t, -0.5, 0.5);
+            panel.y.min = 0.0;
+            panel.y.max = 1.15;
+            plot::save_png(fig, figures / (name + "_density.png"));
+            sph::write_snapshot_csv(figures / (name + "_density.csv"), p, v, exact, clock.t);
+            std::printf("lesson05: t = %-5g  steps %4ld  L1(rho) on [-0.4, 0.4] = %.4g\n", clock.t, clock.steps,
+                        sph::l1_density_error(p, exact, clock.t, -0.4, 0.4));
+        }
+
+        // Figure 6: all four quantities at t = 0.2, the exact solution from our
+        // own Riemann solver, with the particles over it.
+        const sph::Array v = sph::velocity_at_time(p, clock);
+        plot::Figure fig6(1400, 1100, 2);
+        fig6.title = "Figure 6: the solution at t = 0.2";
+        fig6.metadata = {{"Figure", "worksheet Figure 6"}, {"Parameters", params}};
+        const sph::Quantity qs[] = {sph::Quantity::rho, sph::Quantity::v, sph::Quantity::P, sph::Quantity::eps};
+        const char* titles[] = {"Density", "Velocity", "Pressure", "Specific internal energy"};
+        const plot::Corner corners[] = {plot::Corner::top_right, plot::Corner::top_left, plot::Corner::top_right,
+                                        plot::Corner::bottom_left};   // where each panel has no data
+        for (int k = 0; k < 4; ++k)
+            sph::add_solution_panel(fig6, titles[k], qs[k], p, v, exact, clock.t, -0.5, 0.5).legend = corners[k];
+        plot::save_png(fig6, figures / "figure6_solution.png");
+        sph::write_snapshot_csv(figures / "figure6_solution.csv", p, v, exact, clock.t);
+
+        // The gas beyond the ends pushes with P_L on the left and P_R on the
+        // right, so the tube's momentum grows as (P_L - P_R) t; the stored
+        // velocities v^{n+1/2} add up to exactly that (with v^{-1/2} = v^0
+        // they sum the impulses dt a^k up to the present time).
+        const double P_L = (tube.gamma - 1) * tube.left.rho * tube.left.eps;
+        const double P_R = (tube.gamma - 1) * tube.right.rho * tube.right.eps;
+        std::printf("lesson05: N = %d, %ld steps to t = %g in %.3f s; momentum - (P_L - P_R) t = %.1e, "
+                    "energy drift %.2e of E0\n", N, clock.steps, clock.t, seconds,
+                    sph::total_momentum(p, p.v) - (P_L - P_R) * clock.t, (sph::total_energy(p, v) - E0) / E0);
+    });
+}

@@ -1,0 +1,30 @@
+// Lesson 03: the ideal-gas equation of state.
+#pragma once
+
+#include <cmath>
+
+#include "sph/particles.hpp"
+
+namespace sph {
+
+inline double pressure_from_density_energy(double gamma, double rho, double eps) {
+    return (gamma - 1.0) * rho * eps;   // (6)
+}
+
+// c_s^2 = dP/drho at constant eps + P/rho^2 dP/deps at constant rho
+//       = (gamma - 1) eps + P/rho^2 (gamma - 1) rho = gamma P / rho.      (5)
+// The source prints the first term as (gamma - 1) rho eps, which is a
+// pressure, not a squared speed: a typo, since dP/drho = (gamma - 1) eps.
+inline double sound_speed(double gamma, double rho, double P) {
+    return std::sqrt(gamma * P / rho);   // (5)
+}
+
+// P and c_s of every particle from its rho and eps.
+inline void apply_equation_of_state(Particles& p, double gamma) {
+    for (Index i = 0; i < p.size(); ++i) {
+        p.P[i] = pressure_from_density_energy(gamma, p.rho[i], p.eps[i]);
+        p.c_s[i] = sound_speed(gamma, p.rho[i], p.P[i]);
+    }
+}
+
+}  // namespace sph

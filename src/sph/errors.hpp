@@ -1,0 +1,29 @@
+// Lesson 03: how far the particles are from the exact solution.
+#pragma once
+
+#include "sph/particles.hpp"
+#include "sph/riemann.hpp"
+#include "sph/shock_tube.hpp"
+
+namespace sph {
+
+// The exact Riemann solution of a tube's initial states.
+inline ExactRiemann exact_solution(const ShockTube& tube) {
+    auto primitive = [&](const GasState& s) { return Primitive{s.rho, s.v, (tube.gamma - 1.0) * s.rho * s.eps}; };
+    return ExactRiemann(tube.gamma, primitive(tube.left), primitive(tube.right), tube.x0);
+}
+
+// The L1 density error: the mean of |rho_i - rho_exact(x_i, t)| over the real
+// particles with x_lo <= x_i <= x_hi.
+inline double l1_density_error(const Particles& p, const ExactRiemann& exact, double t, double x_lo, double x_hi) {
+    double sum = 0.0;
+    long n = 0;
+    for (Index i = p.first; i < p.last; ++i) {
+        if (p.x[i] < x_lo || p.x[i] > x_hi) continue;
+        sum += std::abs(p.rho[i] - exact.sample(p.x[i], t).rho);
+        ++n;
+    }
+    return n ? sum / n : 0.0;
+}
+
+}  // namespace sph

@@ -1,0 +1,23 @@
+// Lesson 03: the pressure force and the energy equation, summed over pairs.
+//
+//   a_i      = -    sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) dW_ij          (8)
+//   deps_i   =  1/2 sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) v_ij dW_ij     (12)
+//
+// with dW_ij = dW(x_i - x_j, h_ij) the gradient with respect to x_i. Each pair
+// is visited once: the bracket is symmetric in i and j and dW_ij is odd, so
+// what j pushes on i, i pushes back on j (times m_i / m_j), and momentum is
+// conserved to round-off. Lesson 04 adds the viscosity Pi_ij (default off).
+#pragma once
+
+#include "sph/neighbours.hpp"
+#include "sph/particles.hpp"
+#include "sph/viscosity.hpp"
+
+namespace sph {
+
+// Fills p.a and p.deps for every particle; zero for the boundary particles,
+// which are held fixed. v_n is the velocity at the time of the force: p.v for lesson
+// 03's integrator, the estimate of eq. (9) for lesson 05's leap-frog.
+void compute_forces(Particles& p, const Pairs& pairs, const Array& v_n, const Viscosity& visc = no_viscosity);
+
+}  // namespace sph

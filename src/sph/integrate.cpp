@@ -1,0 +1,86 @@
+#include "sph/integrate.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "sph/density.hpp"
+#include "sph/eos.hpp"
+#include "sph/forces.hpp"
+
+namespace sph {
+
+Pairs update_density(Particles& p, double gamma) {
+    Pairs pairs = find_pairs(p.x, p.h);
+    summation_density(p, pairs);
+    apply_equation_of_state(p, gamma);
+    return pairs;
+}
+
+std::optional<std::string> breakdown(const Particles& p) {
+    char why[200];
+    for (Index i = p.first; i < p.last; ++i) {
+        const double values[] = {p.x[i], p.v[i], p.eps[i], p.rho[i], p.P[i]};
+        const char* names[] = {"x", "v", "eps", "rho", "P"};
+        for (int k = 0; k < 5; ++k)
+            if (!std::isfinite(values[k])) {
+                std::snprintf(why, sizeof why, "particle %ld: %s = %g is not finite", long(i - p.first), names[k],
+                              values[k]);
+                return why;
+            }
+        if (!(p.rho[i] > 0.0)) {
+            std::snprintf(why, sizeof why, "particle %ld: rho = %g <= 0", long(i - p.first), p.rho[i]);
+            return why;
+        }
+        if (p.eps[i] < 0.0) {
+            std::snprintf(why, sizeof why, "particle %ld at x = %.4f: eps = %.3g < 0 (more heat taken than there was)",
+                          long(i - p.first), p.x[i], p.eps[i]);
+            return why;
+        }
+    }
+    for (Index i = 1; i < p.size(); ++i)
+        if (!(p.x[i] > p.x[i - 1])) {
+            std::snprintf(why, sizeof why, "particles %ld and %ld at x = %.4f crossed (interpenetration)",
+                          long(i - 1 - p.first), long(i - p.first), p.x[i]);
+            return why;
+        }
+    return std::nullopt;
+}
+
+std::optional<std::string> symplectic_euler_step(Particles& p, Pairs& pairs, double dt, double gamma,
+                                                 const Viscosity& visc) {
+    compute_forces(p, pairs, p.v, visc);
+    const Index f = p.first, n = p.real_count();
+    p.v.segment(f, n) += dt * p.a.segment(f, n);
+    p.x.segment(f, n) += dt * p.v.segment(f, n);
+    p.eps.segment(f, n) += dt * p.deps.segment(f, n);   // (11)
+    if (auto why = breakdown(p)) return why;
+    pairs = update_density(p, gamma);
+    return breakdown(p);
+}
+
+Run run_symplectic_euler(Particles& p, double gamma, double dt, double t_end, const Viscosity& visc) {
+    const long steps = long(std::ceil(t_end / dt - 1e-9));
+    dt = t_end / steps;
+    Pairs pairs = find_pairs(p.x, p.h);
+    Particles last_good = p;
+    Run run;
+    for (; run.steps < steps; ++run.steps) {
+        if (auto why = symplectic_euler_step(p, pairs, dt, gamma, visc)) {
+            char when[64];
+            std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.5f: ", run.steps + 1, run.t + dt);
+            run.stopped = when + *why;
+            p = last_good;
+            return run;
+        }
+        run.t = (run.steps + 1) * dt;
+        last_good = p;
+    }
+    return run;
+}
+
+double cfl_time_step(const Particles& p, double cfl) {
+    const Index f = p.first, n = p.real_count();
+    return cfl * (p.h.segment(f, n) / p.c_s.segment(f, n)).minCoeff();
+}
+
+}  // namespace sph

@@ -1,0 +1,51 @@
+// Lesson 03: the exact solution of the shock tube, an ideal-gas Riemann
+// problem, after Toro, "Riemann Solvers and Numerical Methods for Fluid
+// Dynamics", chapter 4. The star pressure p* solves f_L(p) + f_R(p) + (u_R -
+// u_L) = 0 (Toro's eq. 4.5), found by Newton's method; the solution at (x, t)
+// depends only on the speed S = (x - x0) / t (Toro section 4.5).
+#pragma once
+
+namespace sph {
+
+struct Primitive {
+    double rho;   // density
+    double u;     // velocity
+    double p;     // pressure
+};
+
+struct ExactSample {
+    double rho, u, p, eps;
+};
+
+class ExactRiemann {
+public:
+    // Throws std::invalid_argument for states that are not physical, and
+    // std::domain_error when they generate vacuum (Toro's eq. 4.82: the two
+    // rarefactions cannot meet).
+    ExactRiemann(double gamma, Primitive left, Primitive right, double x0 = 0.0);
+
+    double p_star() const { return p_star_; }
+    double u_star() const { return u_star_; }
+    double rho_star_left() const { return rho_star_L_; }
+    double rho_star_right() const { return rho_star_R_; }
+    int newton_iterations() const { return iterations_; }
+
+    // The state at position x and time t > 0 (t = 0 gives the initial step).
+    ExactSample sample(double x, double t) const;
+
+    // Wave speeds: the rarefaction's head and tail or a shock's speed, on each side.
+    struct Waves { double left_head, left_tail, contact, right_tail, right_head; };
+    Waves waves() const;
+
+private:
+    double f(double p, const Primitive& K, double c, double* derivative) const;
+    ExactSample at_speed(double S) const;
+
+    double gamma_, x0_;
+    Primitive L_, R_;
+    double cL_, cR_;
+    double p_star_ = 0, u_star_ = 0, rho_star_L_ = 0, rho_star_R_ = 0;
+    int iterations_ = 0;
+};
+
+}  // namespace sph

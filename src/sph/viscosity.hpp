@@ -1,0 +1,35 @@
+// Lesson 04: Monaghan's artificial viscosity Pi_ij (Monaghan 1992, Annu. Rev.
+// Astron. Astrophys. 30, 543, eq. 4.1), the term of eqs. (8) and (12) that
+// turns the kinetic energy of colliding particles into heat at a shock:
+//
+//   mu_ij = h_ij v_ij x_ij / (x_ij^2 + eta^2)
+//   Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij   when v_ij x_ij < 0,
+//   Pi_ij = 0                                             when they recede,
+//
+// with x_ij = x_i - x_j, v_ij = v_i - v_j, and bars (means of i and j) on h,
+// c and rho. alpha gives a bulk viscosity that spreads the shock over a few h;
+// beta, quadratic in mu, stops particles streaming through each other in
+// strong shocks; eta^2 = 0.01 h^2 keeps mu finite when particles nearly meet.
+#pragma once
+
+namespace sph {
+
+struct Viscosity {
+    double alpha = 0.0;
+    double beta = 0.0;
+    double eta2_over_h2 = 0.01;
+};
+
+// Off: what lesson 03 runs with.
+inline constexpr Viscosity no_viscosity{0.0, 0.0, 0.01};
+// The usual choice, and the worksheet's (the source does not state one).
+inline constexpr Viscosity monaghan_viscosity{1.0, 2.0, 0.01};
+
+inline double Pi_ij(const Viscosity& visc, double x_ij, double v_ij, double h_ij, double c_ij, double rho_ij) {
+    const double vx = v_ij * x_ij;
+    if (vx >= 0.0) return 0.0;   // receding (or passing at equal speed): no viscosity
+    const double mu_ij = h_ij * vx / (x_ij * x_ij + visc.eta2_over_h2 * h_ij * h_ij);
+    return (-visc.alpha * c_ij * mu_ij + visc.beta * mu_ij * mu_ij) / rho_ij;
+}
+
+}  // namespace sph

@@ -1,0 +1,104 @@
+// Lesson 04 checks: Monaghan's viscosity Pi_ij, what it conserves, and how
+// smooth the shocked gas is with it.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "figure_check.hpp"
+#include "sph/conserved.hpp"
+#include "sph/errors.hpp"
+#include "sph/integrate.hpp"
+#include "sph/viscosity.hpp"
+
+namespace {
+
+// Lesson 04's run: N = 1000, h = 2 dx, CFL 0.25, symplectic Euler, to t = 0.2.
+struct ViscousRun {
+    sph::Particles start, end;
+    sph::Run run;
+    ViscousRun() {
+        start = sph::make_particles(sph::worksheet_tube, 1000, 2.0, sph::Boundary::fixed);
+        sph::update_density(start, 1.4);
+        end = start;
+        run = sph::run_symplectic_euler(end, 1.4, sph::cfl_time_step(start, 0.25), 0.2, sph::monaghan_viscosity);
+    }
+};
+
+const ViscousRun& viscous_run() {
+    static const ViscousRun r;
+    return r;
+}
+
+}  // namespace
+
+TEST_SUITE("lesson04") {
+
+TEST_CASE("Pi_ij is zero for receding pairs and positive for approaching ones") {
+    const auto& visc = sph::monaghan_viscosity;
+    const double h = 0.002, c = 1.2, rho = 0.5;
+    // i right of j (x_ij > 0) and faster (v_ij > 0): receding.
+    CHECK(sph::Pi_ij(visc, 0.001, 0.3, h, c, rho) == 0.0);
+    CHECK(sph::Pi_ij(visc, -0.001, -0.3, h, c, rho) == 0.0);
+    CHECK(sph::Pi_ij(visc, 0.001, 0.0, h, c, rho) == 0.0);   // at rest relative to each other
+    // Approaching, from either side.
+    CHECK(sph::Pi_ij(visc, 0.001, -0.3, h, c, rho) > 0.0);
+    CHECK(sph::Pi_ij(visc, -0.001, 0.3, h, c, rho) > 0.0);
+    // Symmetric in i and j (x_ij, v_ij -> -x_ij, -v_ij), as eq. (8) needs.
+    CHECK(sph::Pi_ij(visc, 0.001, -0.3, h, c, rho) == sph::Pi_ij(visc, -0.001, 0.3, h, c, rho));
+    // The value: mu = h v x / (x^2 + 0.01 h^2) = -0.3 x 0.002 x 0.001 / (1e-6 + 4e-8);
+    // Pi = (alpha c (-mu) + beta mu^2) / rho.
+    const double mu = -0.3 * h * 0.001 / (1e-6 + 0.01 * h * h);
+    CHECK(sph::Pi_ij(visc, 0.001, -0.3, h, c, rho) == doctest::Approx((-1.0 * c * mu + 2.0 * mu * mu) / rho).epsilon(1e-14));
+    // Off (lesson 03) is off.
+    CHECK(sph::Pi_ij(sph::no_viscosity, 0.001, -0.3, h, c, rho) == 0.0);
+}
+
+TEST_CASE("with viscosity the run reaches t = 0.2") {
+    const auto& r = viscous_run();
+    CHECK(r.run.stopped.empty());
+    CHECK(r.run.t == doctest::Approx(0.2).epsilon(1e-12));
+}
+
+TEST_CASE("total energy is conserved within 1.5e-3") {
+    // The viscosity moves kinetic energy into heat; the sum stays. Symplectic
+    // Euler with eq. (12) evaluated at v^n is first order, so the sum drifts
+    // in proportion to dt: measured 1.06e-3 of E0 at CFL 0.25, N = 1000. The
+    // bound, 1.5e-3, leaves room for round-off, not for a change of scheme (a
+    // wrong sign in (12) would change E by ~10 %).
+    const auto& r = viscous_run();
+    const double E0 = sph::total_energy(r.start, r.start.v);
+    const double E = sph::total_energy(r.end, r.end.v);
+    CHECK(std::abs(E - E0) / E0 < 1.5e-3);
+}
+
+TEST_CASE("the shocked gas is smooth: density noise below 0.2 % of rho*R") {
+    // Between the contact (0.1346) and the shock (0.2970), 0.16 <= x <= 0.28
+    // keeps 2 h = 0.004 and more from both. Measured: the largest deviation
+    // from the plateau's mean is 6.5e-4 of rho*R, and the mean is 1.2e-3
+    // below rho*R; without viscosity the run does not get here at all. The
+    // bounds are 0.2 % for the noise and 0.5 % for the mean.
+    const auto& r = viscous_run();
+    const auto exact = sph::exact_solution(sph::worksheet_tube);
+    double sum = 0.0;
+    int n = 0;
+    for (sph::Index i = r.end.first; i < r.end.last; ++i)
+        if (r.end.x[i] >= 0.16 && r.end.x[i] <= 0.28) { sum += r.end.rho[i]; ++n; }
+    REQUIRE(n > 100);
+    const double mean = sum / n;
+    double worst = 0.0;
+    for (sph::Index i = r.end.first; i < r.end.last; ++i)
+        if (r.end.x[i] >= 0.16 && r.end.x[i] <= 0.28) worst = std::max(worst, std::abs(r.end.rho[i] - mean));
+    MESSAGE("post-shock plateau: mean " << mean << " (exact " << exact.rho_star_right() << "), largest deviation "
+                                        << worst / exact.rho_star_right() << " of rho*R");
+    CHECK(worst / exact.rho_star_right() < 0.002);
+    CHECK(mean == doctest::Approx(exact.rho_star_right()).epsilon(0.005));
+}
+
+TEST_CASE("figures match the committed expected figures") {
+    const std::string dir = sph::test::run_lesson(SPH_LESSON_EXECUTABLE, "lesson04");
+    const auto d = sph::test::compare_with_expected(dir, "lesson04_viscosity.png");
+    INFO("lesson04_viscosity.png: " << 100.0 * d.fraction << " % of pixels differ; diff image: " << d.diff_path);
+    CHECK(d.fraction <= sph::test::pixel_fraction);
+}
+
+}  // TEST_SUITE

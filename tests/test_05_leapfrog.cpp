@@ -1,0 +1,158 @@
+// Lesson 05 checks: the worksheet's leap-frog against the exact solution at
+// the figure times, its plateaus and wave positions, and what it conserves.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "figure_check.hpp"
+#include "sph/conserved.hpp"
+#include "sph/errors.hpp"
+#include "sph/integrate.hpp"
+#include "sph/leapfrog.hpp"
+
+namespace {
+
+constexpr double figure_times[] = {0.025, 0.063, 0.127, 0.2};
+
+// Lesson 05's run (N = 1000, h = 2 dx, CFL 0.25, alpha = 1, beta = 2),
+// stopped at each figure time.
+struct Snapshot {
+    sph::Particles p;
+    sph::Array v;
+    double t;
+    long steps;
+};
+
+struct WorksheetRun {
+    sph::Particles start;
+    std::vector<Snapshot> snapshots;
+    std::optional<std::string> stopped;
+    WorksheetRun() {
+        const auto& tube = sph::worksheet_tube;
+        sph::Particles p = sph::make_particles(tube, 1000, 2.0, sph::Boundary::fixed);
+        sph::Pairs pairs = sph::update_density(p, tube.gamma);
+        start = p;
+        sph::LeapFrog clock;
+        clock.cfl = 0.25;
+        for (double t : figure_times) {
+            stopped = sph::advance_to(p, pairs, clock, t, tube.gamma, sph::monaghan_viscosity);
+            if (stopped) return;
+            snapshots.push_back({p, sph::velocity_at_time(p, clock), clock.t, clock.steps});
+        }
+    }
+};
+
+const WorksheetRun& worksheet_run() {
+    static const WorksheetRun r;
+    return r;
+}
+
+const sph::ExactRiemann& exact() {
+    static const auto e = sph::exact_solution(sph::worksheet_tube);
+    return e;
+}
+
+// The first x > x_from where the density falls through `level`.
+double crossing(const sph::Particles& p, double level, double x_from) {
+    for (sph::Index i = p.first + 1; i < p.last; ++i)
+        if (p.x[i] > x_from && p.rho[i - 1] >= level && p.rho[i] < level) return p.x[i];
+    return NAN;
+}
+
+}  // namespace
+
+TEST_SUITE("lesson05") {
+
+TEST_CASE("(4), (7), (13) the run lands exactly on each figure time") {
+    const auto& r = worksheet_run();
+    REQUIRE_FALSE(r.stopped.has_value());
+    REQUIRE(r.snapshots.size() == 4);
+    for (int k = 0; k < 4; ++k) CHECK(r.snapshots[k].t == figure_times[k]);   // exactly, not approximately
+    CHECK(r.snapshots[3].steps > 400);
+    CHECK(r.snapshots[3].steps < 600);
+}
+
+TEST_CASE("L1 density error on [-0.4, 0.4] at each figure time") {
+    // Measured at N = 1000, h = 2 dx: 1.90e-3, 2.88e-3, 4.70e-3, 6.77e-3.
+    // The error grows with time because fixed h does not follow the
+    // rarefaction (see the book); the bounds are the measured values plus
+    // 10 %, a margin for round-off and compiler, not for a change of method.
+    const double bound[] = {2.1e-3, 3.2e-3, 5.2e-3, 7.5e-3};
+    const auto& r = worksheet_run();
+    REQUIRE(r.snapshots.size() == 4);
+    for (int k = 0; k < 4; ++k) {
+        const auto& s = r.snapshots[k];
+        const double L1 = sph::l1_density_error(s.p, exact(), s.t, -0.4, 0.4);
+        INFO("t = " << s.t << ": L1 = " << L1);
+        CHECK(L1 < bound[k]);
+    }
+}
+
+TEST_CASE("t = 0.2: the plateaus match rho*L, rho*R, p*, u*") {
+    // Windows clear of the waves by more than 2h = 0.004: left star state
+    // -0.03..0.11 (tail -0.075, contact 0.135), right 0.16..0.28 (shock 0.297).
+    // Measured largest deviations: rho*L 0.54 %, rho*R 0.20 %, p* 0.78 % (left)
+    // and 0.27 % (right), u* 0.22 %. Tolerances: 1 % on the left, where the
+    // fixed-h error of the rarefaction reaches, and 0.5 % on the right.
+    const auto& s = worksheet_run().snapshots.at(3);
+    auto worst = [&](const sph::Array& q, double lo, double hi, double ref) {
+        double w = 0.0;
+        for (sph::Index i = s.p.first; i < s.p.last; ++i)
+            if (s.p.x[i] >= lo && s.p.x[i] <= hi) w = std::max(w, std::abs(q[i] / ref - 1.0));
+        return w;
+    };
+    CHECK(worst(s.p.rho, -0.03, 0.11, exact().rho_star_left()) < 0.01);
+    CHECK(worst(s.p.rho, 0.16, 0.28, exact().rho_star_right()) < 0.005);
+    CHECK(worst(s.p.P, -0.03, 0.11, exact().p_star()) < 0.01);
+    CHECK(worst(s.p.P, 0.16, 0.28, exact().p_star()) < 0.005);
+    CHECK(worst(s.v, -0.03, 0.28, exact().u_star()) < 0.005);
+}
+
+TEST_CASE("t = 0.2: shock and contact within 2h of their exact positions") {
+    // Located where the density falls through the mean of the states on
+    // either side. Measured: shock 4.4e-4 and contact 4.9e-4 from exact, h = 0.002.
+    const auto& s = worksheet_run().snapshots.at(3);
+    const auto w = exact().waves();
+    const double h = s.p.h[s.p.first];
+    const double shock = crossing(s.p, 0.5 * (exact().rho_star_right() + 0.25), 0.2);
+    const double contact = crossing(s.p, 0.5 * (exact().rho_star_left() + exact().rho_star_right()), 0.05);
+    CHECK(std::abs(shock - w.right_head * s.t) < 2 * h);
+    CHECK(std::abs(contact - w.contact * s.t) < 2 * h);
+}
+
+TEST_CASE("momentum: the boundary's push (P_L - P_R) t, to round-off") {
+    // The fixed gas beyond the ends pushes the tube with P_L = 1 on the left
+    // and P_R = 0.1795 on the right; the pair loop adds nothing. The stored
+    // v^{n+1/2} sum the impulses exactly (v^{-1/2} = v^0). Round-off of 1000
+    // terms of size 1e-3: 1e-13.
+    const auto& r = worksheet_run();
+    for (const auto& s : r.snapshots)
+        CHECK(std::abs(sph::total_momentum(s.p, s.p.v) - (1.0 - 0.1795) * s.t) < 1e-13);
+}
+
+TEST_CASE("energy: conserved within 1e-4 of E0") {
+    // Leap-frog with eq. (9)'s estimate of v^n: measured drift 6.0e-5 of E0 at
+    // t = 0.2 (lesson 04's first-order integrator: 1.1e-3). The boundary does
+    // no work: its particles do not move.
+    const auto& r = worksheet_run();
+    const double E0 = sph::total_energy(r.start, r.start.v);
+    for (const auto& s : r.snapshots) CHECK(std::abs(sph::total_energy(s.p, s.v) - E0) / E0 < 1e-4);
+}
+
+TEST_CASE("the particles stay ordered, with rho > 0 and eps >= 0") {
+    for (const auto& s : worksheet_run().snapshots) CHECK_FALSE(sph::breakdown(s.p).has_value());
+}
+
+TEST_CASE("figures match the committed expected figures") {
+    const std::string dir = sph::test::run_lesson(SPH_LESSON_EXECUTABLE, "lesson05");
+    for (const char* name : {"figure2_density.png", "figure3_density.png", "figure4_density.png",
+                             "figure5_density.png", "figure6_solution.png"}) {
+        const auto d = sph::test::compare_with_expected(dir, name);
+        INFO(std::string(name) << ": " << 100.0 * d.fraction << " % of pixels differ; diff image: " << d.diff_path);
+        CHECK(d.fraction <= sph::test::pixel_fraction);
+    }
+}
+
+}  // TEST_SUITE
