@@ -41,7 +41,7 @@ TEST_CASE("(10) W integrates to one") {
     // Simpson's rule is exact for cubics, and W is a cubic on each of
     // [-2h,-h], [-h,0], [0,h], [h,2h]; integrating piece by piece leaves only
     // round-off, so 1e-14 is the tolerance. The misprinted branch (2 - q^3)
-    // would give 1 - 0.25, far outside it.
+    // would integrate to 1/3, far outside it.
     for (double h : {0.01, 1.0, 3.7}) {
         double integral = 0.0;
         for (int piece = -2; piece < 2; ++piece)
@@ -59,7 +59,7 @@ TEST_CASE("(10) W is non-negative, even, continuous, and zero from 2h on") {
         if (r >= 2.0 * h) CHECK(W(r, h) == 0.0);
     }
     // Continuity at the branch joins q = 1 and q = 2, to round-off (1e-12 of
-    // the peak 2/(3h)). The printed (2 - q^3) would jump by 1/(6h) at q = 1.
+    // the peak 2/(3h)). The printed (2 - q^3) would jump by 1/h at q = 2.
     for (double q : {1.0, 2.0}) CHECK(W((q - 1e-13) * h, h) == doctest::Approx(W((q + 1e-13) * h, h)).epsilon(1e-12));
     CHECK(W(h, h) == doctest::Approx(1.0 / (6.0 * h)).epsilon(1e-14));
 }

@@ -1,7 +1,9 @@
 // Lesson 01: the smoothing kernel.
 // Implements worksheet eq. (10), the M4 cubic spline in one dimension, and
 // its derivative. The source prints the second branch as (2 - q^3); that is a
-// typo: only (2 - q)^3 is continuous at q = 1 and integrates to one.
+// typo. It matches the first branch at q = 1, but it is -1/h instead of 0
+// at q = 2, negative beyond q = 1.26, and the kernel would integrate to 1/3:
+// only (2 - q)^3 reaches zero at 2h and integrates to one.
 #pragma once
 
 #include <cmath>
