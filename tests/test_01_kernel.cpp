@@ -1,13 +1,18 @@
 // Lesson 01 checks: the M4 kernel of eq. (10), its derivative, the renderer.
 #include <doctest/doctest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <vector>
 #include <stdexcept>
 #include <string>
 
 #include "figure_check.hpp"
 #include "plot/canvas.hpp"
 #include "plot/figure.hpp"
+#include "plot/png.hpp"
 #include "sph/kernel.hpp"
 
 using sph::dW;
@@ -137,6 +142,37 @@ TEST_CASE("renderer: same figure, same bytes; markers land where the data says")
     CHECK(n[0] == n[1]);                       // same size: nothing clipped
     CHECK(sx[0] / n[0] < sx[1] / n[1]);
     CHECK(sy[0] / n[0] > sy[1] / n[1]);        // image y grows downwards
+}
+
+TEST_CASE("renderer: 1e5 markers, and the parameters in a PNG text chunk") {
+    // A particle plot at the size the later lessons can reach: every marker
+    // drawn in one call. The markers fill a band; the image must show it.
+    const int n = 100000;
+    std::vector<double> x(n), y(n);
+    for (int k = 0; k < n; ++k) {
+        x[k] = double(k) / n;
+        y[k] = 0.5 + 0.3 * std::sin(12.0 * x[k]);
+    }
+    plot::Figure fig(1200, 800);
+    fig.metadata = {{"Parameters", "N=100000 test"}};
+    fig.add_panel("1e5 markers", "x", "y").add(plot::markers("particles", x, y, plot::blue, 3.0f));
+    const std::string path = std::string(SPH_TEST_OUTPUT_DIR) + "/markers_1e5.png";
+    std::filesystem::create_directories(SPH_TEST_OUTPUT_DIR);
+    plot::save_png(fig, path);
+    plot::PngText text;
+    const plot::Image image = plot::read_png(path, &text);
+    CHECK(text["Parameters"] == "N=100000 test");
+    long blue = 0;
+    for (int yy = 0; yy < image.height; ++yy)
+        for (int xx = 0; xx < image.width; ++xx) {
+            const auto* c = image.at(xx, yy);
+            if (c[0] < 40 && c[2] > 150) ++blue;
+        }
+    // A 3-pixel band along ~1100 pixels of curve, several times over for the
+    // steep parts: at least 3000 pixels, and far less than the whole plot.
+    CHECK(blue > 3000);
+    CHECK(blue < image.width * image.height / 4);
+    CHECK_FALSE(std::filesystem::exists(path + ".tmp." + std::to_string(::getpid())));   // renamed into place
 }
 
 TEST_CASE("figures match the committed expected figures") {

@@ -2,6 +2,7 @@
 
 #include <exception>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
 namespace sph {
@@ -14,7 +15,9 @@ int run_lesson(int argc, char** argv, const std::function<void(const std::filesy
     }
     const std::filesystem::path figures = argc == 2 ? argv[1] : SPH_FIGURES_DIR;
     try {
-        std::filesystem::create_directories(figures);
+        std::error_code ec;
+        std::filesystem::create_directories(figures, ec);
+        if (ec) throw std::runtime_error(figures.string() + ": cannot create the figures directory: " + ec.message());
         body(figures);
     } catch (const std::exception& e) {
         std::cerr << program << ": error: " << e.what() << "\n";
