@@ -21,6 +21,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Freetype REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
 find_file(SPH_FONT_REGULAR DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED NO_DEFAULT_PATH)
 find_file(SPH_FONT_BOLD DejaVuSans-Bold.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED NO_DEFAULT_PATH)
 
@@ -34,11 +36,14 @@ add_library(sph
   src/sph/density.cpp
   src/sph/figures.cpp
   src/sph/forces.cpp
+  src/sph/ghosts.cpp
   src/sph/integrate.cpp
   src/sph/leapfrog.cpp
   src/sph/neighbours.cpp
   src/sph/particles.cpp
   src/sph/riemann.cpp
+  src/sph/scene.cpp
+  src/sph/scene_run.cpp
   src/sph/lesson_main.cpp
   src/plot/canvas.cpp
   src/plot/figure.cpp
@@ -48,8 +53,14 @@ add_library(sph
 target_include_directories(sph PUBLIC src)
 target_compile_definitions(sph
   PRIVATE SPH_FONT_REGULAR="${SPH_FONT_REGULAR}" SPH_FONT_BOLD="${SPH_FONT_BOLD}"
-  PUBLIC SPH_FIGURES_DIR="${SPH_FIGURES_DIR}")
-target_link_libraries(sph PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
+  PUBLIC SPH_FIGURES_DIR="${SPH_FIGURES_DIR}" SPH_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
+target_link_libraries(sph PUBLIC Eigen3::Eigen
+  PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype tomlplusplus::tomlplusplus)
+
+# The `sph` command: scenes from TOML files (scenes/), run from the command line.
+add_executable(sph_command src/cli/sph.cpp)
+set_target_properties(sph_command PROPERTIES OUTPUT_NAME sph)
+target_link_libraries(sph_command PRIVATE sph CLI11::CLI11)
 
 # One executable per lesson: lessons/01_kernel/main.cpp -> build/bin/lesson01_kernel.
 file(GLOB lesson_dirs RELATIVE ${CMAKE_SOURCE_DIR}/lessons CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lessons/*)

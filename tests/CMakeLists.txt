@@ -27,3 +27,19 @@ foreach(source IN LISTS test_sources)
     TEST_PREFIX "lesson${number}: "
     PROPERTIES LABELS lesson${number} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 endforeach()
+
+# Suites beyond the lessons: tests/test_topic.cpp -> test_topic, label topic
+# (scenes: the presets and the stability contract; cli: the sph command).
+file(GLOB other_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS test_[a-z]*.cpp)
+list(SORT other_sources)
+foreach(source IN LISTS other_sources)
+  string(REGEX REPLACE "^test_([a-z_]+)\\.cpp$" "\\1" topic ${source})
+  add_executable(test_${topic} ${source})
+  target_link_libraries(test_${topic} PRIVATE test_support)
+  add_dependencies(test_${topic} sph_command)
+  target_compile_definitions(test_${topic} PRIVATE SPH_COMMAND="$<TARGET_FILE:sph_command>"
+    SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  doctest_discover_tests(test_${topic}
+    TEST_PREFIX "${topic}: "
+    PROPERTIES LABELS ${topic} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+endforeach()

@@ -48,6 +48,7 @@ Range data_range(const Panel& p, bool along_x) {
 
 Range axis_range(const Panel& p, const Axis& a, bool along_x) {
     Range r = data_range(p, along_x);
+    if (p.heatmap) r = along_x ? Range{p.heatmap->x_min, p.heatmap->x_max} : Range{p.heatmap->y_min, p.heatmap->y_max};
     if (a.min) r.lo = *a.min;
     if (a.max) r.hi = *a.max;
     return r;
@@ -77,7 +78,7 @@ Layout lay_out(const Panel& p, Rect cell) {
     const int label_h = font().render("x", label_size).height;
     const int title_h = p.title.empty() ? 0 : font().render(p.title, title_size, true).height;
     L.plot.x0 = cell.x0 + 14 + label_h + 10 + widest + tick_length + 4;
-    L.plot.x1 = cell.x1 - 28;
+    L.plot.x1 = cell.x1 - (p.heatmap ? 150 : 28);   // room for the colour bar
     L.plot.y0 = cell.y0 + 12 + title_h + 10;
     L.plot.y1 = cell.y1 - 12 - label_h - 6 - text_h - tick_length - 4;
     return L;
@@ -103,11 +104,29 @@ LegendBox legend_box(const Panel& p, const Layout& L) {
     const int row_h = legend_size + 9, pad = 9, sample = 34;
     const int w = pad + sample + 8 + widest + pad, h = pad + rows * row_h + pad - 6;
     const int inset = 12;
-    const bool left = p.legend == Corner::top_left || p.legend == Corner::bottom_left;
-    const bool top = p.legend == Corner::top_left || p.legend == Corner::top_right;
-    const int x0 = left ? L.plot.x0 + inset : L.plot.x1 - inset - w;
-    const int y0 = top ? L.plot.y0 + inset : L.plot.y1 - inset - h;
-    return {{x0, y0, x0 + w, y0 + h}, rows ? row_h : 0};
+    auto box_at = [&](Corner c) {
+        const bool left = c == Corner::top_left || c == Corner::bottom_left;
+        const bool top = c == Corner::top_left || c == Corner::top_right;
+        const int x0 = left ? L.plot.x0 + inset : L.plot.x1 - inset - w;
+        const int y0 = top ? L.plot.y0 + inset : L.plot.y1 - inset - h;
+        return Rect{x0, y0, x0 + w, y0 + h};
+    };
+    Corner corner = p.legend;
+    if (corner == Corner::best) {
+        // Count the data points (and line samples) each candidate box would hide.
+        std::size_t fewest = std::numeric_limits<std::size_t>::max();
+        for (Corner c : {Corner::top_right, Corner::top_left, Corner::bottom_right, Corner::bottom_left}) {
+            const Rect b = box_at(c);
+            std::size_t hidden = 0;
+            for (const auto& s : p.series)
+                for (std::size_t k = 0; k < s.x.size(); ++k) {
+                    const double px = L.px(s.x[k]), py = L.py(s.y[k]);
+                    if (px >= b.x0 - 4 && px < b.x1 + 4 && py >= b.y0 - 4 && py < b.y1 + 4) ++hidden;
+                }
+            if (hidden < fewest) { fewest = hidden; corner = c; }
+        }
+    }
+    return {box_at(corner), rows ? row_h : 0};
 }
 
 void draw_panel_gl(Canvas& c, const Panel& p, const Layout& L) {
@@ -175,6 +194,57 @@ void draw_panel_gl(Canvas& c, const Panel& p, const Layout& L) {
     }
 }
 
+std::pair<double, double> value_range(const Heatmap& h) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (double v : h.values)
+        if (std::isfinite(v)) { lo = std::min(lo, v); hi = std::max(hi, v); }
+    if (!(lo < hi)) { lo -= 0.5; hi += 0.5; }
+    return {lo, hi};
+}
+
+void fill(Image& image, int x0, int y0, int x1, int y1, Rgb c) {
+    for (int y = std::max(0, y0); y < std::min(image.height, y1); ++y)
+        for (int x = std::max(0, x0); x < std::min(image.width, x1); ++x) {
+            std::uint8_t* d = image.at(x, y);
+            d[0] = c.r; d[1] = c.g; d[2] = c.b;
+        }
+}
+
+// The field, pixel by pixel (nearest cell), and a colour bar right of the plot.
+void draw_heatmap(Image& image, const Heatmap& h, const Layout& L) {
+    const Rect& r = L.plot;
+    const auto [lo, hi] = value_range(h);
+    for (int y = r.y0; y < r.y1; ++y) {
+        const double fy = (r.y1 - 0.5 - y) / (r.y1 - r.y0);          // 0 at the bottom
+        const int row = std::clamp(int(fy * h.ny), 0, h.ny - 1);
+        for (int x = r.x0; x < r.x1; ++x) {
+            const double fx = (x + 0.5 - r.x0) / (r.x1 - r.x0);
+            const int col = std::clamp(int(fx * h.nx), 0, h.nx - 1);
+            const double v = h.values[std::size_t(row) * h.nx + col];
+            const Rgb c = std::isfinite(v) ? viridis((v - lo) / (hi - lo)) : Rgb{255, 255, 255};
+            fill(image, x, y, x + 1, y + 1, c);
+        }
+    }
+    const int bx0 = r.x1 + 22, bx1 = bx0 + 22;
+    for (int y = r.y0; y < r.y1; ++y) fill(image, bx0, y, bx1, y + 1, viridis(double(r.y1 - 1 - y) / (r.y1 - r.y0 - 1)));
+    const Rgb edge{64, 64, 64};
+    fill(image, bx0 - 1, r.y0 - 1, bx1 + 1, r.y0, edge);
+    fill(image, bx0 - 1, r.y1, bx1 + 1, r.y1 + 1, edge);
+    fill(image, bx0 - 1, r.y0, bx0, r.y1, edge);
+    fill(image, bx1, r.y0, bx1 + 1, r.y1, edge);
+    const auto ticks = nice_ticks(lo, hi, 6);
+    int widest = 0;
+    for (double t : ticks) {
+        const int y = int(std::lround(r.y1 - 1 - (t - lo) / (hi - lo) * (r.y1 - r.y0 - 1)));
+        fill(image, bx1 + 1, y, bx1 + 1 + tick_length, y + 1, edge);
+        const auto label = font().render(tick_label(t, tick_step(ticks)), tick_size);
+        widest = std::max(widest, label.width);
+        draw_text(image, label, bx1 + tick_length + 4, y + 1, Align::start, Align::centre, text_colour);
+    }
+    draw_text(image, font().render(h.label, label_size), bx1 + tick_length + 10 + widest, (r.y0 + r.y1) / 2,
+              Align::start, Align::centre, text_colour, true);
+}
+
 void draw_panel_text(Image& image, const Panel& p, const Layout& L) {
     const Rect& r = L.plot;
     const double xs = tick_step(L.xt), ys = tick_step(L.yt);
@@ -207,6 +277,17 @@ void draw_panel_text(Image& image, const Panel& p, const Layout& L) {
 }
 
 }  // namespace
+
+Rgb viridis(double u) {
+    // Nine samples of the viridis map, linearly interpolated.
+    static const Rgb anchors[] = {{68, 1, 84},    {71, 44, 122},  {59, 81, 139},   {44, 113, 142}, {33, 145, 140},
+                                  {39, 173, 129}, {92, 200, 99},  {170, 220, 50},  {253, 231, 37}};
+    u = std::clamp(std::isfinite(u) ? u : 0.0, 0.0, 1.0) * 8.0;
+    const int k = std::min(int(u), 7);
+    const double f = u - k;
+    auto mix = [f](std::uint8_t a, std::uint8_t b) { return std::uint8_t(std::lround(a + (b - a) * f)); };
+    return {mix(anchors[k].r, anchors[k + 1].r), mix(anchors[k].g, anchors[k + 1].g), mix(anchors[k].b, anchors[k + 1].b)};
+}
 
 Series line(std::string label, std::vector<double> x, std::vector<double> y, Rgb colour, float width) {
     return {std::move(label), std::move(x), std::move(y), Series::Style::line, colour, width, 1.0f};
@@ -272,7 +353,10 @@ Image render(const Figure& figure) {
     if (!figure.title.empty())
         draw_text(image, font().render(figure.title, figure_title_size, true), figure.width / 2, 12,
                   Align::centre, Align::start, text_colour);
-    for (std::size_t k = 0; k < figure.panels.size(); ++k) draw_panel_text(image, figure.panels[k], layouts[k]);
+    for (std::size_t k = 0; k < figure.panels.size(); ++k) {
+        if (figure.panels[k].heatmap) draw_heatmap(image, *figure.panels[k].heatmap, layouts[k]);
+        draw_panel_text(image, figure.panels[k], layouts[k]);
+    }
     return image;
 }
 

@@ -50,13 +50,27 @@ struct Axis {
     std::optional<double> min, max;   // unset: from the data, with a margin
 };
 
-enum class Corner { top_left, top_right, bottom_left, bottom_right };
+// best: the corner whose legend box covers the fewest data points.
+enum class Corner { top_left, top_right, bottom_left, bottom_right, best };
+
+// A field on a regular grid, drawn in the viridis colour map with a colour
+// bar: values[row * nx + col], row 0 at y_min.
+struct Heatmap {
+    int nx = 0, ny = 0;
+    std::vector<double> values;
+    double x_min = 0, x_max = 1, y_min = 0, y_max = 1;
+    std::string label;             // the colour bar's
+};
+
+// Viridis, from dark blue (0) through green to yellow (1).
+Rgb viridis(double u);
 
 struct Panel {
     std::string title;
     Axis x, y;
     std::vector<Series> series;
     Corner legend = Corner::top_right;
+    std::optional<Heatmap> heatmap;   // drawn under the series, fills the plot area
 
     Panel& add(Series s) { series.push_back(std::move(s)); return *this; }
 };

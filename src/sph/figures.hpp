@@ -21,7 +21,15 @@ plot::Panel& add_solution_panel(plot::Figure& fig, const std::string& title, Qua
                                 const Array& v, const ExactRiemann& exact, double t, double x_lo, double x_hi,
                                 const std::string& particle_label = "SPH particles", plot::Rgb colour = plot::blue);
 
-// The real particles' x, rho, v, eps, P, h, m and the exact rho, v, P, eps at x.
+// The same where there may be no exact solution (scenes): exact may be null.
+plot::Panel& add_solution_panel(plot::Figure& fig, const std::string& title, Quantity q, const Particles& p,
+                                const Array& v, const ExactRiemann* exact, double t, double x_lo, double x_hi,
+                                const std::string& particle_label = "SPH particles", plot::Rgb colour = plot::blue);
+
+// The real particles' x, rho, v, eps, P, h, m and the exact rho, v, P, eps at x
+// (these four only where exact is not null).
+void write_snapshot_csv(const std::filesystem::path& path, const Particles& p, const Array& v,
+                        const ExactRiemann* exact, double t);
 void write_snapshot_csv(const std::filesystem::path& path, const Particles& p, const Array& v,
                         const ExactRiemann& exact, double t);
 

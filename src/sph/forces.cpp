@@ -1,10 +1,13 @@
 #include "sph/forces.hpp"
 
+#include "sph/ghosts.hpp"
 #include "sph/kernel.hpp"
 
 namespace sph {
 
-void compute_forces(Particles& p, const Pairs& pairs, const Array& v_n, const Viscosity& visc) {
+void compute_forces(Particles& p, const Pairs& pairs, const Array& v_n, const Viscosity& visc,
+                    EnergyEquation energy) {
+    const bool pdv = energy == EnergyEquation::pdv;
     p.a.setZero();
     p.deps.setZero();
     for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -16,17 +19,24 @@ void compute_forces(Particles& p, const Pairs& pairs, const Array& v_n, const Vi
         const double c_ij = 0.5 * (p.c_s[i] + p.c_s[j]);
         const double rho_ij = 0.5 * (p.rho[i] + p.rho[j]);
         const double Pi = Pi_ij(visc, x_ij, v_ij, h_ij, c_ij, rho_ij);
-        const double bracket = p.P[i] / (p.rho[i] * p.rho[i]) + p.P[j] / (p.rho[j] * p.rho[j]) + Pi;
+        const double Pi_over_rho2 = p.P[i] / (p.rho[i] * p.rho[i]), Pj_over_rho2 = p.P[j] / (p.rho[j] * p.rho[j]);
+        const double bracket = Pi_over_rho2 + Pj_over_rho2 + Pi;
         p.a[i] -= p.m[j] * bracket * dW_ij;                 // (8)
         p.a[j] += p.m[i] * bracket * dW_ij;                 // (8), dW_ji = -dW_ij
-        p.deps[i] += 0.5 * p.m[j] * bracket * v_ij * dW_ij; // (12)
-        p.deps[j] += 0.5 * p.m[i] * bracket * v_ij * dW_ij; // (12), v_ji dW_ji = v_ij dW_ij
+        if (!pdv) {
+            p.deps[i] += 0.5 * p.m[j] * bracket * v_ij * dW_ij; // (12)
+            p.deps[j] += 0.5 * p.m[i] * bracket * v_ij * dW_ij; // (12), v_ji dW_ji = v_ij dW_ij
+        } else {
+            p.deps[i] += p.m[j] * (Pi_over_rho2 + 0.5 * Pi) * v_ij * dW_ij;
+            p.deps[j] += p.m[i] * (Pj_over_rho2 + 0.5 * Pi) * v_ij * dW_ij;
+        }
     }
     // Boundary particles are held fixed: they push, but nothing moves or heats them.
     p.a.head(p.first).setZero();
     p.deps.head(p.first).setZero();
     p.a.tail(p.size() - p.last).setZero();
     p.deps.tail(p.size() - p.last).setZero();
+    copy_acceleration_to_ghosts(p);   // scenes' mirror and periodic ghosts follow their sources
 }
 
 }  // namespace sph

@@ -15,9 +15,19 @@
 
 namespace sph {
 
+// How the work of the pair forces is shared out in the energy equation.
+//   symmetric: eq. (12), each particle gets half of (P_i/rho_i^2 + P_j/rho_j^2) v_ij dW_ij.
+//   pdv:       each its own P dV work, P_i/rho_i^2 sum_j m_j v_ij dW_ij (plus half of
+//              Pi_ij's heating): the first law for summation density. Same total
+//              energy as (12), but a particle next to much higher pressure
+//              cannot be cooled below zero by its neighbour's share (scenes'
+//              strong shocks need this).
+enum class EnergyEquation { symmetric, pdv };
+
 // Fills p.a and p.deps for every particle; zero for the boundary particles,
 // which are held fixed. v_n is the velocity at the time of the force: p.v for lesson
 // 03's integrator, the estimate of eq. (9) for lesson 05's leap-frog.
-void compute_forces(Particles& p, const Pairs& pairs, const Array& v_n, const Viscosity& visc = no_viscosity);
+void compute_forces(Particles& p, const Pairs& pairs, const Array& v_n, const Viscosity& visc = no_viscosity,
+                    EnergyEquation energy = EnergyEquation::symmetric);
 
 }  // namespace sph

@@ -6,14 +6,33 @@
 #include "sph/density.hpp"
 #include "sph/eos.hpp"
 #include "sph/forces.hpp"
+#include "sph/ghosts.hpp"
 
 namespace sph {
 
 Pairs update_density(Particles& p, double gamma) {
+    rebuild_ghosts(p);                 // scenes' walls; nothing for the lessons
     Pairs pairs = find_pairs(p.x, p.h);
     summation_density(p, pairs);
+    // Adaptive h (scenes): h = eta m / rho and the density again, twice; the
+    // fixed point converges fast because rho depends weakly on h.
+    for (int pass = 0; pass < 2 && p.adaptive_eta > 0.0; ++pass) {
+        const Index f = p.first, n = p.real_count();
+        p.h.segment(f, n) = p.adaptive_eta * p.m.segment(f, n) / p.rho.segment(f, n);
+        rebuild_ghosts(p);   // ghosts take their sources' new h
+        pairs = find_pairs(p.x, p.h);
+        summation_density(p, pairs);
+    }
     apply_equation_of_state(p, gamma);
+    copy_state_to_ghosts(p);
     return pairs;
+}
+
+void drift_boundary_particles(Particles& p, double dt) {
+    if (p.ghosts != Particles::Ghosts::none) return;   // ghosts are rebuilt instead
+    p.x.head(p.first) += dt * p.v.head(p.first);
+    const Index right = p.size() - p.last;
+    p.x.tail(right) += dt * p.v.tail(right);
 }
 
 std::optional<std::string> breakdown(const Particles& p) {
@@ -53,6 +72,7 @@ std::optional<std::string> symplectic_euler_step(Particles& p, Pairs& pairs, dou
     p.v.segment(f, n) += dt * p.a.segment(f, n);
     p.x.segment(f, n) += dt * p.v.segment(f, n);
     p.eps.segment(f, n) += dt * p.deps.segment(f, n);   // (11)
+    drift_boundary_particles(p, dt);
     if (auto why = breakdown(p)) return why;
     pairs = update_density(p, gamma);
     return breakdown(p);

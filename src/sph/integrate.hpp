@@ -21,6 +21,10 @@ namespace sph {
 // rho (summation), P and c_s at the current positions; returns the pairs.
 Pairs update_density(Particles& p, double gamma);
 
+// Boundary particles keep their state, and so their velocity: they move with
+// it as the undisturbed gas beyond the ends would (at rest in the lessons).
+void drift_boundary_particles(Particles& p, double dt);
+
 // What went wrong, or nothing: a value that is not finite, rho <= 0,
 // eps < 0, or particles out of order (one overtook another).
 std::optional<std::string> breakdown(const Particles& p);

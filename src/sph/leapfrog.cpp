@@ -1,7 +1,9 @@
 #include "sph/leapfrog.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "sph/forces.hpp"
 #include "sph/integrate.hpp"
@@ -12,27 +14,58 @@ double worksheet_time_step(const Particles& p, double cfl, double dt_old) {
     return std::min(dt_old, cfl_time_step(p, cfl));   // (4)
 }
 
-std::optional<std::string> leapfrog_step(Particles& p, Pairs& pairs, double dt, double gamma, const Viscosity& visc) {
+double signal_time_step(const Particles& p, const Pairs& pairs, const Array& v, double cfl) {
+    Array v_sig = p.c_s;
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+        const Index i = pairs.i[k], j = pairs.j[k];
+        const double x_ij = p.x[i] - p.x[j];
+        const double w_ij = x_ij != 0.0 ? (v[i] - v[j]) * (x_ij > 0 ? 1.0 : -1.0) : 0.0;
+        const double s = 0.5 * (p.c_s[i] + p.c_s[j]) + 2.0 * std::max(0.0, -w_ij);
+        v_sig[i] = std::max(v_sig[i], s);
+        v_sig[j] = std::max(v_sig[j], s);
+    }
+    double dt = std::numeric_limits<double>::infinity();
+    for (Index i = p.first; i < p.last; ++i) {
+        if (v_sig[i] > 0.0) dt = std::min(dt, cfl * p.h[i] / v_sig[i]);
+        if (p.a[i] != 0.0) dt = std::min(dt, cfl * std::sqrt(p.h[i] / std::abs(p.a[i])));
+        if (p.deps[i] < 0.0 && p.eps[i] > 0.0) dt = std::min(dt, cfl * p.eps[i] / -p.deps[i]);   // no overcooling
+    }
+    return dt;
+}
+
+std::optional<std::string> leapfrog_step(Particles& p, Pairs& pairs, double dt, double gamma, const Viscosity& visc,
+                                         EnergyEquation energy) {
     const Index f = p.first, n = p.real_count();
     const Array v_n = p.v + 0.5 * dt * p.a;                  // (9)
-    compute_forces(p, pairs, v_n, visc);                     // (8), (12)
+    compute_forces(p, pairs, v_n, visc, energy);             // (8), (12)
     p.v.segment(f, n) += dt * p.a.segment(f, n);             // (7)
     p.eps.segment(f, n) += dt * p.deps.segment(f, n);        // (11)
     p.x.segment(f, n) += dt * p.v.segment(f, n);             // (13)
+    drift_boundary_particles(p, dt);
     if (auto why = breakdown(p)) return why;
     pairs = update_density(p, gamma);
     return breakdown(p);
 }
 
 std::optional<std::string> advance_to(Particles& p, Pairs& pairs, LeapFrog& clock, double t_out, double gamma,
-                                      const Viscosity& visc) {
+                                      const Viscosity& visc,
+                                      const std::function<void(const Particles&, const LeapFrog&)>& after_step) {
     Particles last_good = p;
     while (clock.t < t_out) {
-        if (clock.steps >= clock.max_steps) return "stopped after " + std::to_string(clock.steps) + " steps (the step limit)";
-        clock.dt_old = worksheet_time_step(p, clock.cfl, clock.dt_old);
+        if (clock.steps >= clock.max_steps)
+            return "stopped at t = " + std::to_string(clock.t) + " after " + std::to_string(clock.steps) +
+                   " steps (the step limit)";
+        clock.dt_old = clock.signal_step ? signal_time_step(p, pairs, p.v, clock.cfl)
+                                         : worksheet_time_step(p, clock.cfl, clock.dt_old);
+        if (!(clock.dt_old > clock.dt_min)) {
+            char why[160];
+            std::snprintf(why, sizeof why, "at t = %.6g the time step fell to %.3g, below its floor %.3g", clock.t,
+                          clock.dt_old, clock.dt_min);
+            return std::string(why);
+        }
         const bool lands = clock.t + clock.dt_old >= t_out;
         const double dt = lands ? t_out - clock.t : clock.dt_old;   // the last step lands on t_out
-        if (auto why = leapfrog_step(p, pairs, dt, gamma, visc)) {
+        if (auto why = leapfrog_step(p, pairs, dt, gamma, visc, clock.energy)) {
             char when[80];
             std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.5f: ", clock.steps + 1, clock.t + dt);
             p = last_good;
@@ -43,6 +76,7 @@ std::optional<std::string> advance_to(Particles& p, Pairs& pairs, LeapFrog& cloc
         clock.dt_last = dt;
         ++clock.steps;
         last_good = p;
+        if (after_step) after_step(p, clock);
     }
     return std::nullopt;
 }

@@ -15,10 +15,12 @@
 // meant literally (a^n needs v^n first); we use the previous acceleration.
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
 
+#include "sph/forces.hpp"
 #include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
 #include "sph/viscosity.hpp"
@@ -32,20 +34,38 @@ struct LeapFrog {
     double dt_last = 0.0;                                       // the step just taken
     long steps = 0;
     long max_steps = 10'000'000;   // a guard: a run never hangs
+    // Scenes: the signal-speed step instead of eq. (4), and a floor below
+    // which the step counts as collapsed.
+    bool signal_step = false;
+    double dt_min = 0.0;
+    EnergyEquation energy = EnergyEquation::symmetric;   // eq. (12); scenes may choose pdv
 };
 
 // (4)
 double worksheet_time_step(const Particles& p, double cfl, double dt_old);
 
+// For scenes with fast flows or strong shocks, where eq. (4), which sees only
+// the sound speed, is not enough: the smallest over real particles of
+//   CFL h_i / v_sig,i   with v_sig,i = max_j (c_ij + 2 max(0, -w_ij)),
+//   w_ij = v_ij x_ij / |x_ij| (the speed at which i and j approach),
+// of CFL sqrt(h_i / |a_i|), and of CFL eps_i / |deps_i| where the particle
+// cools (so that no step takes more heat than a fraction of what there is).
+// At rest v_sig = c_s, the step of (4); the
+// factor 2 on the approach speed is the weight beta = 2 gives it in Pi_ij.
+double signal_time_step(const Particles& p, const Pairs& pairs, const Array& v, double cfl);
+
 // One step; p.v holds v^{n-1/2} before and v^{n+1/2} after, p.a the latest
 // acceleration. On breakdown returns the diagnosis.
-std::optional<std::string> leapfrog_step(Particles& p, Pairs& pairs, double dt, double gamma, const Viscosity& visc);
+std::optional<std::string> leapfrog_step(Particles& p, Pairs& pairs, double dt, double gamma, const Viscosity& visc,
+                                         EnergyEquation energy = EnergyEquation::symmetric);
 
 // Steps until clock.t == t_out exactly. p must have rho, P, c_s up to date.
 // On breakdown (or the step guard) p is left at the last good state, and the
 // diagnosis says when and why.
+// after_step, if given, sees every step (scenes: progress and recording).
 std::optional<std::string> advance_to(Particles& p, Pairs& pairs, LeapFrog& clock, double t_out, double gamma,
-                                      const Viscosity& visc);
+                                      const Viscosity& visc,
+                                      const std::function<void(const Particles&, const LeapFrog&)>& after_step = {});
 
 // The velocity at the current time, v^n ~ v^{n-1/2} + dt/2 a^{n-1}: the one to plot.
 Array velocity_at_time(const Particles& p, const LeapFrog& clock);

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 #include "sph/shock_tube.hpp"
 
 namespace sph {
@@ -25,6 +27,17 @@ struct Particles {
     Array a;     // acceleration dv/dt, eq. (8)
     Array deps;  // d eps / dt, eq. (12)
     Index first = 0, last = 0;   // the real particles
+
+    // Scenes add walls whose ghost particles are rebuilt from the real ones
+    // at every step (src/sph/ghosts.hpp): a mirror image for a reflecting
+    // wall, a shifted copy for periodic ends. Boundary particles of the
+    // lessons' kind (ghosts = none) are set up once and keep their state.
+    enum class Ghosts { none, mirror, periodic } ghosts = Ghosts::none;
+    double wall_lo = 0.0, wall_hi = 0.0;
+    std::vector<Index> ghost_source;   // per ghost, in array order: the real particle it copies
+    // Scenes may let h follow the density, h_i = eta m_i / rho_i (eta > 0),
+    // instead of keeping it fixed (eta = 0, the worksheet's way).
+    double adaptive_eta = 0.0;
 
     Index size() const { return x.size(); }
     Index real_count() const { return last - first; }

@@ -1,0 +1,289 @@
+// The `sph` command: any shock tube from a scene file, with the lessons' solver.
+//
+//   sph run [SCENE] [--n N] [--t-end T] [--out DIR] [--csv FILE] [--png FILE]
+//           [--set KEY=VALUE]... [--quiet]
+//   sph list
+//
+// Exit status: 0 done; 2 bad input (nothing written); 3 the flow broke down
+// (the last good state written where outputs were asked for); 1 anything else.
+#include <CLI/CLI.hpp>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "plot/figure.hpp"
+#include "sph/figures.hpp"
+#include "sph/scene.hpp"
+#include "sph/scene_run.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct BadInput : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// An output path must be writable before the run starts: its folder exists
+// and really accepts a new file (tried, not guessed from permission bits,
+// which root ignores and /proc or a read-only disk override).
+bool can_create_in(const fs::path& dir) {
+    const fs::path probe = dir / (".sph-probe-" + std::to_string(::getpid()));
+    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+    if (fd < 0) return false;
+    ::close(fd);
+    ::unlink(probe.c_str());
+    return true;
+}
+
+void check_writable_file(const std::string& flag, const std::string& path) {
+    const fs::path p(path);
+    const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+    if (fs::is_directory(p)) throw BadInput(flag + " " + path + ": is a directory, expected a file name");
+    if (!fs::is_directory(dir)) throw BadInput(flag + " " + path + ": no such directory " + dir.string());
+    if (!can_create_in(dir)) throw BadInput(flag + " " + path + ": cannot write in " + dir.string());
+}
+
+void check_writable_dir(const std::string& flag, const std::string& path) {
+    const fs::path p(path);
+    if (fs::exists(p) && !fs::is_directory(p)) throw BadInput(flag + " " + path + ": exists and is not a directory");
+    fs::path existing = p;   // the nearest folder that exists must accept new entries
+    while (!existing.empty() && !fs::exists(existing)) existing = existing.parent_path();
+    if (existing.empty()) existing = ".";
+    if (!can_create_in(existing)) throw BadInput(flag + " " + path + ": cannot write in " + existing.string());
+}
+
+// Progress on stderr: a bar, the simulated time and an estimate of the time
+// left; only on a terminal, only once the run has lasted a second.
+class Progress {
+public:
+    Progress(double t_end, bool enabled) : t_end_(t_end), enabled_(enabled && ::isatty(2)) {}
+    void update(double t) {
+        if (!enabled_) return;
+        const double elapsed = seconds_since(start_);
+        if (elapsed < 1.0 || seconds_since(last_) < 0.1) return;
+        last_ = clock::now();
+        const double f = std::clamp(t / t_end_, 0.0, 1.0);
+        const int filled = int(f * 30);
+        const double left = f > 0 ? elapsed * (1 - f) / f : 0;
+        std::fprintf(stderr, "\r[%.*s%*s] t = %.4g / %.4g, about %.0f s left  ", filled,
+                     "##############################", 30 - filled, "", t, t_end_, left);
+        shown_ = true;
+    }
+    ~Progress() {
+        if (shown_) std::fprintf(stderr, "\r\033[K");
+    }
+
+private:
+    using clock = std::chrono::steady_clock;
+    static double seconds_since(clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); }
+    double t_end_;
+    bool enabled_, shown_ = false;
+    clock::time_point start_ = clock::now(), last_ = start_;
+};
+
+// Density on a grid of x and t for the space-time figure: each row is the
+// particles' density interpolated linearly to the grid, recorded as soon as
+// the run passes the row's time.
+class SpaceTime {
+public:
+    SpaceTime(const sph::Scene& sc) : sc_(sc) { h_.nx = 480; h_.ny = 360; }
+    void record(const sph::Particles& p, double t) {
+        while (rows_ < h_.ny && t >= sc_.t_end * rows_ / (h_.ny - 1) - 1e-15) {
+            for (int c = 0; c < h_.nx; ++c) {
+                const double x = sc_.x_min + (c + 0.5) * (sc_.x_max - sc_.x_min) / h_.nx;
+                h_.values.push_back(density_at(p, x));
+            }
+            ++rows_;
+        }
+    }
+    plot::Heatmap finish() {
+        // Strong contrasts read better on a log scale.
+        double lo = 1e300, hi = 0;
+        for (double v : h_.values) if (v > 0) { lo = std::min(lo, v); hi = std::max(hi, v); }
+        const bool log = hi > 20 * lo;
+        if (log) for (double& v : h_.values) v = v > 0 ? std::log10(v) : NAN;
+        h_.label = log ? "log₁₀ ρ" : "ρ";
+        while (rows_ < h_.ny) { h_.values.insert(h_.values.end(), h_.nx, NAN); ++rows_; }   // a run cut short
+        h_.x_min = sc_.x_min; h_.x_max = sc_.x_max; h_.y_min = 0; h_.y_max = sc_.t_end;
+        return h_;
+    }
+
+private:
+    static double density_at(const sph::Particles& p, double x) {
+        const double* b = p.x.data() + p.first;
+        const double* e = p.x.data() + p.last;
+        const double* it = std::lower_bound(b, e, x);
+        // Beyond the end particles: their value within one smoothing length
+        // (the gas reaches the wall), no gas farther out.
+        if (it == b) return x > p.x[p.first] - p.h[p.first] ? p.rho[p.first] : NAN;
+        if (it == e) return x < p.x[p.last - 1] + p.h[p.last - 1] ? p.rho[p.last - 1] : NAN;
+        const sph::Index j = p.first + (it - b);
+        const double f = (x - p.x[j - 1]) / (p.x[j] - p.x[j - 1]);
+        return p.rho[j - 1] + f * (p.rho[j] - p.rho[j - 1]);
+    }
+    const sph::Scene& sc_;
+    plot::Heatmap h_;
+    int rows_ = 0;
+};
+
+void four_panels(const sph::Scene& sc, const sph::SceneRun& run, const sph::ExactRiemann* exact, const fs::path& png,
+                 const std::string& note) {
+    plot::Figure fig(1400, 1100, 2);
+    char title[200];
+    std::snprintf(title, sizeof title, "%s at t = %.4g%s", sc.name.c_str(), run.t, note.c_str());
+    fig.title = title;
+    fig.metadata = {{"Scene", sc.name}, {"Source", sc.source},
+                    {"Parameters", "n=" + std::to_string(sc.n) + " alpha=" + std::to_string(sc.physics.alpha) +
+                                       " beta=" + std::to_string(sc.physics.beta) + " cfl=" + std::to_string(sc.physics.cfl) +
+                                       " h/dx=" + std::to_string(sc.physics.h_over_dx)}};
+    const sph::Quantity qs[] = {sph::Quantity::rho, sph::Quantity::v, sph::Quantity::P, sph::Quantity::eps};
+    const char* names[] = {"Density", "Velocity", "Pressure", "Specific internal energy"};
+    // The gas's extent now (with fixed boundaries the ends move with the gas).
+    const double lo = run.p.x[run.p.first], hi = run.p.x[run.p.last - 1];
+    for (int k = 0; k < 4; ++k) {
+        auto& panel = sph::add_solution_panel(fig, names[k], qs[k], run.p, run.v, exact, run.t, lo, hi);
+        panel.series.back().size = run.p.real_count() > 2000 ? 3.0f : 4.0f;
+        if (!exact) panel.series.back().label.clear();   // one kind of data: no legend needed
+        panel.legend = plot::Corner::best;
+    }
+    plot::save_png(fig, png);
+}
+
+std::string time_tag(double t) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "t%.6g", t);
+    return buf;
+}
+
+int run_command(const std::string& scene_name, const sph::SceneOverrides& overrides, const std::string& out_dir,
+                const std::string& csv, const std::string& png, bool quiet) {
+    const sph::Scene sc = sph::load_scene(scene_name, overrides);
+    if (!csv.empty()) check_writable_file("--csv", csv);
+    if (!png.empty()) check_writable_file("--png", png);
+    if (!out_dir.empty()) check_writable_dir("--out", out_dir);
+    if (!out_dir.empty()) fs::create_directories(out_dir);
+
+    const auto exact = sph::exact_solution(sc);
+    const sph::ExactRiemann* ex = exact ? &*exact : nullptr;
+    Progress progress(sc.t_end, !quiet);
+    SpaceTime spacetime(sc);
+    const bool recording = !out_dir.empty();
+    const std::string stem = (fs::path(out_dir) / sc.name).string();
+    auto at_output = [&](const sph::SceneRun& r) {
+        if (out_dir.empty()) return;
+        sph::write_snapshot_csv(stem + "_" + time_tag(r.t) + ".csv", r.p, r.v, ex, r.t);
+        four_panels(sc, r, ex, stem + "_" + time_tag(r.t) + ".png", "");
+    };
+    auto after_step = [&](const sph::Particles& p, double t) {
+        progress.update(t);
+        if (recording) spacetime.record(p, t);
+    };
+    if (recording) spacetime.record(sph::make_particles(sc), 0.0);
+    sph::SceneRun run = sph::run_scene(sc, at_output, after_step);
+
+    const std::string note = run.stopped ? " (last good state)" : "";
+    if (run.stopped && !out_dir.empty()) {
+        sph::write_snapshot_csv(stem + "_" + time_tag(run.t) + "_last_good.csv", run.p, run.v, ex, run.t);
+        four_panels(sc, run, ex, stem + "_" + time_tag(run.t) + "_last_good.png", note);
+    }
+    if (!csv.empty()) sph::write_snapshot_csv(csv, run.p, run.v, ex, run.t);
+    if (!png.empty()) four_panels(sc, run, ex, png, note);
+    if (recording) {
+        plot::Figure fig(1200, 820);
+        fig.metadata = {{"Scene", sc.name}, {"Source", sc.source}};
+        auto& panel = fig.add_panel(sc.name + ": density in space and time", "x", "t");
+        panel.heatmap = spacetime.finish();
+        plot::save_png(fig, stem + "_spacetime.png");
+    }
+
+    const long boundary = long(run.p.size() - run.p.real_count());
+    char line[400];
+    int k = std::snprintf(line, sizeof line, "sph: %s: %ld particles modelled (%ld real + %ld %s), %ld steps, %.3f s",
+                          sc.name.c_str(), long(run.p.size()), long(run.p.real_count()), boundary,
+                          sc.boundary == sph::Walls::fixed ? "boundary" : "ghost", run.steps, run.seconds);
+    if (ex) {
+        const auto [lo, hi] = sph::error_window(sc, run.t);
+        k += std::snprintf(line + k, sizeof line - k, ", L1(rho) = %.4g on [%.4g, %.4g], %.4g over the tube",
+                           sph::l1_error(run.p, *ex, run.t, lo, hi), lo, hi,
+                           sph::l1_error(run.p, *ex, run.t, -1e300, 1e300));
+    } else {
+        k += std::snprintf(line + k, sizeof line - k, ", no exact solution");
+    }
+    std::printf("%s\n", line);
+    if (run.stopped) {
+        std::fprintf(stderr, "sph: %s: %s\n", sc.name.c_str(), run.stopped->c_str());
+        return 3;
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"sph: a shock tube of your choice, solved with smoothed particle hydrodynamics.\n"
+                 "A scene is a preset name (see `sph list`) or a TOML file; scenes/README.md documents its keys.\n"
+                 "Examples:\n"
+                 "  sph run                           the worksheet's tube, summary only\n"
+                 "  sph run sod --png sod.png         Sod's tube, final state as a figure\n"
+                 "  sph run blast_waves --out runs/   every output time, and a space-time image\n"
+                 "  sph run my.toml --set physics.alpha=0.5 --n 400",
+                 "sph"};
+    app.require_subcommand(1);
+    app.failure_message([](const CLI::App*, const CLI::Error& e) {
+        return std::string("sph: error: ") + e.what() + " (see sph --help)\n";
+    });
+
+    auto* run = app.add_subcommand("run", "run a scene to its end time and print a one-line summary");
+    std::string scene = "worksheet", out_dir, csv, png;
+    int n = 0;
+    double t_end = 0.0;
+    std::vector<std::string> sets;
+    bool quiet = false;
+    run->add_option("SCENE", scene, "a preset name or the path of a .toml scene file (default: worksheet)");
+    auto* n_opt = run->add_option("--n", n, "particles over the domain (overrides the scene's n)");
+    auto* t_opt = run->add_option("--t-end", t_end, "end time (overrides t_end; later outputs are dropped)");
+    run->add_option("--out", out_dir, "folder for every output time's CSV and PNG, and the space-time image");
+    run->add_option("--csv", csv, "the final snapshot as CSV (x, rho, v, eps, P, h, m, exact values)");
+    run->add_option("--png", png, "the final state as a four-panel figure (rho, v, P, eps)");
+    run->add_option("--set", sets, "override a scene key, e.g. --set physics.alpha=0.5 (repeatable)");
+    run->add_flag("--quiet", quiet, "no progress bar");
+
+    auto* list = app.add_subcommand("list", "list the preset scenes");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int status = app.exit(e);
+        return status == 0 ? 0 : 2;
+    }
+
+    if (list->parsed()) {
+        for (const auto& [name, description] : sph::list_presets()) std::printf("%-22s %s\n", name.c_str(), description.c_str());
+        return 0;
+    }
+    try {
+        sph::SceneOverrides overrides;
+        if (*n_opt) overrides.n = n;
+        if (*t_opt) overrides.t_end = t_end;
+        overrides.set = sets;
+        return run_command(scene, overrides, out_dir, csv, png, quiet);
+    } catch (const sph::SceneError& e) {
+        std::fprintf(stderr, "sph: error: %s\n", e.what());
+        return 2;
+    } catch (const BadInput& e) {
+        std::fprintf(stderr, "sph: error: %s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "sph: error: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,109 @@
+#include "sph/ghosts.hpp"
+
+#include <algorithm>
+
+#include "sph/kernel.hpp"
+
+namespace sph {
+namespace {
+
+void rotate_real(Particles& p, bool last_to_front) {
+    for (Array* a : {&p.x, &p.v, &p.m, &p.rho, &p.eps, &p.h, &p.P, &p.c_s, &p.a, &p.deps}) {
+        double* b = a->data() + p.first;
+        double* e = a->data() + p.last;
+        if (last_to_front) std::rotate(b, e - 1, e);
+        else std::rotate(b, b + 1, e);
+    }
+}
+
+}  // namespace
+
+void rebuild_ghosts(Particles& p) {
+    if (p.ghosts == Particles::Ghosts::none) return;
+    const double L = p.wall_hi - p.wall_lo;
+    // Particles that left a periodic tube come back at the other end.
+    if (p.ghosts == Particles::Ghosts::periodic) {
+        while (p.x[p.last - 1] >= p.wall_hi) { p.x[p.last - 1] -= L; rotate_real(p, true); }
+        while (p.x[p.first] < p.wall_lo) { p.x[p.first] += L; rotate_real(p, false); }
+    }
+    const Index n = p.real_count();
+    const double reach = kernel_support * p.h.segment(p.first, n).maxCoeff();
+    // Sources: the real particles within reach of each wall (periodic: of the
+    // opposite wall, since they reappear there).
+    std::vector<Index> left, right;   // real indices (0-based among the real particles)
+    const bool mirror = p.ghosts == Particles::Ghosts::mirror;
+    for (Index k = 0; k < n; ++k) {
+        const double x = p.x[p.first + k];
+        if (mirror ? x - p.wall_lo < reach : p.wall_hi - x < reach) left.push_back(k);
+        if (mirror ? p.wall_hi - x < reach : x - p.wall_lo < reach) right.push_back(k);
+    }
+    // Ghosts in x order: the mirror images of the left sources run backwards.
+    if (mirror) std::reverse(left.begin(), left.end());
+    else std::sort(left.begin(), left.end());
+    if (mirror) std::reverse(right.begin(), right.end());
+    const Index nl = Index(left.size()), nr = Index(right.size()), total = nl + n + nr;
+
+    Particles q;
+    q.ghosts = p.ghosts;
+    q.wall_lo = p.wall_lo;
+    q.wall_hi = p.wall_hi;
+    q.adaptive_eta = p.adaptive_eta;
+    q.first = nl;
+    q.last = nl + n;
+    for (Array* a : {&q.x, &q.v, &q.m, &q.rho, &q.eps, &q.h, &q.P, &q.c_s, &q.a, &q.deps}) a->setZero(total);
+    auto copy_real = [&](Index to, Index from) {
+        q.x[to] = p.x[from]; q.v[to] = p.v[from]; q.m[to] = p.m[from]; q.rho[to] = p.rho[from];
+        q.eps[to] = p.eps[from]; q.h[to] = p.h[from]; q.P[to] = p.P[from]; q.c_s[to] = p.c_s[from];
+        q.a[to] = p.a[from]; q.deps[to] = p.deps[from];
+    };
+    for (Index k = 0; k < n; ++k) copy_real(nl + k, p.first + k);
+    q.ghost_source.clear();
+    auto add_ghost = [&](Index to, Index k, double x) {
+        copy_real(to, p.first + k);   // from the real particle k (in p's numbering)
+        q.x[to] = x;
+        if (mirror) q.v[to] = -q.v[to];
+        if (mirror) q.a[to] = -q.a[to];
+        q.deps[to] = 0.0;
+        q.ghost_source.push_back(q.first + k);
+    };
+    for (Index g = 0; g < nl; ++g) {
+        const Index k = left[g];
+        const double x = p.x[p.first + k];
+        add_ghost(g, k, mirror ? 2.0 * p.wall_lo - x : x - L);
+    }
+    for (Index g = 0; g < nr; ++g) {
+        const Index k = right[g];
+        const double x = p.x[p.first + k];
+        add_ghost(nl + n + g, k, mirror ? 2.0 * p.wall_hi - x : x + L);
+    }
+    p = std::move(q);
+}
+
+namespace {
+template <class F>
+void for_each_ghost(Particles& p, F f) {
+    Index g = 0;
+    for (Index i = 0; i < p.size(); ++i) {
+        if (p.is_real(i)) continue;
+        f(i, p.ghost_source[std::size_t(g++)]);
+    }
+}
+}  // namespace
+
+void copy_state_to_ghosts(Particles& p) {
+    if (p.ghosts == Particles::Ghosts::none) return;
+    for_each_ghost(p, [&](Index i, Index s) {
+        p.rho[i] = p.rho[s];
+        p.eps[i] = p.eps[s];
+        p.P[i] = p.P[s];
+        p.c_s[i] = p.c_s[s];
+    });
+}
+
+void copy_acceleration_to_ghosts(Particles& p) {
+    if (p.ghosts == Particles::Ghosts::none) return;
+    const double sign = p.ghosts == Particles::Ghosts::mirror ? -1.0 : 1.0;
+    for_each_ghost(p, [&](Index i, Index s) { p.a[i] = sign * p.a[s]; });
+}
+
+}  // namespace sph

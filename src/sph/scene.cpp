@@ -1,0 +1,367 @@
+#include "sph/scene.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "sph/riemann.hpp"
+
+namespace sph {
+namespace {
+
+// The keys a scene may have, table by table.
+const std::vector<std::string> top_keys = {"name", "description", "gamma", "t_end", "domain", "x0", "x1", "n",
+                                           "layout", "left", "middle", "right", "outputs", "boundary", "physics"};
+const std::vector<std::string> state_keys = {"rho", "v", "P", "eps"};
+const std::vector<std::string> physics_keys = {"alpha", "beta", "cfl", "h_over_dx", "timestep", "energy", "smoothing",
+                                               "max_steps"};
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string nearest(const std::string& word, const std::vector<std::string>& choices) {
+    std::string best;
+    std::size_t best_d = 1000;
+    for (const auto& c : choices)
+        if (const auto d = edit_distance(word, c); d < best_d) { best_d = d; best = c; }
+    return best_d <= std::max<std::size_t>(2, word.size() / 3) ? best : "";
+}
+
+std::string join(const std::vector<std::string>& words) {
+    std::string s;
+    for (const auto& w : words) s += (s.empty() ? "" : ", ") + w;
+    return s;
+}
+
+// The scene's keys, from the file or a --set override, with where each came from.
+class Source {
+public:
+    Source(std::string file, toml::table table) : file_(std::move(file)), table_(std::move(table)) {}
+
+    void add_override(const std::string& assignment) {
+        const auto eq = assignment.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw SceneError("--set " + assignment + ": expected KEY=VALUE, e.g. --set physics.alpha=0.5");
+        const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+        check_known(key, "--set " + assignment);
+        toml::table parsed;
+        try {
+            parsed = toml::parse("value = " + value);
+        } catch (const toml::parse_error& e) {
+            // Bare words are strings: --set layout=equal_mass.
+            try {
+                parsed = toml::parse("value = \"" + value + "\"");
+            } catch (const toml::parse_error&) {
+                throw SceneError("--set " + assignment + ": the value is not a TOML value: " +
+                                 std::string(e.description()));
+            }
+        }
+        overrides_[key] = {assignment, std::move(parsed)};
+    }
+
+    // The node at a dotted key, or null.
+    const toml::node* get(const std::string& key) const {
+        if (auto it = overrides_.find(key); it != overrides_.end()) return it->second.table.get("value");
+        return table_.at_path(key).node();
+    }
+
+    std::string where(const std::string& key) const {
+        if (auto it = overrides_.find(key); it != overrides_.end()) return "--set " + it->second.assignment;
+        if (const toml::node* n = table_.at_path(key).node(); n && n->source().begin.line)
+            return file_ + ":" + std::to_string(n->source().begin.line);
+        return file_;
+    }
+
+    [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+        throw SceneError(where(key) + ": " + key + ": " + what);
+    }
+
+    // Unknown keys anywhere in the file, with the nearest known one.
+    void check_file_keys() const {
+        for (auto&& [k, node] : table_) {
+            const std::string key(k.str());
+            check_known(key, file_ + ":" + std::to_string(k.source().begin.line));
+            if (const toml::table* t = node.as_table()) {
+                for (auto&& [k2, node2] : *t) {
+                    (void)node2;
+                    check_known(key + "." + std::string(k2.str()),
+                                file_ + ":" + std::to_string(k2.source().begin.line ? k2.source().begin.line
+                                                                                  : k.source().begin.line));
+                }
+            }
+        }
+    }
+
+private:
+    static void check_known(const std::string& key, const std::string& where) {
+        const auto dot = key.find('.');
+        const std::string head = key.substr(0, dot);
+        if (std::find(top_keys.begin(), top_keys.end(), head) == top_keys.end()) {
+            const std::string guess = nearest(head, top_keys);
+            throw SceneError(where + ": unknown key '" + head + "'" +
+                             (guess.empty() ? "; known keys: " + join(top_keys) : " (did you mean '" + guess + "'?)"));
+        }
+        if (dot == std::string::npos) return;
+        const std::string tail = key.substr(dot + 1);
+        const auto& allowed = head == "physics" ? physics_keys
+                              : (head == "left" || head == "right" || head == "middle") ? state_keys
+                                                                                         : std::vector<std::string>{};
+        if (allowed.empty()) throw SceneError(where + ": '" + head + "' has no sub-keys, so '" + key + "' is unknown");
+        if (std::find(allowed.begin(), allowed.end(), tail) == allowed.end()) {
+            const std::string guess = nearest(tail, allowed);
+            throw SceneError(where + ": unknown key '" + key + "'" +
+                             (guess.empty() ? "; " + head + " takes " + join(allowed)
+                                            : " (did you mean '" + head + "." + guess + "'?)"));
+        }
+    }
+
+    struct Override {
+        std::string assignment;
+        toml::table table;
+    };
+    std::string file_;
+    toml::table table_;
+    std::map<std::string, Override> overrides_;
+};
+
+double number(const Source& s, const std::string& key, const std::optional<double>& fallback = std::nullopt) {
+    const toml::node* n = s.get(key);
+    if (!n) {
+        if (fallback) return *fallback;
+        s.fail(key, "missing: expected a number");
+    }
+    if (!n->is_number()) s.fail(key, std::string("expected a number, got ") + std::string(toml::impl::node_type_friendly_names[size_t(n->type())]));
+    const double v = n->value<double>().value();
+    if (!std::isfinite(v)) s.fail(key, "expected a finite number, got " + std::to_string(v));
+    return v;
+}
+
+std::string text(const Source& s, const std::string& key, const std::optional<std::string>& fallback = std::nullopt) {
+    const toml::node* n = s.get(key);
+    if (!n) {
+        if (fallback) return *fallback;
+        s.fail(key, "missing: expected a string");
+    }
+    if (!n->is_string()) s.fail(key, std::string("expected a string, got ") + std::string(toml::impl::node_type_friendly_names[size_t(n->type())]));
+    return n->value<std::string>().value();
+}
+
+template <class E>
+E choice(const Source& s, const std::string& key, const std::vector<std::pair<std::string, E>>& options, E fallback) {
+    if (!s.get(key)) return fallback;
+    const std::string v = text(s, key);
+    std::vector<std::string> names;
+    for (const auto& [name, e] : options) {
+        if (v == name) return e;
+        names.push_back("\"" + name + "\"");
+    }
+    s.fail(key, "\"" + v + "\" is not one of " + join(names));
+}
+
+GasState state(const Source& s, const std::string& side, double gamma) {
+    const toml::node* t = s.get(side);
+    if (!t) s.fail(side, "missing: expected a table { rho = .., v = .., P = .. } (or eps instead of P)");
+    if (!t->is_table()) s.fail(side, "expected a table { rho = .., v = .., P = .. }");
+    GasState g{};
+    g.rho = number(s, side + ".rho");
+    if (!(g.rho > 0.0)) s.fail(side + ".rho", "must be > 0, got " + std::to_string(g.rho));
+    g.v = number(s, side + ".v", 0.0);
+    const bool has_P = s.get(side + ".P"), has_eps = s.get(side + ".eps");
+    if (has_P == has_eps) s.fail(side, has_P ? "give P or eps, not both" : "missing: expected P or eps");
+    if (has_P) {
+        const double P = number(s, side + ".P");
+        if (P < 0.0) s.fail(side + ".P", "must be >= 0, got " + std::to_string(P));
+        g.eps = P / ((gamma - 1.0) * g.rho);
+    } else {
+        g.eps = number(s, side + ".eps");
+        if (g.eps < 0.0) s.fail(side + ".eps", "must be >= 0, got " + std::to_string(g.eps));
+    }
+    return g;
+}
+
+std::filesystem::path preset_path(const std::string& name) { return std::filesystem::path(SPH_SCENES_DIR) / (name + ".toml"); }
+
+bool looks_like_path(const std::string& s) {
+    return s.find('/') != std::string::npos || (s.size() > 5 && s.substr(s.size() - 5) == ".toml");
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> list_presets() {
+    std::vector<std::pair<std::string, std::string>> out;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(SPH_SCENES_DIR, ec)) {
+        if (entry.path().extension() != ".toml") continue;
+        std::string description;
+        try {
+            const auto t = toml::parse_file(entry.path().string());
+            description = t["description"].value_or(std::string());
+        } catch (const toml::parse_error&) {
+            description = "(unreadable)";
+        }
+        out.emplace_back(entry.path().stem().string(), description);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+Scene load_scene(const std::string& name_or_path, const SceneOverrides& overrides) {
+    std::filesystem::path path = name_or_path;
+    if (!looks_like_path(name_or_path)) {
+        path = preset_path(name_or_path);
+        if (!std::filesystem::exists(path)) {
+            std::vector<std::string> names;
+            for (const auto& [n, d] : list_presets()) names.push_back(n);
+            const std::string guess = nearest(name_or_path, names);
+            throw SceneError("unknown preset '" + name_or_path + "'" +
+                             (guess.empty() ? "" : " (did you mean '" + guess + "'?)") + "; presets: " + join(names) +
+                             "; or give the path of a .toml file");
+        }
+    }
+    const std::string file = path.string();
+    if (!std::filesystem::is_regular_file(path)) throw SceneError(file + ": no such scene file");
+    toml::table table;
+    try {
+        table = toml::parse_file(file);
+    } catch (const toml::parse_error& e) {
+        throw SceneError(file + ":" + std::to_string(e.source().begin.line) + ": malformed TOML: " +
+                         std::string(e.description()));
+    }
+    Source s(file, std::move(table));
+    s.check_file_keys();
+    for (const auto& assignment : overrides.set) s.add_override(assignment);
+
+    Scene sc;
+    sc.source = file;
+    sc.name = text(s, "name");
+    sc.description = text(s, "description", std::string());
+    sc.gamma = number(s, "gamma");
+    if (!(sc.gamma > 1.0)) s.fail("gamma", "must be > 1, got " + std::to_string(sc.gamma));
+    sc.t_end = overrides.t_end ? *overrides.t_end : number(s, "t_end");
+    if (!(sc.t_end > 0.0) || !std::isfinite(sc.t_end))
+        throw SceneError((overrides.t_end ? std::string("--t-end") : s.where("t_end") + ": t_end") +
+                         ": must be a finite number > 0, got " + std::to_string(sc.t_end));
+
+    // n: particles over the domain.
+    if (overrides.n) {
+        sc.n = *overrides.n;
+    } else {
+        const toml::node* n = s.get("n");
+        if (!n) s.fail("n", "missing: expected an integer number of particles");
+        if (!n->is_integer()) s.fail("n", "expected an integer");
+        const auto v = n->value<std::int64_t>().value();
+        sc.n = int(std::clamp<std::int64_t>(v, -1, std::int64_t(max_particles) + 1));
+    }
+    if (sc.n < 16 || sc.n > max_particles)
+        throw SceneError((overrides.n ? std::string("--n") : s.where("n") + ": n") + ": must be in [16, " +
+                         std::to_string(max_particles) + "], got " + std::to_string(sc.n));
+
+    sc.left = state(s, "left", sc.gamma);
+    sc.right = state(s, "right", sc.gamma);
+    if (s.get("middle")) sc.middle = state(s, "middle", sc.gamma);
+    sc.x0 = number(s, "x0");
+    if (s.get("x1")) sc.x1 = number(s, "x1");
+    if (sc.middle.has_value() != sc.x1.has_value())
+        s.fail(sc.middle ? "middle" : "x1", "a middle state needs both 'middle' and its right edge 'x1'");
+
+    const toml::node* domain = s.get("domain");
+    if (!domain) s.fail("domain", "missing: expected [x_min, x_max] or \"auto\"");
+    if (domain->is_string()) {
+        if (text(s, "domain") != "auto") s.fail("domain", "expected [x_min, x_max] or \"auto\"");
+        sc.auto_domain = true;
+    } else if (const toml::array* a = domain->as_array(); a && a->size() == 2 && (*a)[0].is_number() && (*a)[1].is_number()) {
+        sc.x_min = (*a)[0].value<double>().value();
+        sc.x_max = (*a)[1].value<double>().value();
+        if (!std::isfinite(sc.x_min) || !std::isfinite(sc.x_max)) s.fail("domain", "expected finite numbers");
+        if (!(sc.x_min < sc.x_max)) s.fail("domain", "x_min must be < x_max");
+    } else {
+        s.fail("domain", "expected [x_min, x_max] (two numbers) or \"auto\"");
+    }
+
+    sc.layout = choice<Layout>(s, "layout", {{"equal_spacing", Layout::equal_spacing}, {"equal_mass", Layout::equal_mass}},
+                               Layout::equal_spacing);
+    sc.boundary = choice<Walls>(s, "boundary",
+                                {{"fixed", Walls::fixed}, {"reflecting", Walls::reflecting}, {"periodic", Walls::periodic}},
+                                Walls::fixed);
+    if (const toml::node* p = s.get("physics"); p && !p->is_table()) s.fail("physics", "expected a table");
+    Physics& ph = sc.physics;
+    ph.alpha = number(s, "physics.alpha", ph.alpha);
+    ph.beta = number(s, "physics.beta", ph.beta);
+    if (ph.alpha < 0.0) s.fail("physics.alpha", "must be >= 0");
+    if (ph.beta < 0.0) s.fail("physics.beta", "must be >= 0");
+    ph.cfl = number(s, "physics.cfl", ph.cfl);
+    if (!(ph.cfl > 0.0 && ph.cfl <= 1.0)) s.fail("physics.cfl", "must be in (0, 1], got " + std::to_string(ph.cfl));
+    ph.h_over_dx = number(s, "physics.h_over_dx", ph.h_over_dx);
+    if (!(ph.h_over_dx >= 0.5 && ph.h_over_dx <= 10.0))
+        s.fail("physics.h_over_dx", "must be in [0.5, 10], got " + std::to_string(ph.h_over_dx));
+    ph.timestep = choice<TimeStep>(s, "physics.timestep", {{"sound", TimeStep::sound}, {"signal", TimeStep::signal}},
+                                   TimeStep::signal);
+    ph.pdv_energy = choice<bool>(s, "physics.energy", {{"pdv", true}, {"symmetric", false}}, true);
+    if (const toml::node* m = s.get("physics.max_steps")) {
+        if (!m->is_integer()) s.fail("physics.max_steps", "expected an integer");
+        ph.max_steps = long(m->value<std::int64_t>().value());
+        if (ph.max_steps < 1) s.fail("physics.max_steps", "must be >= 1");
+    }
+    ph.adaptive_h = choice<bool>(s, "physics.smoothing", {{"adaptive", true}, {"fixed", false}}, true);
+
+    // The domain from the waves: just the gas that the exact solution's
+    // outermost waves reach by t_end, plus 10 % of the span on each side.
+    if (sc.auto_domain) {
+        if (sc.middle) s.fail("domain", "\"auto\" needs a two-state tube (no middle state)");
+        try {
+            const double P_L = (sc.gamma - 1) * sc.left.rho * sc.left.eps, P_R = (sc.gamma - 1) * sc.right.rho * sc.right.eps;
+            const ExactRiemann exact(sc.gamma, {sc.left.rho, sc.left.v, P_L}, {sc.right.rho, sc.right.v, P_R}, sc.x0);
+            const auto w = exact.waves();
+            // The gas that a wave has reached by t_end started within
+            // (S_L - v_L) t_end left of x0 (and (S_R - v_R) t_end right of it):
+            // the waves run at S through gas moving at v.
+            const double lo = sc.x0 + std::min(0.0, w.left_head - sc.left.v) * sc.t_end;
+            const double hi = sc.x0 + std::max(0.0, w.right_head - sc.right.v) * sc.t_end;
+            const double margin = 0.1 * std::max(hi - lo, 1e-12);
+            sc.x_min = lo - margin;
+            sc.x_max = hi + margin;
+        } catch (const std::domain_error& e) {
+            s.fail("domain", std::string("\"auto\" needs an exact solution: ") + e.what());
+        }
+    }
+    if (!(sc.x0 > sc.x_min && sc.x0 < sc.x_max))
+        s.fail("x0", "must lie inside the domain (" + std::to_string(sc.x_min) + ", " + std::to_string(sc.x_max) + ")");
+    if (sc.x1 && !(*sc.x1 > sc.x0 && *sc.x1 < sc.x_max)) s.fail("x1", "must lie between x0 and x_max");
+
+    // Outputs: ascending times in (0, t_end]; t_end is always the last.
+    if (const toml::node* o = s.get("outputs")) {
+        const toml::array* a = o->as_array();
+        if (!a) s.fail("outputs", "expected an array of times, e.g. [0.1, 0.2]");
+        for (const auto& node : *a) {
+            if (!node.is_number()) s.fail("outputs", "expected numbers");
+            const double t = node.value<double>().value();
+            if (!std::isfinite(t)) s.fail("outputs", "expected finite numbers");
+            if (overrides.t_end && t > sc.t_end) continue;   // cut short by --t-end
+            if (!(t > 0.0 && t <= sc.t_end))
+                s.fail("outputs", std::to_string(t) + " is outside (0, t_end = " + std::to_string(sc.t_end) + "]");
+            sc.outputs.push_back(t);
+        }
+    }
+    std::sort(sc.outputs.begin(), sc.outputs.end());
+    sc.outputs.erase(std::unique(sc.outputs.begin(), sc.outputs.end()), sc.outputs.end());
+    if (sc.outputs.empty() || sc.outputs.back() != sc.t_end) sc.outputs.push_back(sc.t_end);
+    return sc;
+}
+
+}  // namespace sph

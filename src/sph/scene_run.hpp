@@ -1,0 +1,51 @@
+// Scenes: particles for any scene, and a run of the lesson-05 solver on it,
+// stopping at each output time.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "sph/leapfrog.hpp"
+#include "sph/particles.hpp"
+#include "sph/riemann.hpp"
+#include "sph/scene.hpp"
+#include "sph/viscosity.hpp"
+
+namespace sph {
+
+// The scene's real particles (equal spacing: the lessons' lattice with
+// m = rho dx; equal mass: each uniform region split into particles of as
+// nearly one mass as whole numbers allow, so its density is exact), h =
+// h_over_dx times each particle's spacing, and its walls: boundary particles
+// for "fixed", ghost machinery for "reflecting" and "periodic".
+Particles make_particles(const Scene& scene);
+
+// The exact solution where the scene has one: two states, no vacuum, and no
+// wave reaching a wall by t_end. Otherwise nothing.
+std::optional<ExactRiemann> exact_solution(const Scene& scene);
+
+struct SceneRun {
+    Particles p;            // the last good state
+    Array v;                // its velocity at p's time
+    double t = 0.0;
+    long steps = 0;
+    double seconds = 0.0;   // wall time of the stepping, outputs excluded
+    std::optional<std::string> stopped;   // the diagnosis, if it broke down
+};
+
+// Runs the scene to t_end, calling at_output at each output time and
+// after_step after every step (progress, recording). Stops at the first
+// breakdown, with SceneRun::stopped saying when, where and a likely remedy.
+SceneRun run_scene(const Scene& scene, const std::function<void(const SceneRun&)>& at_output = {},
+                   const std::function<void(const Particles&, double t)>& after_step = {});
+
+// Where the L1 error is measured at time t: the middle 80 % of the tube,
+// whose ends move with the end states' velocities ([-0.4, 0.4] for the
+// worksheet).
+std::pair<double, double> error_window(const Scene& scene, double t);
+
+// The L1 density error over the real particles in [x_lo, x_hi].
+double l1_error(const Particles& p, const ExactRiemann& exact, double t, double x_lo, double x_hi);
+
+}  // namespace sph

@@ -1,0 +1,129 @@
+// The presets under the stability contract: every one, at a small N, reaches
+// t_end with finite values, rho > 0, eps >= 0 and the particles in order,
+// and matches its exact solution (where it has one) within a stated bound.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+
+#include "sph/conserved.hpp"
+#include "sph/integrate.hpp"
+#include "sph/scene.hpp"
+#include "sph/scene_run.hpp"
+
+namespace {
+
+constexpr int small_n = 200;
+
+struct Outcome {
+    sph::Scene scene;
+    sph::SceneRun run;
+    double L1 = NAN;
+};
+
+Outcome run_preset(const std::string& name) {
+    sph::SceneOverrides o;
+    o.n = small_n;
+    Outcome out{sph::load_scene(name, o), {}, NAN};
+    out.run = sph::run_scene(out.scene);
+    if (const auto exact = sph::exact_solution(out.scene)) {
+        const auto [lo, hi] = sph::error_window(out.scene, out.run.t);
+        out.L1 = sph::l1_error(out.run.p, *exact, out.run.t, lo, hi);
+    }
+    return out;
+}
+
+void check_contract(const Outcome& o) {
+    INFO(o.scene.name << ": " << o.run.stopped.value_or("reached t_end"));
+    REQUIRE_FALSE(o.run.stopped.has_value());
+    CHECK(o.run.t == o.scene.t_end);
+    CHECK_FALSE(sph::breakdown(o.run.p).has_value());   // finite, rho > 0, eps >= 0, ordered
+    CHECK(o.run.p.real_count() == small_n);
+}
+
+}  // namespace
+
+TEST_SUITE("scenes") {
+
+// Bounds: the L1 density error measured at n = 200 plus 25 % (round-off and
+// compiler differences move it by far less; a change of method by far more).
+// Measured: worksheet 1.12e-2, sod 5.38e-3, strong_shock 0.123 (rho* = 6, so
+// 2 %), near_vacuum 2.85e-3, colliding_shocks 0.699 (rho up to 31: 3 %),
+// colliding_flows 0.166 (rho* = 4, the wall-heating dip), leblanc 4.83e-3,
+// stationary_contact 5.64e-3.
+TEST_CASE("worksheet") { const auto o = run_preset("worksheet"); check_contract(o); CHECK(o.L1 < 0.014); }
+TEST_CASE("sod") { const auto o = run_preset("sod"); check_contract(o); CHECK(o.L1 < 0.0068); }
+TEST_CASE("strong_shock") { const auto o = run_preset("strong_shock"); check_contract(o); CHECK(o.L1 < 0.155); }
+TEST_CASE("near_vacuum") { const auto o = run_preset("near_vacuum"); check_contract(o); CHECK(o.L1 < 0.0036); }
+TEST_CASE("colliding_shocks") { const auto o = run_preset("colliding_shocks"); check_contract(o); CHECK(o.L1 < 0.87); }
+TEST_CASE("colliding_flows") { const auto o = run_preset("colliding_flows"); check_contract(o); CHECK(o.L1 < 0.21); }
+TEST_CASE("leblanc") { const auto o = run_preset("leblanc"); check_contract(o); CHECK(o.L1 < 0.006); }
+TEST_CASE("stationary_contact") {
+    const auto o = run_preset("stationary_contact");
+    check_contract(o);
+    CHECK(o.L1 < 0.007);
+}
+
+TEST_CASE("blast_waves: reflecting walls keep the mass and stop the gas at the walls") {
+    const auto o = run_preset("blast_waves");
+    check_contract(o);
+    CHECK_FALSE(sph::exact_solution(o.scene).has_value());   // three states: no exact solution
+    // Mass: 200 particles of the initial masses, exactly.
+    CHECK(o.run.p.m.segment(o.run.p.first, small_n).sum() == doctest::Approx(1.0).epsilon(1e-12));
+    // Every particle is still between the walls.
+    CHECK(o.run.p.x.segment(o.run.p.first, small_n).minCoeff() > 0.0);
+    CHECK(o.run.p.x.segment(o.run.p.first, small_n).maxCoeff() < 1.0);
+}
+
+TEST_CASE("every preset in scenes/ is covered here") {
+    const auto presets = sph::list_presets();
+    CHECK(presets.size() == 9);
+    for (const auto& [name, description] : presets) CHECK_FALSE(description.empty());
+}
+
+TEST_CASE("the worksheet preset is lesson 05's run") {
+    // Same particles, same steps, same error: the scene file reproduces the lesson.
+    sph::Scene sc = sph::load_scene("worksheet");
+    const auto run = sph::run_scene(sc);
+    CHECK(run.steps == 475);
+    const auto exact = sph::exact_solution(sc);
+    REQUIRE(exact.has_value());
+    CHECK(sph::l1_error(run.p, *exact, run.t, -0.4, 0.4) == doctest::Approx(6.768e-3).epsilon(1e-3));
+}
+
+TEST_CASE("domain = \"auto\" holds just the gas the waves reach") {
+    // Sod at t = 0.2: the rarefaction's head reaches x0 - 1.183 t, the shock
+    // x0 + 1.752 t; plus 10 % of the span each side.
+    const auto sc = sph::load_scene("sod");
+    const double span = (1.1832 + 1.7522) * 0.2;
+    CHECK(sc.x_min == doctest::Approx(-1.1832 * 0.2 - 0.1 * span).epsilon(1e-3));
+    CHECK(sc.x_max == doctest::Approx(1.7522 * 0.2 + 0.1 * span).epsilon(1e-3));
+    // Colliding flows: the gas streams in at speed 1, so the domain reaches
+    // back to where the gas that the shocks meet by t_end started.
+    const auto cf = sph::load_scene("colliding_flows");
+    CHECK(cf.x_min < -1.0 * cf.t_end);
+}
+
+TEST_CASE("periodic ends: a uniform flow goes round and comes back") {
+    // A uniform gas moving at v = 1 on a ring of length 1: after t = 1 every
+    // particle is back where it started (to round-off of the wrap), and the
+    // density never changes.
+    sph::Scene sc = sph::load_scene("sod");
+    sc.left = sc.right = {1.0, 1.0, 2.5};
+    sc.x_min = 0.0;
+    sc.x_max = 1.0;
+    sc.x0 = 0.5;
+    sc.boundary = sph::Walls::periodic;
+    sc.n = 64;
+    sc.t_end = 1.0;
+    sc.outputs = {1.0};
+    const sph::Particles start = sph::make_particles(sc);
+    const auto run = sph::run_scene(sc);
+    REQUIRE_FALSE(run.stopped.has_value());
+    for (sph::Index k = 0; k < 64; ++k) {
+        CHECK(std::abs(run.p.x[run.p.first + k] - start.x[start.first + k]) < 1e-9);
+        CHECK(run.p.rho[run.p.first + k] == doctest::Approx(1.0).epsilon(1e-9));
+    }
+}
+
+}  // TEST_SUITE
