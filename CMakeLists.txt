@@ -75,7 +75,9 @@ foreach(dir IN LISTS lesson_dirs)
   endif()
 endforeach()
 
-# `cmake --build build --target figures` regenerates every figure in figures/.
+# `cmake --build build --target figures` regenerates every figure in figures/:
+# the lessons', and for each preset scene its final state and its space-time
+# image (figures/scene_NAME.png, figures/scene_NAME_spacetime.png).
 add_custom_target(figures)
 foreach(lesson IN LISTS SPH_LESSONS)
   add_custom_command(TARGET figures POST_BUILD
@@ -83,6 +85,19 @@ foreach(lesson IN LISTS SPH_LESSONS)
     COMMENT "Regenerating the figures of ${lesson}")
   add_dependencies(figures ${lesson})
 endforeach()
+file(GLOB scene_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.toml)
+list(SORT scene_files)
+foreach(scene_file IN LISTS scene_files)
+  get_filename_component(scene ${scene_file} NAME_WE)
+  set(run_dir ${CMAKE_BINARY_DIR}/scene-runs/${scene})
+  add_custom_command(TARGET figures POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${run_dir}
+    COMMAND ${CMAKE_COMMAND} -E env MESA_SHADER_CACHE_DISABLE=true $<TARGET_FILE:sph_command> run ${scene} --quiet
+            --png ${SPH_FIGURES_DIR}/scene_${scene}.png --out ${run_dir}
+    COMMAND ${CMAKE_COMMAND} -E copy ${run_dir}/${scene}_spacetime.png ${SPH_FIGURES_DIR}/scene_${scene}_spacetime.png
+    COMMENT "Running the ${scene} scene")
+endforeach()
+add_dependencies(figures sph_command)
 
 include(CTest)
 if(BUILD_TESTING)

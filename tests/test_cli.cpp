@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -21,7 +22,8 @@ struct Result {
 
 const fs::path& work_dir() {
     static const fs::path d = [] {
-        fs::path p = fs::path(SPH_TEST_OUTPUT_DIR) / "cli";
+        // One folder per process: ctest runs the cases in parallel.
+        fs::path p = fs::path(SPH_TEST_OUTPUT_DIR) / ("cli-" + std::to_string(::getpid()));
         fs::remove_all(p);
         fs::create_directories(p);
         return p;
