@@ -78,9 +78,12 @@ public:
                      "##############################", 30 - filled, "", t, t_end_, left);
         shown_ = true;
     }
-    ~Progress() {
+    // Clears the bar (before the summary line is printed).
+    void finish() {
         if (shown_) std::fprintf(stderr, "\r\033[K");
+        shown_ = false;
     }
+    ~Progress() { finish(); }
 
 private:
     using clock = std::chrono::steady_clock;
@@ -189,6 +192,7 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
     };
     if (recording) spacetime.record(sph::make_particles(sc), 0.0);
     sph::SceneRun run = sph::run_scene(sc, at_output, after_step);
+    progress.finish();
 
     const std::string note = run.stopped ? " (last good state)" : "";
     if (run.stopped && !out_dir.empty()) {

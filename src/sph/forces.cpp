@@ -8,6 +8,7 @@ namespace sph {
 void compute_forces(Particles& p, const Pairs& pairs, const Array& v_n, const Viscosity& visc,
                     EnergyEquation energy) {
     const bool pdv = energy == EnergyEquation::pdv;
+    const bool viscous = visc.alpha > 0.0 || visc.beta > 0.0;   // only the physics that is switched on
     p.a.setZero();
     p.deps.setZero();
     for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -18,7 +19,7 @@ void compute_forces(Particles& p, const Pairs& pairs, const Array& v_n, const Vi
         const double dW_ij = dW(x_ij, h_ij);
         const double c_ij = 0.5 * (p.c_s[i] + p.c_s[j]);
         const double rho_ij = 0.5 * (p.rho[i] + p.rho[j]);
-        const double Pi = Pi_ij(visc, x_ij, v_ij, h_ij, c_ij, rho_ij);
+        const double Pi = viscous ? Pi_ij(visc, x_ij, v_ij, h_ij, c_ij, rho_ij) : 0.0;
         const double Pi_over_rho2 = p.P[i] / (p.rho[i] * p.rho[i]), Pj_over_rho2 = p.P[j] / (p.rho[j] * p.rho[j]);
         const double bracket = Pi_over_rho2 + Pj_over_rho2 + Pi;
         p.a[i] -= p.m[j] * bracket * dW_ij;                 // (8)
