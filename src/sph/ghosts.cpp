@@ -8,7 +8,7 @@ namespace sph {
 namespace {
 
 void rotate_real(Particles& p, bool last_to_front) {
-    for (Array* a : {&p.x, &p.v, &p.m, &p.rho, &p.eps, &p.h, &p.P, &p.c_s, &p.a, &p.deps}) {
+    for (Array* a : {&p.x, &p.v, &p.m, &p.rho, &p.eps, &p.h, &p.P, &p.c_s, &p.a, &p.deps}) {  // not v_n: recomputed each step
         double* b = a->data() + p.first;
         double* e = a->data() + p.last;
         if (last_to_front) std::rotate(b, e - 1, e);

@@ -11,8 +11,14 @@
 namespace sph {
 
 Pairs update_density(Particles& p, double gamma) {
+    Pairs pairs;
+    update_density(p, gamma, pairs);
+    return pairs;
+}
+
+void update_density(Particles& p, double gamma, Pairs& pairs) {
     rebuild_ghosts(p);                 // scenes' walls; nothing for the lessons
-    Pairs pairs = find_pairs(p.x, p.h);
+    find_pairs(p.x, p.h, pairs);
     summation_density(p, pairs);
     // Adaptive h (scenes): h = eta m / rho and the density again, twice; the
     // fixed point converges fast because rho depends weakly on h.
@@ -20,12 +26,11 @@ Pairs update_density(Particles& p, double gamma) {
         const Index f = p.first, n = p.real_count();
         p.h.segment(f, n) = p.adaptive_eta * p.m.segment(f, n) / p.rho.segment(f, n);
         rebuild_ghosts(p);   // ghosts take their sources' new h
-        pairs = find_pairs(p.x, p.h);
+        find_pairs(p.x, p.h, pairs);
         summation_density(p, pairs);
     }
     apply_equation_of_state(p, gamma);
     copy_state_to_ghosts(p);
-    return pairs;
 }
 
 void drift_boundary_particles(Particles& p, double dt) {
@@ -74,7 +79,7 @@ std::optional<std::string> symplectic_euler_step(Particles& p, Pairs& pairs, dou
     p.eps.segment(f, n) += dt * p.deps.segment(f, n);   // (11)
     drift_boundary_particles(p, dt);
     if (auto why = breakdown(p)) return why;
-    pairs = update_density(p, gamma);
+    update_density(p, gamma, pairs);
     return breakdown(p);
 }
 

@@ -20,6 +20,8 @@ namespace sph {
 
 // rho (summation), P and c_s at the current positions; returns the pairs.
 Pairs update_density(Particles& p, double gamma);
+// The same into an existing pair list (no allocation per step).
+void update_density(Particles& p, double gamma, Pairs& pairs);
 
 // Boundary particles keep their state, and so their velocity: they move with
 // it as the undisturbed gas beyond the ends would (at rest in the lessons).

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 #include "sph/forces.hpp"
 #include "sph/integrate.hpp"
@@ -36,21 +37,27 @@ double signal_time_step(const Particles& p, const Pairs& pairs, const Array& v, 
 std::optional<std::string> leapfrog_step(Particles& p, Pairs& pairs, double dt, double gamma, const Viscosity& visc,
                                          EnergyEquation energy) {
     const Index f = p.first, n = p.real_count();
-    const Array v_n = p.v + 0.5 * dt * p.a;                  // (9)
-    compute_forces(p, pairs, v_n, visc, energy);             // (8), (12)
+    p.v_n = p.v + 0.5 * dt * p.a;                            // (9); no allocation once sized
+    compute_forces(p, pairs, p.v_n, visc, energy);           // (8), (12)
     p.v.segment(f, n) += dt * p.a.segment(f, n);             // (7)
     p.eps.segment(f, n) += dt * p.deps.segment(f, n);        // (11)
     p.x.segment(f, n) += dt * p.v.segment(f, n);             // (13)
     drift_boundary_particles(p, dt);
-    if (auto why = breakdown(p)) return why;
-    pairs = update_density(p, gamma);
+    try {
+        update_density(p, gamma, pairs);
+    } catch (const std::runtime_error&) {   // particles out of order: say which
+        return breakdown(p);
+    }
     return breakdown(p);
 }
 
 std::optional<std::string> advance_to(Particles& p, Pairs& pairs, LeapFrog& clock, double t_out, double gamma,
                                       const Viscosity& visc,
                                       const std::function<void(const Particles&, const LeapFrog&)>& after_step) {
+    // A copy of the state every snapshot_interval steps, to fall back on if
+    // the flow breaks down (a copy every step would cost as much as a step).
     Particles last_good = p;
+    double t_good = clock.t;
     while (clock.t < t_out) {
         if (clock.steps >= clock.max_steps)
             return "stopped at t = " + std::to_string(clock.t) + " after " + std::to_string(clock.steps) +
@@ -66,16 +73,21 @@ std::optional<std::string> advance_to(Particles& p, Pairs& pairs, LeapFrog& cloc
         const bool lands = clock.t + clock.dt_old >= t_out;
         const double dt = lands ? t_out - clock.t : clock.dt_old;   // the last step lands on t_out
         if (auto why = leapfrog_step(p, pairs, dt, gamma, visc, clock.energy)) {
-            char when[80];
-            std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.5f: ", clock.steps + 1, clock.t + dt);
+            char when[160];
+            std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.5f (last good state: t = %.5f): ",
+                          clock.steps + 1, clock.t + dt, t_good);
             p = last_good;
-            pairs = find_pairs(p.x, p.h);
+            clock.t = t_good;
+            find_pairs(p.x, p.h, pairs);
             return when + *why;
         }
         clock.t = lands ? t_out : clock.t + dt;
         clock.dt_last = dt;
         ++clock.steps;
-        last_good = p;
+        if (clock.steps % clock.snapshot_interval == 0) {
+            last_good = p;
+            t_good = clock.t;
+        }
         if (after_step) after_step(p, clock);
     }
     return std::nullopt;

@@ -34,6 +34,7 @@ struct LeapFrog {
     double dt_last = 0.0;                                       // the step just taken
     long steps = 0;
     long max_steps = 10'000'000;   // a guard: a run never hangs
+    long snapshot_interval = 32;   // steps between the copies kept to fall back on
     // Scenes: the signal-speed step instead of eq. (4), and a floor below
     // which the step counts as collapsed.
     bool signal_step = false;
@@ -60,8 +61,8 @@ std::optional<std::string> leapfrog_step(Particles& p, Pairs& pairs, double dt, 
                                          EnergyEquation energy = EnergyEquation::symmetric);
 
 // Steps until clock.t == t_out exactly. p must have rho, P, c_s up to date.
-// On breakdown (or the step guard) p is left at the last good state, and the
-// diagnosis says when and why.
+// On breakdown p and clock.t go back to the last good state kept (at most
+// snapshot_interval steps earlier), and the diagnosis says when and why.
 // after_step, if given, sees every step (scenes: progress and recording).
 std::optional<std::string> advance_to(Particles& p, Pairs& pairs, LeapFrog& clock, double t_out, double gamma,
                                       const Viscosity& visc,

@@ -8,15 +8,20 @@
 namespace sph {
 
 Pairs find_pairs(const Array& x, const Array& h) {
+    Pairs pairs;
+    find_pairs(x, h, pairs);
+    return pairs;
+}
+
+void find_pairs(const Array& x, const Array& h, Pairs& pairs) {
     const Index n = x.size();
     for (Index i = 1; i < n; ++i)
         if (!(x[i] >= x[i - 1]))
             throw std::runtime_error("particles out of order: x[" + std::to_string(i) + "] = " +
                                      std::to_string(x[i]) + " < x[" + std::to_string(i - 1) +
                                      "] = " + std::to_string(x[i - 1]));
-    Pairs pairs;
-    pairs.i.reserve(std::size_t(n) * 4);
-    pairs.j.reserve(std::size_t(n) * 4);
+    pairs.i.clear();
+    pairs.j.clear();
     // No pair can be farther apart than the largest reach.
     const double reach_max = kernel_support * h.maxCoeff();
     for (Index i = 0; i < n; ++i) {
@@ -27,7 +32,6 @@ Pairs find_pairs(const Array& x, const Array& h) {
             }
         }
     }
-    return pairs;
 }
 
 }  // namespace sph

@@ -25,4 +25,8 @@ struct Pairs {
 // not sorted (particles that overtook each other: the flow broke down).
 Pairs find_pairs(const Array& x, const Array& h);
 
+// The same into an existing list, reusing its storage: no allocation once the
+// list has grown to size (the solver's loop calls this every step).
+void find_pairs(const Array& x, const Array& h, Pairs& pairs);
+
 }  // namespace sph

@@ -26,6 +26,9 @@ struct Particles {
     Array c_s;   // sound speed, eq. (5)
     Array a;     // acceleration dv/dt, eq. (8)
     Array deps;  // d eps / dt, eq. (12)
+    // Lesson 05 adds the velocity at the current time, which the leap-frog
+    // keeps only at half steps (eq. (9)).
+    Array v_n;
     Index first = 0, last = 0;   // the real particles
 
     // Scenes add walls whose ghost particles are rebuilt from the real ones

@@ -133,7 +133,8 @@ SceneRun run_scene(const Scene& sc, const std::function<void(const SceneRun&)>& 
                    const std::function<void(const Particles&, double)>& after_step) {
     SceneRun run;
     run.p = make_particles(sc);
-    Pairs pairs = update_density(run.p, sc.gamma);
+    Pairs pairs;
+    update_density(run.p, sc.gamma, pairs);
     const Viscosity visc{sc.physics.alpha, sc.physics.beta, 0.01};
     LeapFrog clock;
     clock.cfl = sc.physics.cfl;
