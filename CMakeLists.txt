@@ -51,6 +51,10 @@ add_library(sph
   src/plot/text.cpp
 )
 target_include_directories(sph PUBLIC src)
+# Floating-point operations never trap here, and saying so lets the compiler
+# vectorise the pair loops' max(0, 2 - q) (it changes no result: rounding and
+# NaN and infinity handling stay IEEE).
+target_compile_options(sph PRIVATE -fno-trapping-math)
 target_compile_definitions(sph
   PRIVATE SPH_FONT_REGULAR="${SPH_FONT_REGULAR}" SPH_FONT_BOLD="${SPH_FONT_BOLD}"
   PUBLIC SPH_FIGURES_DIR="${SPH_FIGURES_DIR}" SPH_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")

@@ -21,7 +21,8 @@ constexpr int N = 1000;   // the lesson's
 
 sph::Particles worksheet(double h_over_dx, sph::Boundary b, int n = N) {
     sph::Particles p = sph::make_particles(sph::worksheet_tube, n, h_over_dx, b);
-    sph::summation_density(p, sph::find_pairs(p.x, p.h));
+    sph::Pairs pairs = sph::find_pairs(p.x, p.h);
+    sph::summation_density(p, pairs);
     return p;
 }
 
@@ -49,7 +50,8 @@ TEST_CASE("uniform lattice: rho = rho0 times the lattice sum") {
         double sum = 0.0;
         for (int j = -4; j <= 4; ++j) sum += sph::W(j, h_over_dx);
         auto p = sph::make_particles(uniform, 200, h_over_dx, sph::Boundary::fixed);
-        sph::summation_density(p, sph::find_pairs(p.x, p.h));
+        sph::Pairs pairs = sph::find_pairs(p.x, p.h);
+    sph::summation_density(p, pairs);
         for (sph::Index i = p.first; i < p.last; ++i) CHECK(p.rho[i] == doctest::Approx(0.8 * sum).epsilon(1e-12));
     }
 }
@@ -99,7 +101,10 @@ TEST_CASE("summation density conserves mass: the interpolant integrates to sum m
     CHECK(integral == doctest::Approx(p.m.sum()).epsilon(1e-8));
 }
 
-TEST_CASE("the sorted sweep finds exactly the brute-force pairs") {
+TEST_CASE("the sorted sweep's band holds exactly the brute-force pairs") {
+    // The loops visit the pairs (i, i+k) of each run and count those that
+    // interact: every brute-force pair must be visited, each once, the band no
+    // wider than the farthest pair needs, and the count exact.
     std::mt19937 rng(15);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     for (int trial = 0; trial < 20; ++trial) {
@@ -108,14 +113,21 @@ TEST_CASE("the sorted sweep finds exactly the brute-force pairs") {
         for (int i = 0; i < n; ++i) { x[i] = u(rng); h[i] = 0.002 + 0.02 * u(rng); }
         std::sort(x.data(), x.data() + n);
         if (trial == 0) x[5] = x[4];   // a tie is ordered too
-        std::set<std::pair<sph::Index, sph::Index>> brute, sweep;
+        std::set<std::pair<sph::Index, sph::Index>> brute, band;
+        sph::Index widest = 0;
         for (int i = 0; i < n; ++i)
             for (int j = i + 1; j < n; ++j)
-                if (std::abs(x[i] - x[j]) < sph::kernel_support * std::max(h[i], h[j])) brute.insert({i, j});
+                if (std::abs(x[i] - x[j]) < sph::kernel_support * std::max(h[i], h[j])) {
+                    brute.insert({i, j});
+                    widest = std::max<sph::Index>(widest, j - i);
+                }
         const auto pairs = sph::find_pairs(x, h);
-        for (std::size_t k = 0; k < pairs.size(); ++k) sweep.insert({pairs.i[k], pairs.j[k]});
-        CHECK(pairs.size() == sweep.size());   // no pair twice
-        CHECK(sweep == brute);
+        for (const auto& [k, begin, end] : pairs.runs)
+            for (sph::Index i = begin; i < end; ++i)
+                if (sph::interacting(x, h, i, i + k)) CHECK(band.insert({i, i + k}).second);   // each pair once
+        CHECK(pairs.k_max == widest);
+        CHECK(pairs.count == sph::Index(brute.size()));
+        CHECK(band == brute);
     }
 }
 

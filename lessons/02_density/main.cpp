@@ -28,7 +28,10 @@ int main(int argc, char** argv) {
         const auto& tube = sph::worksheet_tube;
         sph::Particles bare = sph::make_particles(tube, N, h_over_dx, sph::Boundary::none);
         sph::Particles held = sph::make_particles(tube, N, h_over_dx, sph::Boundary::fixed);
-        for (sph::Particles* p : {&bare, &held}) sph::summation_density(*p, sph::find_pairs(p->x, p->h));
+        for (sph::Particles* p : {&bare, &held}) {
+            sph::Pairs pairs = sph::find_pairs(p->x, p->h);   // neighbours within 2h
+            sph::summation_density(*p, pairs);
+        }
 
         const std::string params = "N=" + std::to_string(N) + " h/dx=2 boundary=fixed t=0";
         const std::vector<double> x = values(held.x, held.first, held.last);

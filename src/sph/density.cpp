@@ -7,27 +7,35 @@
 
 namespace sph {
 
-void summation_density(Particles& p, const Pairs& pairs) {
+namespace {
+
+// One run of pairs (i, i + k), begin <= i < end. The two halves of each
+// pair's sum are separate loops, so that no iteration writes what another
+// reads, and both vectorise.
+void add_pair_densities(const double* __restrict x, const double* __restrict m, const double* __restrict inv_h,
+                        double* __restrict rho, Index k, Index begin, Index end) {
+    for (Index i = begin; i < end; ++i) rho[i] += m[i + k] * W_inv(x[i] - x[i + k], inv_h[i]);
+    for (Index i = begin; i < end; ++i) rho[i + k] += m[i] * W_inv(x[i] - x[i + k], inv_h[i + k]);
+}
+
+}  // namespace
+
+void summation_density(Particles& p, Pairs& pairs) {
     // Boundary particles keep their density: remember theirs, sum for all,
     // put theirs back (they are few, so this costs nothing).
     const std::vector<double> left(p.rho.data(), p.rho.data() + p.first);
     const std::vector<double> right(p.rho.data() + p.last, p.rho.data() + p.size());
-    Array& rho = p.rho;
-    for (Index i = 0; i < p.size(); ++i) rho[i] = p.m[i] * W(0.0, p.h[i]);   // self
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-        const Index i = pairs.i[k], j = pairs.j[k];
-        const double x_ij = p.x[i] - p.x[j];
-        if (p.h[i] == p.h[j]) {   // one kernel value serves both (always so with fixed h)
-            const double W_ij = W(x_ij, p.h[i]);
-            rho[i] += p.m[j] * W_ij;
-            rho[j] += p.m[i] * W_ij;
-        } else {
-            rho[i] += p.m[j] * W(x_ij, p.h[i]);
-            rho[j] += p.m[i] * W(x_ij, p.h[j]);
-        }
-    }
-    std::copy(left.begin(), left.end(), rho.data());
-    std::copy(right.begin(), right.end(), rho.data() + p.last);
+    const Index n = p.size();
+    const double* x = p.x.data();
+    const double* m = p.m.data();
+    pairs.work_a = 1.0 / p.h;   // 1/h, once per particle
+    const double* inv_h = pairs.work_a.data();
+    double* rho = p.rho.data();
+    for (Index i = 0; i < n; ++i) rho[i] = m[i] * W_inv(0.0, inv_h[i]);   // self
+    // Pair (i, j = i + k), run by run (lesson 02's neighbour search).
+    for (const Pairs::Run run : pairs.runs) add_pair_densities(x, m, inv_h, rho, run.k, run.begin, run.end);
+    std::copy(left.begin(), left.end(), rho);
+    std::copy(right.begin(), right.end(), rho + p.last);
 }
 
 }  // namespace sph

@@ -9,6 +9,7 @@
 
 namespace sph {
 
-void summation_density(Particles& p, const Pairs& pairs);
+// pairs lends its work arrays to the loops.
+void summation_density(Particles& p, Pairs& pairs);
 
 }  // namespace sph

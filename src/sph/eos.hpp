@@ -19,12 +19,11 @@ inline double sound_speed(double gamma, double rho, double P) {
     return std::sqrt(gamma * P / rho);   // (5)
 }
 
-// P and c_s of every particle from its rho and eps.
+// P and c_s of every particle from its rho and eps: the two functions above,
+// written for whole arrays (which vectorises).
 inline void apply_equation_of_state(Particles& p, double gamma) {
-    for (Index i = 0; i < p.size(); ++i) {
-        p.P[i] = pressure_from_density_energy(gamma, p.rho[i], p.eps[i]);
-        p.c_s[i] = sound_speed(gamma, p.rho[i], p.P[i]);
-    }
+    p.P = (gamma - 1.0) * p.rho * p.eps;   // (6)
+    p.c_s = (gamma * p.P / p.rho).sqrt();  // (5)
 }
 
 }  // namespace sph

@@ -1,36 +1,68 @@
 #include "sph/forces.hpp"
 
+#include <algorithm>
+
 #include "sph/ghosts.hpp"
 #include "sph/kernel.hpp"
 
 namespace sph {
 
-void compute_forces(Particles& p, const Pairs& pairs, const Array& v_n, const Viscosity& visc,
-                    EnergyEquation energy) {
+namespace {
+
+// One run of pairs (i, j = i + k), begin <= i < end, in plain loops over
+// plain arrays, which the compiler vectorises. The arrays are all distinct,
+// and __restrict says so (otherwise the compiler would have to check).
+using In = const double* __restrict;
+using Out = double* __restrict;
+
+void pair_terms(In x, In h, In v, In c, In rho, Out dW_k, Out v_k, Out Pi_k, Index k, Index begin, Index end,
+                const Viscosity& visc, bool viscous) {
+    for (Index i = begin; i < end; ++i) {
+        dW_k[i] = dW_inv(x[i] - x[i + k], 2.0 / (h[i] + h[i + k]));   // h_ij = (h_i + h_j) / 2
+        v_k[i] = v[i] - v[i + k];
+    }
+    if (!viscous) {
+        std::fill(Pi_k + begin, Pi_k + end, 0.0);
+        return;
+    }
+    for (Index i = begin; i < end; ++i)
+        Pi_k[i] = Pi_ij(visc, x[i] - x[i + k], v_k[i], 0.5 * (h[i] + h[i + k]), 0.5 * (c[i] + c[i + k]),
+                        0.5 * (rho[i] + rho[i + k]));
+}
+
+// What j = i + k does to i, then what i does to j: equal and opposite.
+void add_pair_forces(In m, In Pr2, In dW_k, In Pi_k, In v_k, Out a, Out deps, Index k, Index begin, Index end,
+                     bool pdv) {
+    for (Index i = begin; i < end; ++i) {
+        const double bracket = Pr2[i] + Pr2[i + k] + Pi_k[i];
+        a[i] -= m[i + k] * bracket * dW_k[i];                                                   // (8)
+        deps[i] += m[i + k] * (pdv ? Pr2[i] + 0.5 * Pi_k[i] : 0.5 * bracket) * v_k[i] * dW_k[i];   // (12)
+    }
+    for (Index i = begin; i < end; ++i) {
+        const double bracket = Pr2[i] + Pr2[i + k] + Pi_k[i];
+        a[i + k] += m[i] * bracket * dW_k[i];                                                   // (8), dW_ji = -dW_ij
+        deps[i + k] += m[i] * (pdv ? Pr2[i + k] + 0.5 * Pi_k[i] : 0.5 * bracket) * v_k[i] * dW_k[i];   // (12)
+    }
+}
+
+}  // namespace
+
+void compute_forces(Particles& p, Pairs& pairs, const Array& v_n, const Viscosity& visc, EnergyEquation energy) {
     const bool pdv = energy == EnergyEquation::pdv;
     const bool viscous = visc.alpha > 0.0 || visc.beta > 0.0;   // only the physics that is switched on
+    const Index n = p.size();
+    pairs.work_a = p.P / (p.rho * p.rho);   // P / rho^2 of each particle
+    pairs.work_b.resize(n);                 // dW_ij of the pairs (i, i+k) of a run
+    pairs.work_c.resize(n);                 // Pi_ij of the same pairs
+    pairs.work_d.resize(n);                 // v_ij of the same pairs
     p.a.setZero();
     p.deps.setZero();
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-        const Index i = pairs.i[k], j = pairs.j[k];
-        const double x_ij = p.x[i] - p.x[j];
-        const double v_ij = v_n[i] - v_n[j];
-        const double h_ij = 0.5 * (p.h[i] + p.h[j]);
-        const double dW_ij = dW(x_ij, h_ij);
-        const double c_ij = 0.5 * (p.c_s[i] + p.c_s[j]);
-        const double rho_ij = 0.5 * (p.rho[i] + p.rho[j]);
-        const double Pi = viscous ? Pi_ij(visc, x_ij, v_ij, h_ij, c_ij, rho_ij) : 0.0;
-        const double Pi_over_rho2 = p.P[i] / (p.rho[i] * p.rho[i]), Pj_over_rho2 = p.P[j] / (p.rho[j] * p.rho[j]);
-        const double bracket = Pi_over_rho2 + Pj_over_rho2 + Pi;
-        p.a[i] -= p.m[j] * bracket * dW_ij;                 // (8)
-        p.a[j] += p.m[i] * bracket * dW_ij;                 // (8), dW_ji = -dW_ij
-        if (!pdv) {
-            p.deps[i] += 0.5 * p.m[j] * bracket * v_ij * dW_ij; // (12)
-            p.deps[j] += 0.5 * p.m[i] * bracket * v_ij * dW_ij; // (12), v_ji dW_ji = v_ij dW_ij
-        } else {
-            p.deps[i] += p.m[j] * (Pi_over_rho2 + 0.5 * Pi) * v_ij * dW_ij;
-            p.deps[j] += p.m[i] * (Pj_over_rho2 + 0.5 * Pi) * v_ij * dW_ij;
-        }
+    double *dW_k = pairs.work_b.data(), *Pi_k = pairs.work_c.data(), *v_k = pairs.work_d.data();
+    for (const Pairs::Run run : pairs.runs) {
+        pair_terms(p.x.data(), p.h.data(), v_n.data(), p.c_s.data(), p.rho.data(), dW_k, v_k, Pi_k, run.k, run.begin,
+                   run.end, visc, viscous);
+        add_pair_forces(p.m.data(), pairs.work_a.data(), dW_k, Pi_k, v_k, p.a.data(), p.deps.data(), run.k, run.begin,
+                        run.end, pdv);
     }
     // Boundary particles are held fixed: they push, but nothing moves or heats them.
     p.a.head(p.first).setZero();

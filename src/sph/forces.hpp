@@ -7,6 +7,8 @@
 // is visited once: the bracket is symmetric in i and j and dW_ij is odd, so
 // what j pushes on i, i pushes back on j (times m_i / m_j), and momentum is
 // conserved to round-off. Lesson 04 adds the viscosity Pi_ij (default off).
+// The pairs come offset by offset (lesson 02): each pair's terms are worked
+// out once, then added to i and to j in two loops that vectorise.
 #pragma once
 
 #include "sph/neighbours.hpp"
@@ -27,7 +29,8 @@ enum class EnergyEquation { symmetric, pdv };
 // Fills p.a and p.deps for every particle; zero for the boundary particles,
 // which are held fixed. v_n is the velocity at the time of the force: p.v for lesson
 // 03's integrator, the estimate of eq. (9) for lesson 05's leap-frog.
-void compute_forces(Particles& p, const Pairs& pairs, const Array& v_n, const Viscosity& visc = no_viscosity,
+// pairs lends its work arrays to the loops.
+void compute_forces(Particles& p, Pairs& pairs, const Array& v_n, const Viscosity& visc = no_viscosity,
                     EnergyEquation energy = EnergyEquation::symmetric);
 
 }  // namespace sph

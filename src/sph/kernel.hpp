@@ -6,6 +6,7 @@
 // only (2 - q)^3 reaches zero at 2h and integrates to one.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 namespace sph {
@@ -13,25 +14,29 @@ namespace sph {
 // The kernel reaches 2h: particles farther apart than this do not interact.
 constexpr double kernel_support = 2.0;
 
-// W(r, h) for a separation r = x_i - x_j (either sign).
-inline double W(double r, double h) {
-    const double q = std::abs(r) / h;
-    const double sigma = 2.0 / (3.0 * h);                     // 1D normalisation
-    if (q < 1.0) return sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);  // (10)
-    if (q < 2.0) return sigma * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);  // (10)
-    return 0.0;
+// W(r, h) for a separation r = x_i - x_j (either sign), given 1/h.
+//   The two branches of (10) in one expression: with a = max(0, 2 - q) and
+//   b = max(0, 1 - q), W = 2/(3h) (a^3/4 - b^3). For q >= 1, b = 0 and it is
+//   the second branch; for q < 1, (2 - q)^3/4 - (1 - q)^3 expands to the
+//   first. Without branches, and with 1/h worked out once by the caller, the
+//   pair loops vectorise and need no division.
+inline double W_inv(double r, double inv_h) {
+    const double q = std::abs(r) * inv_h;
+    const double a = std::max(0.0, 2.0 - q), b = std::max(0.0, 1.0 - q);
+    return 2.0 / 3.0 * inv_h * (0.25 * a * a * a - b * b * b);   // (10)
 }
+
+inline double W(double r, double h) { return W_inv(r, 1.0 / h); }
 
 // dW/dx_i for r = x_i - x_j: the gradient "nabla_i W(r_ij, h)" of eqs. (8), (12).
 // It is odd in r, so dW(x_i - x_j) = -dW(x_j - x_i): pair forces are equal and
-// opposite.
-inline double dW(double r, double h) {
-    const double q = std::abs(r) / h;
-    const double sigma = 2.0 / (3.0 * h * h);                 // d/dr brings 1/h
-    const double s = r < 0.0 ? -1.0 : 1.0;
-    if (q < 1.0) return s * sigma * (-3.0 * q + 2.25 * q * q);
-    if (q < 2.0) return s * sigma * (-0.75 * (2.0 - q) * (2.0 - q));
-    return 0.0;
+// opposite. d/dq of the expression above: -3a^2/4 + 3b^2 (zero at q = 0).
+inline double dW_inv(double r, double inv_h) {
+    const double q = std::abs(r) * inv_h;
+    const double a = std::max(0.0, 2.0 - q), b = std::max(0.0, 1.0 - q);
+    return std::copysign(1.0, r) * 2.0 / 3.0 * inv_h * inv_h * (-0.75 * a * a + 3.0 * b * b);
 }
+
+inline double dW(double r, double h) { return dW_inv(r, 1.0 / h); }
 
 }  // namespace sph

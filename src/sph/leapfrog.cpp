@@ -17,13 +17,15 @@ double worksheet_time_step(const Particles& p, double cfl, double dt_old) {
 
 double signal_time_step(const Particles& p, const Pairs& pairs, const Array& v, double cfl) {
     Array v_sig = p.c_s;
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-        const Index i = pairs.i[k], j = pairs.j[k];
-        const double x_ij = p.x[i] - p.x[j];
-        const double w_ij = x_ij != 0.0 ? (v[i] - v[j]) * (x_ij > 0 ? 1.0 : -1.0) : 0.0;
-        const double s = 0.5 * (p.c_s[i] + p.c_s[j]) + 2.0 * std::max(0.0, -w_ij);
-        v_sig[i] = std::max(v_sig[i], s);
-        v_sig[j] = std::max(v_sig[j], s);
+    for (const auto [k, begin, end] : pairs.runs) {
+        for (Index i = begin; i < end; ++i) {
+            const Index j = i + k;
+            if (!interacting(p.x, p.h, i, j)) continue;
+            const double w_ij = v[i] - v[j];   // j is right of i: positive when i gains on j
+            const double s = 0.5 * (p.c_s[i] + p.c_s[j]) + 2.0 * std::max(0.0, w_ij);
+            v_sig[i] = std::max(v_sig[i], s);
+            v_sig[j] = std::max(v_sig[j], s);
+        }
     }
     double dt = std::numeric_limits<double>::infinity();
     for (Index i = p.first; i < p.last; ++i) {

@@ -3,8 +3,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "sph/kernel.hpp"
-
 namespace sph {
 
 Pairs find_pairs(const Array& x, const Array& h) {
@@ -20,17 +18,22 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs) {
             throw std::runtime_error("particles out of order: x[" + std::to_string(i) + "] = " +
                                      std::to_string(x[i]) + " < x[" + std::to_string(i - 1) +
                                      "] = " + std::to_string(x[i - 1]));
-    pairs.i.clear();
-    pairs.j.clear();
     // No pair can be farther apart than the largest reach.
     const double reach_max = kernel_support * h.maxCoeff();
-    for (Index i = 0; i < n; ++i) {
-        for (Index j = i + 1; j < n && x[j] - x[i] < reach_max; ++j) {
-            if (x[j] - x[i] < kernel_support * std::max(h[i], h[j])) {
-                pairs.i.push_back(i);
-                pairs.j.push_back(j);
-            }
-        }
+    pairs.k_max = 0;
+    pairs.count = 0;
+    pairs.runs.clear();
+    for (Index begin = 0; begin < n; begin += Pairs::block) {
+        const Index end = std::min(n, begin + Pairs::block);
+        Index k_block = 0;   // the farthest neighbour of any particle in the block
+        for (Index i = begin; i < end; ++i)
+            for (Index j = i + 1; j < n && x[j] - x[i] < reach_max; ++j)
+                if (interacting(x, h, i, j)) {
+                    ++pairs.count;
+                    k_block = std::max(k_block, j - i);
+                }
+        for (Index k = 1; k <= k_block; ++k) pairs.runs.push_back({k, begin, std::min(end, n - k)});
+        pairs.k_max = std::max(pairs.k_max, k_block);
     }
 }
 

@@ -4,29 +4,46 @@
 // when either particle reaches the other: |x_i - x_j| < 2 max(h_i, h_j).
 //
 // In one dimension the particles stay ordered along x, so the neighbours of i
-// to its right are i+1, i+2, ... up to the first one out of reach: a sorted
-// sweep finds every pair once, in O(N k) for k neighbours, with no tree and no
-// cell list.
+// to its right are i+1, i+2, ... up to the first one out of reach. One sorted
+// sweep, O(N k) for k neighbours, finds how far that goes for every i; the
+// largest offset, k_max, is all the loops need. They visit the pairs
+// (i, i+k) offset by offset, k = 1 ... k_max, each pair once. The few pairs in
+// that band that are out of reach add exactly zero (W and dW vanish beyond
+// 2h), so the sums are those over the interacting pairs, and each offset's
+// loop runs over contiguous arrays, which the compiler vectorises.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
+#include "sph/kernel.hpp"
 #include "sph/particles.hpp"
 
 namespace sph {
 
-// Each interacting pair once, i < j.
 struct Pairs {
-    std::vector<Index> i, j;
-    std::size_t size() const { return i.size(); }
+    // The band's width varies along the tube (compressed gas has more
+    // neighbours), so it is worked out per block of particles, and the loops
+    // run over runs: the pairs (i, i + k) for begin <= i < end, one offset k
+    // at a time.
+    static constexpr Index block = 64;
+    struct Run { Index k, begin, end; };
+    std::vector<Run> runs;
+    Index k_max = 0;   // the widest band
+    Index count = 0;   // how many pairs interact
+    // Per-pair terms of one run, reused by the loops: no allocation per step.
+    Array work_a, work_b, work_c, work_d;
 };
+
+inline bool interacting(const Array& x, const Array& h, Index i, Index j) {
+    return std::abs(x[i] - x[j]) < kernel_support * std::max(h[i], h[j]);
+}
 
 // Throws std::runtime_error naming the first out-of-order particle when x is
 // not sorted (particles that overtook each other: the flow broke down).
 Pairs find_pairs(const Array& x, const Array& h);
 
-// The same into an existing list, reusing its storage: no allocation once the
-// list has grown to size (the solver's loop calls this every step).
+// The same into an existing Pairs, keeping its work arrays.
 void find_pairs(const Array& x, const Array& h, Pairs& pairs);
 
 }  // namespace sph

@@ -27,9 +27,9 @@ inline constexpr Viscosity monaghan_viscosity{1.0, 2.0, 0.01};
 
 inline double Pi_ij(const Viscosity& visc, double x_ij, double v_ij, double h_ij, double c_ij, double rho_ij) {
     const double vx = v_ij * x_ij;
-    if (vx >= 0.0) return 0.0;   // receding (or passing at equal speed): no viscosity
     const double mu_ij = h_ij * vx / (x_ij * x_ij + visc.eta2_over_h2 * h_ij * h_ij);
-    return (-visc.alpha * c_ij * mu_ij + visc.beta * mu_ij * mu_ij) / rho_ij;
+    const double Pi = (-visc.alpha * c_ij * mu_ij + visc.beta * mu_ij * mu_ij) / rho_ij;
+    return vx < 0.0 ? Pi : 0.0;   // receding (or passing at equal speed): no viscosity
 }
 
 }  // namespace sph
