@@ -12,6 +12,15 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 add_compile_options(-Wall -Wextra)
+# The pair loops vectorise; with the machine's own vector width (AVX2, AVX-512)
+# they run about twice as fast as with the x86-64 baseline (SSE2). The course
+# is built where it runs, so this is on; turn it off for a binary that must
+# run on other machines. (ISO C++ mode keeps floating-point contraction off,
+# so results do not depend on it beyond Eigen's own fused multiply-adds.)
+option(SPH_NATIVE "Compile for this machine's CPU (-march=native)" ON)
+if(SPH_NATIVE)
+  add_compile_options(-march=native -mno-avx512f)
+endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # Every dependency is a Debian 12 package (see README.md).
@@ -62,7 +71,7 @@ target_link_libraries(sph PUBLIC Eigen3::Eigen
   PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype tomlplusplus::tomlplusplus)
 
 # The `sph` command: scenes from TOML files (scenes/), run from the command line.
-add_executable(sph_command src/cli/sph.cpp)
+add_executable(sph_command src/cli/sph.cpp src/cli/bench.cpp)
 set_target_properties(sph_command PROPERTIES OUTPUT_NAME sph)
 target_link_libraries(sph_command PRIVATE sph CLI11::CLI11)
 

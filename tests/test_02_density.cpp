@@ -110,7 +110,9 @@ TEST_CASE("the sorted sweep's band holds exactly the brute-force pairs") {
     for (int trial = 0; trial < 20; ++trial) {
         const int n = 50 + trial * 17;
         sph::Array x(n), h(n);
-        for (int i = 0; i < n; ++i) { x[i] = u(rng); h[i] = 0.002 + 0.02 * u(rng); }
+        // Odd trials: one h for all (the sweep's two-pointer path); even: each its own.
+        const double h_all = 0.002 + 0.02 * u(rng);
+        for (int i = 0; i < n; ++i) { x[i] = u(rng); h[i] = trial % 2 ? h_all : 0.002 + 0.02 * u(rng); }
         std::sort(x.data(), x.data() + n);
         if (trial == 0) x[5] = x[4];   // a tie is ordered too
         std::set<std::pair<sph::Index, sph::Index>> brute, band;

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "bench.hpp"
 #include "plot/figure.hpp"
 #include "sph/figures.hpp"
 #include "sph/scene.hpp"
@@ -263,6 +264,12 @@ int main(int argc, char** argv) {
 
     auto* list = app.add_subcommand("list", "list the preset scenes");
 
+    auto* bench = app.add_subcommand("bench", "speed against error on the worksheet problem (writes figures/speed_vs_error.*)");
+    bool quick = false;
+    std::string bench_out = SPH_FIGURES_DIR;
+    bench->add_flag("--quick", quick, "N up to 4000 instead of 64000 (a minute instead of twenty)");
+    bench->add_option("--out", bench_out, "folder for speed_vs_error.{png,csv,md} (default: figures/)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -270,6 +277,19 @@ int main(int argc, char** argv) {
         return status == 0 ? 0 : 2;
     }
 
+    if (bench->parsed()) {
+        try {
+            check_writable_dir("--out", bench_out);
+            fs::create_directories(bench_out);
+            return sph_cli::bench(quick, bench_out);
+        } catch (const BadInput& e) {
+            std::fprintf(stderr, "sph: error: %s\n", e.what());
+            return 2;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "sph: error: %s\n", e.what());
+            return 1;
+        }
+    }
     if (list->parsed()) {
         for (const auto& [name, description] : sph::list_presets()) std::printf("%-22s %s\n", name.c_str(), description.c_str());
         return 0;

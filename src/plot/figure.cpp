@@ -16,6 +16,7 @@ constexpr int label_size = 20;
 constexpr int title_size = 21;
 constexpr int figure_title_size = 23;
 constexpr int legend_size = 17;
+constexpr int point_label_size = 14;
 constexpr int tick_length = 6;
 
 constexpr Rgb text_colour{30, 30, 30};
@@ -31,11 +32,13 @@ Font& font() {
 
 struct Range { double lo, hi; };
 
-Range data_range(const Panel& p, bool along_x) {
+double transform(double v, bool log) { return log ? (v > 0.0 ? std::log10(v) : NAN) : v; }
+
+Range data_range(const Panel& p, bool along_x, bool log) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const auto& s : p.series)
         for (double v : along_x ? s.x : s.y)
-            if (std::isfinite(v)) { lo = std::min(lo, v); hi = std::max(hi, v); }
+            if (const double t = transform(v, log); std::isfinite(t)) { lo = std::min(lo, t); hi = std::max(hi, t); }
     if (!(lo <= hi)) return {0.0, 1.0};
     if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
         const double d = std::max(0.1 * std::abs(hi), 0.5);
@@ -46,11 +49,12 @@ Range data_range(const Panel& p, bool along_x) {
     return {lo - m, hi + m};
 }
 
+// An axis's range, in transformed units (log10 for a log axis).
 Range axis_range(const Panel& p, const Axis& a, bool along_x) {
-    Range r = data_range(p, along_x);
+    Range r = data_range(p, along_x, a.log);
     if (p.heatmap) r = along_x ? Range{p.heatmap->x_min, p.heatmap->x_max} : Range{p.heatmap->y_min, p.heatmap->y_max};
-    if (a.min) r.lo = *a.min;
-    if (a.max) r.hi = *a.max;
+    if (a.min) r.lo = transform(*a.min, a.log);
+    if (a.max) r.hi = transform(*a.max, a.log);
     return r;
 }
 
@@ -58,22 +62,28 @@ Range axis_range(const Panel& p, const Axis& a, bool along_x) {
 struct Layout {
     Rect plot;
     Range xr, yr;
-    std::vector<double> xt, yt;
-    double px(double x) const { return plot.x0 + (x - xr.lo) / (xr.hi - xr.lo) * (plot.x1 - plot.x0); }
-    double py(double y) const { return plot.y1 - (y - yr.lo) / (yr.hi - yr.lo) * (plot.y1 - plot.y0); }
+    bool xlog = false, ylog = false;
+    std::vector<double> xt, yt;   // tick values (data units)
+    double px(double x) const { return plot.x0 + (transform(x, xlog) - xr.lo) / (xr.hi - xr.lo) * (plot.x1 - plot.x0); }
+    double py(double y) const { return plot.y1 - (transform(y, ylog) - yr.lo) / (yr.hi - yr.lo) * (plot.y1 - plot.y0); }
 };
 
 double tick_step(const std::vector<double>& t) { return t.size() > 1 ? t[1] - t[0] : 1.0; }
+
+std::string label_of(double v, const std::vector<double>& ticks, bool log) {
+    return log ? log_tick_label(v) : tick_label(v, tick_step(ticks));
+}
 
 Layout lay_out(const Panel& p, Rect cell) {
     Layout L;
     L.xr = axis_range(p, p.x, true);
     L.yr = axis_range(p, p.y, false);
-    L.xt = nice_ticks(L.xr.lo, L.xr.hi, 7);
-    L.yt = nice_ticks(L.yr.lo, L.yr.hi, 6);
+    L.xlog = p.x.log;
+    L.ylog = p.y.log;
+    L.xt = L.xlog ? log_ticks(std::pow(10.0, L.xr.lo), std::pow(10.0, L.xr.hi)) : nice_ticks(L.xr.lo, L.xr.hi, 7);
+    L.yt = L.ylog ? log_ticks(std::pow(10.0, L.yr.lo), std::pow(10.0, L.yr.hi)) : nice_ticks(L.yr.lo, L.yr.hi, 6);
     int widest = 0;
-    for (double v : L.yt)
-        widest = std::max(widest, font().render(tick_label(v, tick_step(L.yt)), tick_size).width);
+    for (double v : L.yt) widest = std::max(widest, font().render(label_of(v, L.yt, L.ylog), tick_size).width);
     const int text_h = font().render("0", tick_size).height;
     const int label_h = font().render("x", label_size).height;
     const int title_h = p.title.empty() ? 0 : font().render(p.title, title_size, true).height;
@@ -247,24 +257,29 @@ void draw_heatmap(Image& image, const Heatmap& h, const Layout& L) {
 
 void draw_panel_text(Image& image, const Panel& p, const Layout& L) {
     const Rect& r = L.plot;
-    const double xs = tick_step(L.xt), ys = tick_step(L.yt);
     for (double t : L.xt)
-        draw_text(image, font().render(tick_label(t, xs), tick_size), int(std::floor(L.px(t))) + 1,
+        draw_text(image, font().render(label_of(t, L.xt, L.xlog), tick_size), int(std::floor(L.px(t))) + 1,
                   r.y1 + tick_length + 4, Align::centre, Align::start, text_colour);
     for (double t : L.yt)
-        draw_text(image, font().render(tick_label(t, ys), tick_size), r.x0 - tick_length - 5,
+        draw_text(image, font().render(label_of(t, L.yt, L.ylog), tick_size), r.x0 - tick_length - 5,
                   int(std::floor(L.py(t))) + 1, Align::end, Align::centre, text_colour);
     const auto xl = font().render(p.x.label, label_size);
     draw_text(image, xl, (r.x0 + r.x1) / 2, r.y1 + tick_length + 4 + font().render("0", tick_size).height + 6,
               Align::centre, Align::start, text_colour);
     int widest = 0;
-    for (double t : L.yt) widest = std::max(widest, font().render(tick_label(t, ys), tick_size).width);
+    for (double t : L.yt) widest = std::max(widest, font().render(label_of(t, L.yt, L.ylog), tick_size).width);
     const auto yl = font().render(p.y.label, label_size);
     draw_text(image, yl, r.x0 - tick_length - 5 - widest - 10, (r.y0 + r.y1) / 2, Align::end, Align::centre,
               text_colour, true);
     if (!p.title.empty())
         draw_text(image, font().render(p.title, title_size, true), (r.x0 + r.x1) / 2, r.y0 - 10, Align::centre,
                   Align::end, text_colour);
+    for (const auto& s : p.series)
+        for (std::size_t k = 0; k < s.point_labels.size() && k < s.x.size(); ++k)
+            draw_text(image, font().render(s.point_labels[k], point_label_size),
+                      int(L.px(s.x[k])) + (s.labels_below_left ? -7 : 7), int(L.py(s.y[k])) + (s.labels_below_left ? 5 : -5),
+                      s.labels_below_left ? Align::end : Align::start, s.labels_below_left ? Align::start : Align::end,
+                      text_colour);
     const LegendBox lb = legend_box(p, L);
     int row = 0;
     for (const auto& s : p.series) {
@@ -290,11 +305,11 @@ Rgb viridis(double u) {
 }
 
 Series line(std::string label, std::vector<double> x, std::vector<double> y, Rgb colour, float width) {
-    return {std::move(label), std::move(x), std::move(y), Series::Style::line, colour, width, 1.0f};
+    return {std::move(label), std::move(x), std::move(y), Series::Style::line, colour, width, 1.0f, {}, false};
 }
 
 Series markers(std::string label, std::vector<double> x, std::vector<double> y, Rgb colour, float diameter) {
-    return {std::move(label), std::move(x), std::move(y), Series::Style::markers, colour, diameter, 1.0f};
+    return {std::move(label), std::move(x), std::move(y), Series::Style::markers, colour, diameter, 1.0f, {}, false};
 }
 
 Panel& Figure::add_panel(std::string title, std::string x_label, std::string y_label) {
@@ -324,6 +339,31 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
     for (double k = std::ceil(lo / step - 1e-9); k <= std::floor(hi / step + 1e-9); k += 1.0)
         ticks.push_back(k == 0.0 ? 0.0 : inverse > 0.0 ? k / inverse : k * step);
     return ticks;
+}
+
+std::vector<double> log_ticks(double lo, double hi) {
+    std::vector<double> ticks;
+    if (!(lo > 0.0 && hi > lo)) return ticks;
+    const int e0 = int(std::floor(std::log10(lo))), e1 = int(std::ceil(std::log10(hi)));
+    auto within = [&](double v) { return v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9); };
+    int decades = 0;
+    for (int e = e0; e <= e1; ++e) decades += within(std::pow(10.0, e));
+    // Fewer than three powers of ten in view: 2 and 5 times them too.
+    const std::vector<double> mantissas = decades < 3 ? std::vector<double>{1, 2, 5} : std::vector<double>{1};
+    for (int e = e0; e <= e1; ++e)
+        for (double m : mantissas)
+            if (within(m * std::pow(10.0, e))) ticks.push_back(m * std::pow(10.0, e));
+    return ticks;
+}
+
+std::string log_tick_label(double value) {
+    static const char* digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+    const int e = int(std::floor(std::log10(value) + 1e-9));
+    const long mantissa = std::lround(value / std::pow(10.0, e));
+    if (e >= 0 && e <= 3) return std::to_string(std::lround(value));   // 1, 20, 500, 1000
+    std::string power = e < 0 ? "10⁻" : "10";
+    for (char c : std::to_string(std::abs(e))) power += digits[c - '0'];
+    return mantissa == 1 ? power : std::to_string(mantissa) + "·" + power;
 }
 
 std::string tick_label(double value, double step) {

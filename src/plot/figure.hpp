@@ -38,6 +38,8 @@ struct Series {
     Rgb colour = black;
     float size = 2.0f;            // line width or marker diameter, pixels
     float opacity = 1.0f;
+    std::vector<std::string> point_labels;   // optional: a small label beside each point,
+    bool labels_below_left = false;          // above and right of it, or below and left
 };
 
 Series line(std::string label, std::vector<double> x, std::vector<double> y, Rgb colour,
@@ -48,6 +50,7 @@ Series markers(std::string label, std::vector<double> x, std::vector<double> y, 
 struct Axis {
     std::string label;
     std::optional<double> min, max;   // unset: from the data, with a margin
+    bool log = false;                 // logarithmic: ticks at powers of ten (positive data only)
 };
 
 // best: the corner whose legend box covers the fewest data points.
@@ -94,6 +97,10 @@ struct Figure {
 std::vector<double> nice_ticks(double lo, double hi, int target = 6);
 // The label of a tick value with the decimals that the step needs.
 std::string tick_label(double value, double step);
+// Ticks and labels of a logarithmic axis on [lo, hi] (lo > 0): the powers of
+// ten, and 2 and 5 times them when the range spans less than two decades.
+std::vector<double> log_ticks(double lo, double hi);
+std::string log_tick_label(double value);
 
 Image render(const Figure& figure);
 void save_png(const Figure& figure, const std::filesystem::path& path);

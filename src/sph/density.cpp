@@ -18,6 +18,15 @@ void add_pair_densities(const double* __restrict x, const double* __restrict m, 
     for (Index i = begin; i < end; ++i) rho[i + k] += m[i] * W_inv(x[i] - x[i + k], inv_h[i + k]);
 }
 
+// The same when every particle has one h (the worksheet's): W_ij = W_ji, so
+// one kernel value per pair serves both.
+void add_pair_densities_one_h(const double* __restrict x, const double* __restrict m, double inv_h,
+                              double* __restrict W_k, double* __restrict rho, Index k, Index begin, Index end) {
+    for (Index i = begin; i < end; ++i) W_k[i] = W_inv(x[i] - x[i + k], inv_h);
+    for (Index i = begin; i < end; ++i) rho[i] += m[i + k] * W_k[i];
+    for (Index i = begin; i < end; ++i) rho[i + k] += m[i] * W_k[i];
+}
+
 }  // namespace
 
 void summation_density(Particles& p, Pairs& pairs) {
@@ -33,7 +42,13 @@ void summation_density(Particles& p, Pairs& pairs) {
     double* rho = p.rho.data();
     for (Index i = 0; i < n; ++i) rho[i] = m[i] * W_inv(0.0, inv_h[i]);   // self
     // Pair (i, j = i + k), run by run (lesson 02's neighbour search).
-    for (const Pairs::Run run : pairs.runs) add_pair_densities(x, m, inv_h, rho, run.k, run.begin, run.end);
+    if ((p.h == p.h[0]).all()) {
+        pairs.work_b.resize(n);
+        for (const Pairs::Run run : pairs.runs)
+            add_pair_densities_one_h(x, m, inv_h[0], pairs.work_b.data(), rho, run.k, run.begin, run.end);
+    } else {
+        for (const Pairs::Run run : pairs.runs) add_pair_densities(x, m, inv_h, rho, run.k, run.begin, run.end);
+    }
     std::copy(left.begin(), left.end(), rho);
     std::copy(right.begin(), right.end(), rho + p.last);
 }

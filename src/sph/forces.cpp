@@ -16,11 +16,14 @@ using In = const double* __restrict;
 using Out = double* __restrict;
 
 void pair_terms(In x, In h, In v, In c, In rho, Out dW_k, Out v_k, Out Pi_k, Index k, Index begin, Index end,
-                const Viscosity& visc, bool viscous) {
-    for (Index i = begin; i < end; ++i) {
-        dW_k[i] = dW_inv(x[i] - x[i + k], 2.0 / (h[i] + h[i + k]));   // h_ij = (h_i + h_j) / 2
-        v_k[i] = v[i] - v[i + k];
+                const Viscosity& visc, bool viscous, bool one_h) {
+    if (one_h) {   // every h_ij is h: no division
+        const double inv_h = 1.0 / h[0];
+        for (Index i = begin; i < end; ++i) dW_k[i] = dW_inv(x[i] - x[i + k], inv_h);
+    } else {
+        for (Index i = begin; i < end; ++i) dW_k[i] = dW_inv(x[i] - x[i + k], 2.0 / (h[i] + h[i + k]));   // h_ij = (h_i + h_j) / 2
     }
+    for (Index i = begin; i < end; ++i) v_k[i] = v[i] - v[i + k];
     if (!viscous) {
         std::fill(Pi_k + begin, Pi_k + end, 0.0);
         return;
@@ -58,9 +61,10 @@ void compute_forces(Particles& p, Pairs& pairs, const Array& v_n, const Viscosit
     p.a.setZero();
     p.deps.setZero();
     double *dW_k = pairs.work_b.data(), *Pi_k = pairs.work_c.data(), *v_k = pairs.work_d.data();
+    const bool one_h = n > 0 && (p.h == p.h[0]).all();
     for (const Pairs::Run run : pairs.runs) {
         pair_terms(p.x.data(), p.h.data(), v_n.data(), p.c_s.data(), p.rho.data(), dW_k, v_k, Pi_k, run.k, run.begin,
-                   run.end, visc, viscous);
+                   run.end, visc, viscous, one_h);
         add_pair_forces(p.m.data(), pairs.work_a.data(), dW_k, Pi_k, v_k, p.a.data(), p.deps.data(), run.k, run.begin,
                         run.end, pdv);
     }

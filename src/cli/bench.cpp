@@ -1,0 +1,193 @@
+// `sph bench [--quick]`: the worksheet problem to t = 0.2 at N = 125 ... 64000
+// (doubling; --quick stops at 4000) for each solver variant, each timing
+// repeated for a stable median; the L1 density error over [-0.4, 0.4] and
+// over the whole tube, and the order of convergence between rows. Writes
+// speed_vs_error.png (L1 against wall time, log-log), .csv and .md.
+#include "bench.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "plot/figure.hpp"
+#include "sph/atomic_file.hpp"
+#include "sph/scene.hpp"
+#include "sph/scene_run.hpp"
+
+namespace sph_cli {
+namespace {
+
+struct Variant {
+    std::string name;
+    std::vector<std::string> set;   // scene overrides on top of the worksheet preset
+    plot::Rgb colour;
+};
+
+const std::vector<Variant> variants = {
+    {"fixed h = 2 dx (the worksheet's)", {}, plot::vermilion},
+    {"adaptive h = 2 m/ρ (no grad-h terms)", {"physics.smoothing=adaptive"}, plot::blue},
+};
+
+struct Row {
+    std::string variant;
+    int N = 0;
+    long steps = 0;
+    double median = 0, fastest = 0, slowest = 0;   // wall seconds of the stepping
+    double ns_per_particle_step = 0;
+    double L1_window = 0, L1_tube = 0;
+    double order = NAN;   // against the previous row of the same variant
+};
+
+long peak_rss_kib() {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+    return 0;
+}
+
+// Runs one variant at one N often enough for a stable median: at least three
+// times, and until two seconds have been spent (at most fifteen times).
+Row measure(const Variant& v, int N) {
+    sph::SceneOverrides o;
+    o.n = N;
+    o.set = v.set;
+    const sph::Scene sc = sph::load_scene("worksheet", o);
+    const auto exact = sph::exact_solution(sc);
+    std::vector<double> times;
+    sph::SceneRun run;
+    double total = 0;
+    while (times.size() < 3 || (total < 2.0 && times.size() < 15)) {
+        run = sph::run_scene(sc);
+        if (run.stopped) throw std::runtime_error(v.name + " at N = " + std::to_string(N) + ": " + *run.stopped);
+        times.push_back(run.seconds);
+        total += run.seconds;
+    }
+    std::sort(times.begin(), times.end());
+    Row r;
+    r.variant = v.name;
+    r.N = N;
+    r.steps = run.steps;
+    r.median = times[times.size() / 2];
+    r.fastest = times.front();
+    r.slowest = times.back();
+    r.ns_per_particle_step = 1e9 * r.median / (double(run.steps) * N);
+    r.L1_window = sph::l1_error(run.p, *exact, run.t, -0.4, 0.4);
+    r.L1_tube = sph::l1_error(run.p, *exact, run.t, -1e300, 1e300);
+    return r;
+}
+
+// Least-squares slope of log y against log x.
+double fitted_exponent(const std::vector<double>& x, const std::vector<double>& y) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    const double n = double(x.size());
+    for (std::size_t k = 0; k < x.size(); ++k) {
+        const double lx = std::log(x[k]), ly = std::log(y[k]);
+        sx += lx; sy += ly; sxx += lx * lx; sxy += lx * ly;
+    }
+    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+std::string fmt(const char* f, double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, f, v);
+    return b;
+}
+
+}  // namespace
+
+int bench(bool quick, const std::filesystem::path& out_dir) {
+    const int N_max = quick ? 4000 : 64000;
+    std::vector<Row> rows;
+    const long rss_before = peak_rss_kib();
+    std::printf("%-38s %6s %6s %10s %10s %8s %10s %10s %6s\n", "variant", "N", "steps", "median s", "spread s",
+                "ns/p-s", "L1 window", "L1 tube", "order");
+    for (const auto& v : variants) {
+        for (int N = 125; N <= N_max; N *= 2) {
+            Row r = measure(v, N);
+            if (!rows.empty() && rows.back().variant == r.variant)
+                r.order = std::log(rows.back().L1_window / r.L1_window) / std::log(double(r.N) / rows.back().N);
+            std::printf("%-38s %6d %6ld %10.4f %10.4f %8.1f %10.3e %10.3e %6.2f\n", r.variant.c_str(), r.N, r.steps,
+                        r.median, r.slowest - r.fastest, r.ns_per_particle_step, r.L1_window, r.L1_tube, r.order);
+            std::fflush(stdout);
+            rows.push_back(r);
+        }
+    }
+    const long rss_after = peak_rss_kib();
+
+    // Throughput where the target is set: N = 1e5, h = 2 dx, 474 steps (t = 0.002).
+    sph::SceneOverrides o;
+    o.n = 100000;
+    o.t_end = 0.002;
+    const sph::Scene big = sph::load_scene("worksheet", o);
+    std::vector<double> per_step;
+    for (int k = 0; k < 3; ++k) {
+        const auto run = sph::run_scene(big);
+        per_step.push_back(1e9 * run.seconds / (double(run.steps) * 100000));
+    }
+    std::sort(per_step.begin(), per_step.end());
+
+    std::ostringstream summary;
+    summary << "N = 1e5, fixed h = 2 dx, one thread: " << fmt("%.1f", per_step[1]) << " ns per particle-step (median of 3, "
+            << fmt("%.1f", per_step[0]) << " to " << fmt("%.1f", per_step[2]) << ").\n";
+    for (const auto& v : variants) {
+        std::vector<double> n, t;
+        for (const auto& r : rows)
+            if (r.variant == v.name && r.N >= 1000) { n.push_back(r.N); t.push_back(r.median); }
+        if (n.size() >= 2)
+            summary << v.name << ": wall time grows as N^" << fmt("%.2f", fitted_exponent(n, t))
+                    << " (fitted over N >= 1000).\n";
+    }
+    summary << "Peak memory: " << fmt("%.0f", 1024.0 * (rss_after - rss_before) / N_max)
+            << " bytes per particle above the start-up footprint (at N = " << N_max << ").\n";
+    std::printf("\n%s", summary.str().c_str());
+
+    // The data, the table and the figure.
+    sph::write_file_atomically(out_dir / "speed_vs_error.csv", [&](std::ostream& out) {
+        out << "variant,N,steps,wall_median_s,wall_min_s,wall_max_s,ns_per_particle_step,L1_window,L1_tube,order\n";
+        for (const auto& r : rows)
+            out << '"' << r.variant << "\"," << r.N << ',' << r.steps << ',' << r.median << ',' << r.fastest << ','
+                << r.slowest << ',' << r.ns_per_particle_step << ',' << r.L1_window << ',' << r.L1_tube << ','
+                << (std::isfinite(r.order) ? fmt("%.3f", r.order) : "") << '\n';
+    });
+    sph::write_file_atomically(out_dir / "speed_vs_error.md", [&](std::ostream& out) {
+        out << "| variant | N | steps | wall (median) | spread | ns / particle-step | L1 on [-0.4, 0.4] | L1 over the tube | order |\n"
+            << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        for (const auto& r : rows)
+            out << "| " << r.variant << " | " << r.N << " | " << r.steps << " | " << fmt("%.4f s", r.median) << " | "
+                << fmt("%.4f s", r.slowest - r.fastest) << " | " << fmt("%.1f", r.ns_per_particle_step) << " | "
+                << fmt("%.3e", r.L1_window) << " | " << fmt("%.3e", r.L1_tube) << " | "
+                << (std::isfinite(r.order) ? fmt("%.2f", r.order) : "") << " |\n";
+        out << "\n" << summary.str();
+    });
+    plot::Figure fig(1200, 820);
+    fig.metadata = {{"Report", "sph bench"}, {"Problem", "worksheet, t = 0.2"}};
+    auto& p = fig.add_panel("Speed against error: the worksheet problem at t = 0.2", "wall time of the run [s]",
+                            "L1 density error on [−0.4, 0.4]");
+    p.x.log = p.y.log = true;
+    for (const auto& v : variants) {
+        std::vector<double> t, e;
+        std::vector<std::string> labels;
+        for (const auto& r : rows)
+            if (r.variant == v.name) {
+                t.push_back(r.median);
+                e.push_back(r.L1_window);
+                labels.push_back("N=" + std::to_string(r.N));
+            }
+        p.add(plot::line(v.name, t, e, v.colour, 2.5f));
+        p.add(plot::markers("", t, e, v.colour, 9.0f));
+        p.series.back().point_labels = labels;
+        p.series.back().labels_below_left = &v != &variants.front();   // the curves cross: label them on opposite sides
+    }
+    p.legend = plot::Corner::top_right;
+    plot::save_png(fig, out_dir / "speed_vs_error.png");
+    std::printf("wrote %s/speed_vs_error.{png,csv,md}\n", out_dir.c_str());
+    return 0;
+}
+
+}  // namespace sph_cli

@@ -1,0 +1,12 @@
+// `sph bench`: speed against error on the worksheet problem.
+#pragma once
+
+#include <filesystem>
+
+namespace sph_cli {
+
+// Runs the report and writes speed_vs_error.{png,csv,md} into out_dir.
+// Returns the exit status.
+int bench(bool quick, const std::filesystem::path& out_dir);
+
+}  // namespace sph_cli
