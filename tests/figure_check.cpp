@@ -55,4 +55,14 @@ FigureDifference compare_with_expected(const std::string& new_dir, const std::st
     return d;
 }
 
+void check_lesson_figures(const std::string& executable, const std::string& lesson,
+                          const std::vector<std::string>& names) {
+    const std::string dir = run_lesson(executable, lesson);
+    for (const auto& name : names) {
+        const auto d = compare_with_expected(dir, name);
+        INFO(name << ": " << 100.0 * d.fraction << " % of pixels differ; diff image: " << d.diff_path);
+        CHECK(d.fraction <= pixel_fraction);
+    }
+}
+
 }  // namespace sph::test

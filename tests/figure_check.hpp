@@ -36,4 +36,8 @@ std::string run_lesson(const std::string& executable, const std::string& lesson)
 
 FigureDifference compare_with_expected(const std::string& new_dir, const std::string& name);
 
+// Runs the lesson and checks each of its figures against the expected one.
+void check_lesson_figures(const std::string& executable, const std::string& lesson,
+                          const std::vector<std::string>& names);
+
 }  // namespace sph::test

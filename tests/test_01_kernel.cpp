@@ -176,12 +176,7 @@ TEST_CASE("renderer: 1e5 markers, and the parameters in a PNG text chunk") {
 }
 
 TEST_CASE("figures match the committed expected figures") {
-    const std::string dir = sph::test::run_lesson(SPH_LESSON_EXECUTABLE, "lesson01");
-    for (const char* name : {"lesson01_kernel.png", "lesson01_interpolant.png"}) {
-        const auto d = sph::test::compare_with_expected(dir, name);
-        INFO(std::string(name) << ": " << 100.0 * d.fraction << " % of pixels differ; diff image: " << d.diff_path);
-        CHECK(d.fraction <= sph::test::pixel_fraction);
-    }
+    sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson01", {"lesson01_kernel.png", "lesson01_interpolant.png"});
 }
 
 }  // TEST_SUITE

@@ -140,12 +140,7 @@ TEST_CASE("the neighbour search refuses particles out of order") {
 }
 
 TEST_CASE("figures match the committed expected figures") {
-    const std::string dir = sph::test::run_lesson(SPH_LESSON_EXECUTABLE, "lesson02");
-    for (const char* name : {"figure1_density.png", "lesson02_boundaries.png"}) {
-        const auto d = sph::test::compare_with_expected(dir, name);
-        INFO(std::string(name) << ": " << 100.0 * d.fraction << " % of pixels differ; diff image: " << d.diff_path);
-        CHECK(d.fraction <= sph::test::pixel_fraction);
-    }
+    sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson02", {"figure1_density.png", "lesson02_boundaries.png"});
 }
 
 }  // TEST_SUITE

@@ -126,10 +126,7 @@ TEST_CASE("without viscosity the run stops cleanly and says why") {
 }
 
 TEST_CASE("figures match the committed expected figures") {
-    const std::string dir = sph::test::run_lesson(SPH_LESSON_EXECUTABLE, "lesson03");
-    const auto d = sph::test::compare_with_expected(dir, "lesson03_no_viscosity.png");
-    INFO("lesson03_no_viscosity.png: " << 100.0 * d.fraction << " % of pixels differ; diff image: " << d.diff_path);
-    CHECK(d.fraction <= sph::test::pixel_fraction);
+    sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson03", {"lesson03_no_viscosity.png"});
 }
 
 }  // TEST_SUITE

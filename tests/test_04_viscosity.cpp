@@ -95,10 +95,7 @@ TEST_CASE("the shocked gas is smooth: density noise below 0.2 % of rho*R") {
 }
 
 TEST_CASE("figures match the committed expected figures") {
-    const std::string dir = sph::test::run_lesson(SPH_LESSON_EXECUTABLE, "lesson04");
-    const auto d = sph::test::compare_with_expected(dir, "lesson04_viscosity.png");
-    INFO("lesson04_viscosity.png: " << 100.0 * d.fraction << " % of pixels differ; diff image: " << d.diff_path);
-    CHECK(d.fraction <= sph::test::pixel_fraction);
+    sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson04", {"lesson04_viscosity.png"});
 }
 
 }  // TEST_SUITE

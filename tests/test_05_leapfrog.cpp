@@ -146,13 +146,8 @@ TEST_CASE("the particles stay ordered, with rho > 0 and eps >= 0") {
 }
 
 TEST_CASE("figures match the committed expected figures") {
-    const std::string dir = sph::test::run_lesson(SPH_LESSON_EXECUTABLE, "lesson05");
-    for (const char* name : {"figure2_density.png", "figure3_density.png", "figure4_density.png",
-                             "figure5_density.png", "figure6_solution.png"}) {
-        const auto d = sph::test::compare_with_expected(dir, name);
-        INFO(std::string(name) << ": " << 100.0 * d.fraction << " % of pixels differ; diff image: " << d.diff_path);
-        CHECK(d.fraction <= sph::test::pixel_fraction);
-    }
+    sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson05", {"figure2_density.png", "figure3_density.png", "figure4_density.png",
+                                                                  "figure5_density.png", "figure6_solution.png"});
 }
 
 }  // TEST_SUITE

@@ -168,6 +168,24 @@ std::string time_tag(double t) {
     return buf;
 }
 
+// Runs a command; an error becomes one line on stderr and its exit status:
+// 2 for bad input, 1 for anything else.
+template <class Command>
+int exit_status_of(Command command) {
+    try {
+        return command();
+    } catch (const sph::SceneError& e) {
+        std::fprintf(stderr, "sph: error: %s\n", e.what());
+        return 2;
+    } catch (const BadInput& e) {
+        std::fprintf(stderr, "sph: error: %s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "sph: error: %s\n", e.what());
+        return 1;
+    }
+}
+
 int run_command(const std::string& scene_name, const sph::SceneOverrides& overrides, const std::string& out_dir,
                 const std::string& csv, const std::string& png, bool quiet) {
     const sph::Scene sc = sph::load_scene(scene_name, overrides);
@@ -277,37 +295,21 @@ int main(int argc, char** argv) {
         return status == 0 ? 0 : 2;
     }
 
-    if (bench->parsed()) {
-        try {
+    if (bench->parsed())
+        return exit_status_of([&] {
             check_writable_dir("--out", bench_out);
             fs::create_directories(bench_out);
             return sph_cli::bench(quick, bench_out);
-        } catch (const BadInput& e) {
-            std::fprintf(stderr, "sph: error: %s\n", e.what());
-            return 2;
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "sph: error: %s\n", e.what());
-            return 1;
-        }
-    }
+        });
     if (list->parsed()) {
         for (const auto& [name, description] : sph::list_presets()) std::printf("%-22s %s\n", name.c_str(), description.c_str());
         return 0;
     }
-    try {
+    return exit_status_of([&] {
         sph::SceneOverrides overrides;
         if (*n_opt) overrides.n = n;
         if (*t_opt) overrides.t_end = t_end;
         overrides.set = sets;
         return run_command(scene, overrides, out_dir, csv, png, quiet);
-    } catch (const sph::SceneError& e) {
-        std::fprintf(stderr, "sph: error: %s\n", e.what());
-        return 2;
-    } catch (const BadInput& e) {
-        std::fprintf(stderr, "sph: error: %s\n", e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "sph: error: %s\n", e.what());
-        return 1;
-    }
+    });
 }

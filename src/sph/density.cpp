@@ -1,8 +1,5 @@
 #include "sph/density.hpp"
 
-#include <algorithm>
-#include <vector>
-
 #include "sph/kernel.hpp"
 
 namespace sph {
@@ -30,10 +27,12 @@ void add_pair_densities_one_h(const double* __restrict x, const double* __restri
 }  // namespace
 
 void summation_density(Particles& p, Pairs& pairs) {
-    // Boundary particles keep their density: remember theirs, sum for all,
-    // put theirs back (they are few, so this costs nothing).
-    const std::vector<double> left(p.rho.data(), p.rho.data() + p.first);
-    const std::vector<double> right(p.rho.data() + p.last, p.rho.data() + p.size());
+    // Boundary particles keep their density: remember theirs (in a work
+    // array: no allocation), sum for all, put theirs back.
+    const Index left = p.first, right = p.size() - p.last;
+    pairs.work_e.resize(left + right);
+    pairs.work_e.head(left) = p.rho.head(left);
+    pairs.work_e.tail(right) = p.rho.tail(right);
     const Index n = p.size();
     const double* x = p.x.data();
     const double* m = p.m.data();
@@ -49,8 +48,8 @@ void summation_density(Particles& p, Pairs& pairs) {
     } else {
         for (const Pairs::Run run : pairs.runs) add_pair_densities(x, m, inv_h, rho, run.k, run.begin, run.end);
     }
-    std::copy(left.begin(), left.end(), rho);
-    std::copy(right.begin(), right.end(), rho + p.last);
+    p.rho.head(left) = pairs.work_e.head(left);
+    p.rho.tail(right) = pairs.work_e.tail(right);
 }
 
 }  // namespace sph

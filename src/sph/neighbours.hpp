@@ -32,7 +32,7 @@ struct Pairs {
     Index k_max = 0;   // the widest band
     Index count = 0;   // how many pairs interact
     // Per-pair terms of one run, reused by the loops: no allocation per step.
-    Array work_a, work_b, work_c, work_d;
+    Array work_a, work_b, work_c, work_d, work_e;
 };
 
 inline bool interacting(const Array& x, const Array& h, Index i, Index j) {
