@@ -28,7 +28,7 @@ Outcome run_preset(const std::string& name) {
     out.run = sph::run_scene(out.scene);
     if (const auto exact = sph::exact_solution(out.scene)) {
         const auto [lo, hi] = sph::error_window(out.scene, out.run.t);
-        out.L1 = sph::l1_error(out.run.p, *exact, out.run.t, lo, hi);
+        out.L1 = sph::l1_density_error(out.run.p, *exact, out.run.t, lo, hi);
     }
     return out;
 }
@@ -88,7 +88,7 @@ TEST_CASE("the worksheet preset is lesson 05's run") {
     CHECK(run.steps == 475);
     const auto exact = sph::exact_solution(sc);
     REQUIRE(exact.has_value());
-    CHECK(sph::l1_error(run.p, *exact, run.t, -0.4, 0.4) == doctest::Approx(6.768e-3).epsilon(1e-3));
+    CHECK(sph::l1_density_error(run.p, *exact, run.t, -0.4, 0.4) == doctest::Approx(6.768e-3).epsilon(1e-3));
 }
 
 TEST_CASE("domain = \"auto\" holds just the gas the waves reach") {

@@ -77,8 +77,8 @@ Row measure(const Variant& v, int N) {
     r.fastest = times.front();
     r.slowest = times.back();
     r.ns_per_particle_step = 1e9 * r.median / (double(run.steps) * N);
-    r.L1_window = sph::l1_error(run.p, *exact, run.t, -0.4, 0.4);
-    r.L1_tube = sph::l1_error(run.p, *exact, run.t, -1e300, 1e300);
+    r.L1_window = sph::l1_density_error(run.p, *exact, run.t, -0.4, 0.4);
+    r.L1_tube = sph::l1_density_error(run.p, *exact, run.t, -1e300, 1e300);
     return r;
 }
 

@@ -236,8 +236,8 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
     if (ex) {
         const auto [lo, hi] = sph::error_window(sc, run.t);
         k += std::snprintf(line + k, sizeof line - k, ", L1(rho) = %.4g on [%.4g, %.4g], %.4g over the tube",
-                           sph::l1_error(run.p, *ex, run.t, lo, hi), lo, hi,
-                           sph::l1_error(run.p, *ex, run.t, -1e300, 1e300));
+                           sph::l1_density_error(run.p, *ex, run.t, lo, hi), lo, hi,
+                           sph::l1_density_error(run.p, *ex, run.t, -1e300, 1e300));
     } else {
         k += std::snprintf(line + k, sizeof line - k, ", no exact solution");
     }

@@ -33,7 +33,7 @@ std::vector<char32_t> decode_utf8(const std::string& s) {
     for (std::size_t i = 0; i < s.size();) {
         const unsigned char c = s[i];
         int extra = c < 0x80 ? 0 : (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : -1;
-        if (extra < 0 || i + extra >= s.size() + 1 || (extra > 0 && i + extra > s.size() - 1)) {
+        if (extra < 0 || i + extra >= s.size()) {   // not a lead byte, or cut short
             out.push_back(0xFFFD);
             ++i;
             continue;

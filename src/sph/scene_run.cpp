@@ -125,10 +125,6 @@ std::pair<double, double> error_window(const Scene& sc, double t) {
     return {lo + 0.1 * (hi - lo), hi - 0.1 * (hi - lo)};
 }
 
-double l1_error(const Particles& p, const ExactRiemann& exact, double t, double x_lo, double x_hi) {
-    return l1_density_error(p, exact, t, x_lo, x_hi);
-}
-
 SceneRun run_scene(const Scene& sc, const std::function<void(const SceneRun&)>& at_output,
                    const std::function<void(const Particles&, double)>& after_step) {
     SceneRun run;

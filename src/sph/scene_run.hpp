@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "sph/errors.hpp"
 #include "sph/leapfrog.hpp"
 #include "sph/particles.hpp"
 #include "sph/riemann.hpp"
@@ -44,8 +45,5 @@ SceneRun run_scene(const Scene& scene, const std::function<void(const SceneRun&)
 // whose ends move with the end states' velocities ([-0.4, 0.4] for the
 // worksheet).
 std::pair<double, double> error_window(const Scene& scene, double t);
-
-// The L1 density error over the real particles in [x_lo, x_hi].
-double l1_error(const Particles& p, const ExactRiemann& exact, double t, double x_lo, double x_hi);
 
 }  // namespace sph
