@@ -8,6 +8,7 @@
 
 #include "sph/conserved.hpp"
 #include "sph/integrate.hpp"
+#include "sph/leapfrog.hpp"
 #include "sph/scene.hpp"
 #include "sph/scene_run.hpp"
 
@@ -73,6 +74,23 @@ TEST_CASE("blast_waves: reflecting walls keep the mass and stop the gas at the w
     // Every particle is still between the walls.
     CHECK(o.run.p.x.segment(o.run.p.first, small_n).minCoeff() > 0.0);
     CHECK(o.run.p.x.segment(o.run.p.first, small_n).maxCoeff() < 1.0);
+}
+
+TEST_CASE("the time-step floor stops a run instead of letting it crawl") {
+    // A floor above the step the worksheet needs: the first step is refused,
+    // with the time, the step and the floor in the diagnosis, and the state
+    // is the one it started from.
+    auto p = sph::make_particles(sph::worksheet_tube, 200, 2.0, sph::Boundary::fixed);
+    sph::Pairs pairs;
+    sph::update_density(p, 1.4, pairs);
+    const sph::Array x0 = p.x;
+    sph::LeapFrog clock;
+    clock.dt_min = 0.01;   // the CFL step here is about 0.002
+    const auto why = sph::advance_to(p, pairs, clock, 0.2, 1.4, sph::monaghan_viscosity);
+    REQUIRE(why.has_value());
+    CHECK(why->find("time step fell") != std::string::npos);
+    CHECK(clock.steps == 0);
+    CHECK((p.x == x0).all());
 }
 
 TEST_CASE("every preset in scenes/ is covered here") {
