@@ -140,13 +140,20 @@ private:
     std::map<std::string, Override> overrides_;
 };
 
+// "string", "integer", "table", ...: toml++'s own name of a node's type.
+std::string type_name(const toml::node& n) {
+    std::ostringstream out;
+    out << n.type();
+    return out.str();
+}
+
 double number(const Source& s, const std::string& key, const std::optional<double>& fallback = std::nullopt) {
     const toml::node* n = s.get(key);
     if (!n) {
         if (fallback) return *fallback;
         s.fail(key, "missing: expected a number");
     }
-    if (!n->is_number()) s.fail(key, std::string("expected a number, got ") + std::string(toml::impl::node_type_friendly_names[size_t(n->type())]));
+    if (!n->is_number()) s.fail(key, "expected a number, got " + type_name(*n));
     const double v = n->value<double>().value();
     if (!std::isfinite(v)) s.fail(key, "expected a finite number, got " + std::to_string(v));
     return v;
@@ -158,7 +165,7 @@ std::string text(const Source& s, const std::string& key, const std::optional<st
         if (fallback) return *fallback;
         s.fail(key, "missing: expected a string");
     }
-    if (!n->is_string()) s.fail(key, std::string("expected a string, got ") + std::string(toml::impl::node_type_friendly_names[size_t(n->type())]));
+    if (!n->is_string()) s.fail(key, "expected a string, got " + type_name(*n));
     return n->value<std::string>().value();
 }
 
