@@ -31,6 +31,7 @@ struct Variant {
 const std::vector<Variant> variants = {
     {"fixed h = 2 dx (the worksheet's)", {}, plot::vermilion},
     {"adaptive h = 2 m/ρ (no grad-h terms)", {"physics.smoothing=adaptive"}, plot::blue},
+    {"adaptive h, lagged (one sum a step)", {"physics.smoothing=lagged"}, plot::green},
 };
 
 struct Row {
@@ -167,7 +168,8 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
     });
     plot::Figure fig(1200, 820);
     fig.metadata = {{"Report", "sph bench"}, {"Problem", "worksheet, t = 0.2"}};
-    auto& p = fig.add_panel("Speed against error: the worksheet problem at t = 0.2", "wall time of the run [s]",
+    auto& p = fig.add_panel("Speed against error, the worksheet problem at t = 0.2 (points: N doubling from 125)",
+                            "wall time of the run [s]",
                             "L1 density error on [−0.4, 0.4]");
     p.x.log = p.y.log = true;
     for (const auto& v : variants) {
@@ -182,7 +184,11 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
         p.add(plot::line(v.name, t, e, v.colour, 2.5f));
         p.add(plot::markers("", t, e, v.colour, 9.0f));
         p.series.back().point_labels = labels;
-        p.series.back().labels_below_left = &v != &variants.front();   // the curves cross: label them on opposite sides
+        // The curves cross and run close: the first is labelled above, the
+        // last below, the ones between not (their points are in the same N
+        // order, left to right).
+        p.series.back().labels_below_left = &v == &variants.back();
+        if (&v != &variants.front() && &v != &variants.back()) p.series.back().point_labels.clear();
     }
     p.legend = plot::Corner::top_right;
     plot::save_png(fig, out_dir / "speed_vs_error.png");

@@ -48,6 +48,7 @@ void rebuild_ghosts(Particles& p) {
     q.wall_lo = p.wall_lo;
     q.wall_hi = p.wall_hi;
     q.adaptive_eta = p.adaptive_eta;
+    q.h_passes = p.h_passes;
     q.first = nl;
     q.last = nl + n;
     for (Array* a : {&q.x, &q.v, &q.m, &q.rho, &q.eps, &q.h, &q.P, &q.c_s, &q.a, &q.deps}) a->setZero(total);

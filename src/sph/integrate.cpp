@@ -17,13 +17,18 @@ Pairs update_density(Particles& p, double gamma) {
 }
 
 void update_density(Particles& p, double gamma, Pairs& pairs) {
+    const Index f = p.first, n = p.real_count();
+    // Lagged adaptive h (scenes): h from the density of the step before, and
+    // one sum. Cheap, but a step behind where the density changes fast.
+    if (p.adaptive_eta > 0.0 && p.h_passes == 0)
+        p.h.segment(f, n) = p.adaptive_eta * p.m.segment(f, n) / p.rho.segment(f, n);
     rebuild_ghosts(p);                 // scenes' walls; nothing for the lessons
     find_pairs(p.x, p.h, pairs);
     summation_density(p, pairs);
-    // Adaptive h (scenes): h = eta m / rho and the density again, twice; the
-    // fixed point converges fast because rho depends weakly on h.
-    for (int pass = 0; pass < 2 && p.adaptive_eta > 0.0; ++pass) {
-        const Index f = p.first, n = p.real_count();
+    // Iterated adaptive h (scenes): h = eta m / rho and the density again,
+    // h_passes times; the fixed point converges fast because rho depends
+    // weakly on h.
+    for (int pass = 0; pass < p.h_passes && p.adaptive_eta > 0.0; ++pass) {
         p.h.segment(f, n) = p.adaptive_eta * p.m.segment(f, n) / p.rho.segment(f, n);
         rebuild_ghosts(p);   // ghosts take their sources' new h
         find_pairs(p.x, p.h, pairs);

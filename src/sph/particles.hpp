@@ -41,6 +41,7 @@ struct Particles {
     // Scenes may let h follow the density, h_i = eta m_i / rho_i (eta > 0),
     // instead of keeping it fixed (eta = 0, the worksheet's way).
     double adaptive_eta = 0.0;
+    int h_passes = 2;   // adaptive h: passes of h = eta m/rho per step (0: h lags a step)
 
     Index size() const { return x.size(); }
     Index real_count() const { return last - first; }

@@ -325,7 +325,9 @@ Scene load_scene(const std::string& name_or_path, const SceneOverrides& override
         ph.max_steps = long(m->value<std::int64_t>().value());
         if (ph.max_steps < 1) s.fail("physics.max_steps", "must be >= 1");
     }
-    ph.adaptive_h = choice<bool>(s, "physics.smoothing", {{"adaptive", true}, {"fixed", false}}, true);
+    const int smoothing = choice<int>(s, "physics.smoothing", {{"adaptive", 0}, {"lagged", 1}, {"fixed", 2}}, 0);
+    ph.adaptive_h = smoothing != 2;
+    ph.lagged_h = smoothing == 1;
 
     // The domain from the waves: just the gas that the exact solution's
     // outermost waves reach by t_end, plus 10 % of the span on each side.

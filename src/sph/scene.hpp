@@ -31,7 +31,8 @@ struct Physics {
     TimeStep timestep = TimeStep::signal;
     bool pdv_energy = true;      // energy = "pdv" (default) or "symmetric" (eq. (12))
     long max_steps = 10'000'000; // the guard against a run that never ends
-    bool adaptive_h = true;      // smoothing = "adaptive" (default, h = h_over_dx m/rho) or "fixed"
+    bool adaptive_h = true;      // smoothing = "adaptive" (default, h = h_over_dx m/rho), "lagged" or "fixed"
+    bool lagged_h = false;       // smoothing = "lagged": h from the step before's density
 };
 
 struct Scene {

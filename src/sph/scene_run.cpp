@@ -100,6 +100,7 @@ Particles make_particles(const Scene& sc) {
         p.wall_hi = sc.x_max;
     }
     if (sc.physics.adaptive_h) p.adaptive_eta = sc.physics.h_over_dx;
+    if (sc.physics.lagged_h) p.h_passes = 0;
     return p;
 }
 
