@@ -30,6 +30,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Freetype REQUIRED)
+find_package(OpenMP REQUIRED)   # GCC's libgomp: the optional threads of the pair loops
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_file(SPH_FONT_REGULAR DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED NO_DEFAULT_PATH)
@@ -67,7 +68,7 @@ target_compile_options(sph PRIVATE -fno-trapping-math)
 target_compile_definitions(sph
   PRIVATE SPH_FONT_REGULAR="${SPH_FONT_REGULAR}" SPH_FONT_BOLD="${SPH_FONT_BOLD}"
   PUBLIC SPH_FIGURES_DIR="${SPH_FIGURES_DIR}" SPH_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
-target_link_libraries(sph PUBLIC Eigen3::Eigen
+target_link_libraries(sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype tomlplusplus::tomlplusplus)
 
 # The `sph` command: scenes from TOML files (scenes/), run from the command line.

@@ -93,6 +93,27 @@ TEST_CASE("the time-step floor stops a run instead of letting it crawl") {
     CHECK((p.x == x0).all());
 }
 
+TEST_CASE("OpenMP threads do not change the results, to the last bit") {
+    // The pair loops run even blocks, then odd blocks; blocks of one parity
+    // write disjoint particles, so every sum is made in the same order with
+    // one thread or two.
+    for (const char* smoothing : {"fixed", "adaptive"}) {
+        sph::SceneOverrides o;
+        o.n = 4000;
+        o.t_end = 0.05;
+        o.set = {std::string("physics.smoothing=") + smoothing};
+        const auto sc = sph::load_scene("worksheet", o);
+        const auto one = sph::run_scene(sc, {}, {}, 1);
+        const auto two = sph::run_scene(sc, {}, {}, 2);
+        REQUIRE_FALSE(one.stopped.has_value());
+        CHECK(one.steps == two.steps);
+        CHECK((one.p.x == two.p.x).all());
+        CHECK((one.p.rho == two.p.rho).all());
+        CHECK((one.p.eps == two.p.eps).all());
+        CHECK((one.v == two.v).all());
+    }
+}
+
 TEST_CASE("every preset in scenes/ is covered here") {
     const auto presets = sph::list_presets();
     CHECK(presets.size() == 9);

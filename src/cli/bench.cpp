@@ -126,16 +126,18 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
     o.n = 100000;
     o.t_end = 0.002;
     const sph::Scene big = sph::load_scene("worksheet", o);
-    std::vector<double> per_step;
-    for (int k = 0; k < 3; ++k) {
-        const auto run = sph::run_scene(big);
-        per_step.push_back(1e9 * run.seconds / (double(run.steps) * 100000));
-    }
-    std::sort(per_step.begin(), per_step.end());
-
     std::ostringstream summary;
-    summary << "N = 1e5, fixed h = 2 dx, one thread: " << fmt("%.1f", per_step[1]) << " ns per particle-step (median of 3, "
-            << fmt("%.1f", per_step[0]) << " to " << fmt("%.1f", per_step[2]) << ").\n";
+    for (int threads : {1, 2}) {
+        std::vector<double> per_step;
+        for (int k = 0; k < 3; ++k) {
+            const auto run = sph::run_scene(big, {}, {}, threads);
+            per_step.push_back(1e9 * run.seconds / (double(run.steps) * 100000));
+        }
+        std::sort(per_step.begin(), per_step.end());
+        summary << "N = 1e5, fixed h = 2 dx, " << threads << (threads == 1 ? " thread: " : " threads (OpenMP): ")
+                << fmt("%.1f", per_step[1]) << " ns per particle-step (median of 3, " << fmt("%.1f", per_step[0])
+                << " to " << fmt("%.1f", per_step[2]) << ").\n";
+    }
     for (const auto& v : variants) {
         std::vector<double> n, t;
         for (const auto& r : rows)

@@ -187,7 +187,7 @@ int exit_status_of(Command command) {
 }
 
 int run_command(const std::string& scene_name, const sph::SceneOverrides& overrides, const std::string& out_dir,
-                const std::string& csv, const std::string& png, bool quiet) {
+                const std::string& csv, const std::string& png, bool quiet, int threads) {
     const sph::Scene sc = sph::load_scene(scene_name, overrides);
     if (!csv.empty()) check_writable_file("--csv", csv);
     if (!png.empty()) check_writable_file("--png", png);
@@ -210,7 +210,7 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
         if (recording) spacetime.record(p, t);
     };
     if (recording) spacetime.record(sph::make_particles(sc), 0.0);
-    sph::SceneRun run = sph::run_scene(sc, at_output, after_step);
+    sph::SceneRun run = sph::run_scene(sc, at_output, after_step, threads);
     progress.finish();
 
     const std::string note = run.stopped ? " (last good state)" : "";
@@ -279,6 +279,9 @@ int main(int argc, char** argv) {
     run->add_option("--png", png, "the final state as a four-panel figure (rho, v, P, eps)");
     run->add_option("--set", sets, "override a scene key, e.g. --set physics.alpha=0.5 (repeatable)");
     run->add_flag("--quiet", quiet, "no progress bar");
+    int threads = 1;
+    run->add_option("--threads", threads, "OpenMP threads for the pair loops (default 1; same results for any number)")
+        ->check(CLI::Range(1, 256));
 
     auto* list = app.add_subcommand("list", "list the preset scenes");
 
@@ -310,6 +313,6 @@ int main(int argc, char** argv) {
         if (*n_opt) overrides.n = n;
         if (*t_opt) overrides.t_end = t_end;
         overrides.set = sets;
-        return run_command(scene, overrides, out_dir, csv, png, quiet);
+        return run_command(scene, overrides, out_dir, csv, png, quiet, threads);
     });
 }

@@ -43,10 +43,12 @@ void summation_density(Particles& p, Pairs& pairs) {
     // Pair (i, j = i + k), run by run (lesson 02's neighbour search).
     if ((p.h == p.h[0]).all()) {
         pairs.work_b.resize(n);
-        for (const Pairs::Run run : pairs.runs)
-            add_pair_densities_one_h(x, m, inv_h[0], pairs.work_b.data(), rho, run.k, run.begin, run.end);
+        double* W_k = pairs.work_b.data();
+        pairs.for_each_run([=](const Pairs::Run& run) {
+            add_pair_densities_one_h(x, m, inv_h[0], W_k, rho, run.k, run.begin, run.end);
+        });
     } else {
-        for (const Pairs::Run run : pairs.runs) add_pair_densities(x, m, inv_h, rho, run.k, run.begin, run.end);
+        pairs.for_each_run([=](const Pairs::Run& run) { add_pair_densities(x, m, inv_h, rho, run.k, run.begin, run.end); });
     }
     p.rho.head(left) = pairs.work_e.head(left);
     p.rho.tail(right) = pairs.work_e.tail(right);

@@ -62,12 +62,13 @@ void compute_forces(Particles& p, Pairs& pairs, const Array& v_n, const Viscosit
     p.deps.setZero();
     double *dW_k = pairs.work_b.data(), *Pi_k = pairs.work_c.data(), *v_k = pairs.work_d.data();
     const bool one_h = n > 0 && (p.h == p.h[0]).all();
-    for (const Pairs::Run run : pairs.runs) {
-        pair_terms(p.x.data(), p.h.data(), v_n.data(), p.c_s.data(), p.rho.data(), dW_k, v_k, Pi_k, run.k, run.begin,
-                   run.end, visc, viscous, one_h);
-        add_pair_forces(p.m.data(), pairs.work_a.data(), dW_k, Pi_k, v_k, p.a.data(), p.deps.data(), run.k, run.begin,
-                        run.end, pdv);
-    }
+    const double *x = p.x.data(), *h = p.h.data(), *c = p.c_s.data(), *rho = p.rho.data(), *m = p.m.data();
+    const double *v = v_n.data(), *Pr2 = pairs.work_a.data();
+    double *a = p.a.data(), *deps = p.deps.data();
+    pairs.for_each_run([=, &visc](const Pairs::Run& run) {
+        pair_terms(x, h, v, c, rho, dW_k, v_k, Pi_k, run.k, run.begin, run.end, visc, viscous, one_h);
+        add_pair_forces(m, Pr2, dW_k, Pi_k, v_k, a, deps, run.k, run.begin, run.end, pdv);
+    });
     // Boundary particles are held fixed: they push, but nothing moves or heats them.
     p.a.head(p.first).setZero();
     p.deps.head(p.first).setZero();

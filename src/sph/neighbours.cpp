@@ -23,6 +23,7 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs) {
     pairs.k_max = 0;
     pairs.count = 0;
     pairs.runs.clear();
+    pairs.block_runs.assign(1, 0);
     // With one h for all, particle i's neighbours to the right end just before
     // the first particle out of reach, and that end only moves right as i
     // does: one pass of two pointers, O(N). Otherwise each pair is tested.
@@ -46,6 +47,7 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs) {
                 }
         }
         for (Index k = 1; k <= k_block; ++k) pairs.runs.push_back({k, begin, std::min(end, n - k)});
+        pairs.block_runs.push_back(pairs.runs.size());
         pairs.k_max = std::max(pairs.k_max, k_block);
     }
 }

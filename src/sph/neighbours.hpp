@@ -29,10 +29,37 @@ struct Pairs {
     static constexpr Index block = 64;
     struct Run { Index k, begin, end; };
     std::vector<Run> runs;
+    std::vector<std::size_t> block_runs;   // block b's runs: runs[block_runs[b]] ... runs[block_runs[b + 1] - 1]
     Index k_max = 0;   // the widest band
     Index count = 0;   // how many pairs interact
+    int threads = 1;   // OpenMP threads for the pair loops (1: none)
     // Per-pair terms of one run, reused by the loops: no allocation per step.
     Array work_a, work_b, work_c, work_d, work_e;
+
+    // Calls work(run) for every run, chunk by chunk (32 blocks, 2048
+    // particles): the even chunks first, then the odd ones, each chunk's
+    // blocks in order. A chunk's pairs reach at most into the next chunk
+    // (k <= block), so chunks of one parity write disjoint particles and may
+    // run in parallel, and every particle's sums are made in the same order
+    // whatever the number of threads: the results do not depend on it.
+    static constexpr Index chunk = 32;   // blocks
+    template <class Work>
+    void for_each_run(Work work) const {
+        const Index blocks = Index(block_runs.size()) - 1, chunks = (blocks + chunk - 1) / chunk;
+        auto do_chunk = [&](Index c) {
+            const std::size_t first = block_runs[std::size_t(c * chunk)];
+            const std::size_t last = block_runs[std::size_t(std::min(blocks, (c + 1) * chunk))];
+            for (std::size_t r = first; r < last; ++r) work(runs[r]);
+        };
+        for (Index parity = 0; parity < 2; ++parity) {
+            if (threads > 1 && k_max <= block) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+                for (Index c = parity; c < chunks; c += 2) do_chunk(c);
+            } else {   // the same order without starting threads
+                for (Index c = parity; c < chunks; c += 2) do_chunk(c);
+            }
+        }
+    }
 };
 
 inline bool interacting(const Array& x, const Array& h, Index i, Index j) {

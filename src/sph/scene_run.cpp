@@ -127,10 +127,11 @@ std::pair<double, double> error_window(const Scene& sc, double t) {
 }
 
 SceneRun run_scene(const Scene& sc, const std::function<void(const SceneRun&)>& at_output,
-                   const std::function<void(const Particles&, double)>& after_step) {
+                   const std::function<void(const Particles&, double)>& after_step, int threads) {
     SceneRun run;
     run.p = make_particles(sc);
     Pairs pairs;
+    pairs.threads = threads;
     update_density(run.p, sc.gamma, pairs);
     const Viscosity visc{sc.physics.alpha, sc.physics.beta, 0.01};
     LeapFrog clock;
