@@ -186,10 +186,8 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
         p.add(plot::line(v.name, t, e, v.colour, 2.5f));
         p.add(plot::markers("", t, e, v.colour, 9.0f));
         p.series.back().point_labels = labels;
-        // The curves cross and run close: the first is labelled above, the
-        // last below, the ones between not (their points are in the same N
-        // order, left to right).
-        p.series.back().labels_below_left = &v == &variants.back();
+        // The adaptive curves run close together: label the first and the
+        // last variant (the points of all are in the same N order).
         if (&v != &variants.front() && &v != &variants.back()) p.series.back().point_labels.clear();
     }
     p.legend = plot::Corner::top_right;

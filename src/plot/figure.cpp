@@ -274,12 +274,39 @@ void draw_panel_text(Image& image, const Panel& p, const Layout& L) {
     if (!p.title.empty())
         draw_text(image, font().render(p.title, title_size, true), (r.x0 + r.x1) / 2, r.y0 - 10, Align::centre,
                   Align::end, text_colour);
+    // Point labels go to whichever corner of their point (above right, below
+    // left, above left, below right) covers the least of the data and of the
+    // labels placed before them.
+    std::vector<std::pair<double, double>> ink;   // pixel positions of the data, lines sampled finely
     for (const auto& s : p.series)
-        for (std::size_t k = 0; k < s.point_labels.size() && k < s.x.size(); ++k)
-            draw_text(image, font().render(s.point_labels[k], point_label_size),
-                      int(L.px(s.x[k])) + (s.labels_below_left ? -7 : 7), int(L.py(s.y[k])) + (s.labels_below_left ? 5 : -5),
-                      s.labels_below_left ? Align::end : Align::start, s.labels_below_left ? Align::start : Align::end,
-                      text_colour);
+        for (std::size_t k = 0; k < s.x.size(); ++k) {
+            ink.emplace_back(L.px(s.x[k]), L.py(s.y[k]));
+            if (s.style == Series::Style::line && k + 1 < s.x.size())
+                for (int f = 1; f < 16; ++f) {
+                    const double u = f / 16.0;
+                    ink.emplace_back((1 - u) * L.px(s.x[k]) + u * L.px(s.x[k + 1]),
+                                     (1 - u) * L.py(s.y[k]) + u * L.py(s.y[k + 1]));
+                }
+        }
+    std::vector<Rect> placed;
+    for (const auto& s : p.series)
+        for (std::size_t k = 0; k < s.point_labels.size() && k < s.x.size(); ++k) {
+            const TextBitmap text = font().render(s.point_labels[k], point_label_size);
+            const int x = int(L.px(s.x[k])), y = int(L.py(s.y[k]));
+            Rect best{};
+            long fewest = -1;
+            for (const auto& [dx, dy] : {std::pair{1, -1}, std::pair{-1, 1}, std::pair{-1, -1}, std::pair{1, 1}}) {
+                const int x0 = dx > 0 ? x + 7 : x - 7 - text.width, y0 = dy < 0 ? y - 5 - text.height : y + 5;
+                const Rect r{x0, y0, x0 + text.width, y0 + text.height};
+                long cover = 0;
+                for (const auto& [ix, iy] : ink) cover += ix >= r.x0 - 2 && ix < r.x1 + 2 && iy >= r.y0 - 2 && iy < r.y1 + 2;
+                for (const Rect& q : placed) cover += 1000 * (r.x0 < q.x1 && q.x0 < r.x1 && r.y0 < q.y1 && q.y0 < r.y1);
+                if (r.x0 < 0 || r.x1 > image.width) cover += 100000;   // never off the image
+                if (fewest < 0 || cover < fewest) { fewest = cover; best = r; }
+            }
+            placed.push_back(best);
+            draw_text(image, text, best.x0, best.y0, Align::start, Align::start, text_colour);
+        }
     const LegendBox lb = legend_box(p, L);
     int row = 0;
     for (const auto& s : p.series) {
@@ -305,11 +332,11 @@ Rgb viridis(double u) {
 }
 
 Series line(std::string label, std::vector<double> x, std::vector<double> y, Rgb colour, float width) {
-    return {std::move(label), std::move(x), std::move(y), Series::Style::line, colour, width, 1.0f, {}, false};
+    return {std::move(label), std::move(x), std::move(y), Series::Style::line, colour, width, 1.0f, {}};
 }
 
 Series markers(std::string label, std::vector<double> x, std::vector<double> y, Rgb colour, float diameter) {
-    return {std::move(label), std::move(x), std::move(y), Series::Style::markers, colour, diameter, 1.0f, {}, false};
+    return {std::move(label), std::move(x), std::move(y), Series::Style::markers, colour, diameter, 1.0f, {}};
 }
 
 Panel& Figure::add_panel(std::string title, std::string x_label, std::string y_label) {
