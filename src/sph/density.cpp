@@ -41,7 +41,7 @@ void summation_density(Particles& p, Pairs& pairs) {
     double* rho = p.rho.data();
     for (Index i = 0; i < n; ++i) rho[i] = m[i] * W_inv(0.0, inv_h[i]);   // self
     // Pair (i, j = i + k), run by run (lesson 02's neighbour search).
-    if ((p.h == p.h[0]).all()) {
+    if (pairs.one_h) {
         pairs.work_b.resize(n);
         double* W_k = pairs.work_b.data();
         pairs.for_each_run([=](const Pairs::Run& run) {

@@ -61,7 +61,7 @@ void compute_forces(Particles& p, Pairs& pairs, const Array& v_n, const Viscosit
     p.a.setZero();
     p.deps.setZero();
     double *dW_k = pairs.work_b.data(), *Pi_k = pairs.work_c.data(), *v_k = pairs.work_d.data();
-    const bool one_h = n > 0 && (p.h == p.h[0]).all();
+    const bool one_h = pairs.one_h;   // found with these h by the neighbour search
     const double *x = p.x.data(), *h = p.h.data(), *c = p.c_s.data(), *rho = p.rho.data(), *m = p.m.data();
     const double *v = v_n.data(), *Pr2 = pairs.work_a.data();
     double *a = p.a.data(), *deps = p.deps.data();

@@ -47,8 +47,7 @@ std::optional<std::string> leapfrog_step(Particles& p, Pairs& pairs, double dt, 
     drift_boundary_particles(p, dt);
     try {
         update_density(p, gamma, pairs);
-    } catch (const std::runtime_error&) {   // particles out of order: say which
-        return breakdown(p);
+    } catch (const std::runtime_error&) {   // particles out of order: breakdown() says which
     }
     return breakdown(p);
 }

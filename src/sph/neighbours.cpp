@@ -27,7 +27,7 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs) {
     // With one h for all, particle i's neighbours to the right end just before
     // the first particle out of reach, and that end only moves right as i
     // does: one pass of two pointers, O(N). Otherwise each pair is tested.
-    const bool one_h = n > 0 && (h == h[0]).all();
+    const bool one_h = pairs.one_h = n > 0 && (h == h[0]).all();
     Index reach_end = 0;   // one_h: the first particle out of reach of i
     for (Index begin = 0; begin < n; begin += Pairs::block) {
         const Index end = std::min(n, begin + Pairs::block);
