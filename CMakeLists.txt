@@ -54,6 +54,8 @@ add_library(sph
   src/sph/riemann.cpp
   src/sph/scene.cpp
   src/sph/scene_run.cpp
+  src/sph/smoothing_length.cpp
+  src/sph/viscosity_switch.cpp
   src/sph/lesson_main.cpp
   src/plot/canvas.cpp
   src/plot/figure.cpp

@@ -51,12 +51,13 @@ TEST_SUITE("scenes") {
 // Measured: worksheet 1.12e-2, sod 5.38e-3, strong_shock 0.123 (rho* = 6, so
 // 2 %), near_vacuum 2.85e-3, colliding_shocks 0.699 (rho up to 31: 3 %),
 // colliding_flows 0.166 (rho* = 4, the wall-heating dip), leblanc 4.83e-3,
-// stationary_contact 5.64e-3.
+// stationary_contact 5.64e-3, worksheet_accurate 4.26e-3.
 TEST_CASE("worksheet") { const auto o = run_preset("worksheet"); check_contract(o); CHECK(o.L1 < 0.014); }
 TEST_CASE("sod") { const auto o = run_preset("sod"); check_contract(o); CHECK(o.L1 < 0.0068); }
 TEST_CASE("strong_shock") { const auto o = run_preset("strong_shock"); check_contract(o); CHECK(o.L1 < 0.155); }
 TEST_CASE("near_vacuum") { const auto o = run_preset("near_vacuum"); check_contract(o); CHECK(o.L1 < 0.0036); }
 TEST_CASE("colliding_shocks") { const auto o = run_preset("colliding_shocks"); check_contract(o); CHECK(o.L1 < 0.87); }
+TEST_CASE("worksheet_accurate") { const auto o = run_preset("worksheet_accurate"); check_contract(o); CHECK(o.L1 < 0.0053); }
 TEST_CASE("colliding_flows") { const auto o = run_preset("colliding_flows"); check_contract(o); CHECK(o.L1 < 0.21); }
 TEST_CASE("leblanc") { const auto o = run_preset("leblanc"); check_contract(o); CHECK(o.L1 < 0.006); }
 TEST_CASE("stationary_contact") {
@@ -116,7 +117,7 @@ TEST_CASE("OpenMP threads do not change the results, to the last bit") {
 
 TEST_CASE("every preset in scenes/ is covered here") {
     const auto presets = sph::list_presets();
-    CHECK(presets.size() == 9);
+    CHECK(presets.size() == 10);
     for (const auto& [name, description] : presets) CHECK_FALSE(description.empty());
 }
 

@@ -24,14 +24,33 @@ namespace {
 
 struct Variant {
     std::string name;
-    std::vector<std::string> set;   // scene overrides on top of the worksheet preset
+    std::vector<std::string> set;   // scene overrides on top of the preset
     plot::Rgb colour;
+    std::string preset = "worksheet";
+    int N_max = 64000;              // the full run's largest N (the slow variants stop earlier)
 };
+
+// Lessons 06-09's options, each on its own on top of what they share: equal
+// masses, h = 1 x m/rho, the signal-speed step and the P dV energy.
+const std::vector<std::string> lesson06 = {"layout=\"equal_mass\"", "physics.h_over_dx=1", "physics.timestep=\"signal\"",
+                                           "physics.energy=\"pdv\""};
+std::vector<std::string> with(std::vector<std::string> base, std::initializer_list<std::string> more) {
+    base.insert(base.end(), more);
+    return base;
+}
 
 const std::vector<Variant> variants = {
     {"fixed h = 2 dx (the worksheet's)", {}, plot::vermilion},
     {"adaptive h = 2 m/ρ (no grad-h terms)", {"physics.smoothing=adaptive"}, plot::blue},
     {"adaptive h, lagged (one sum a step)", {"physics.smoothing=lagged"}, plot::green},
+    {"grad-h, Newton-Raphson, h = m/ρ, equal mass", with(lesson06, {"physics.smoothing=\"grad_h\""}), plot::orange, "worksheet", 16000},
+    {"adaptive h = m/ρ + conductivity", with(lesson06, {"physics.smoothing=\"adaptive\"", "physics.conductivity=1"}),
+     plot::sky, "worksheet", 16000},
+    {"adaptive h = m/ρ + viscosity switch", with(lesson06, {"physics.smoothing=\"adaptive\"", "physics.viscosity_switch=true"}),
+     plot::purple, "worksheet", 16000},
+    {"Wendland C2, h = 3 m/ρ", with(lesson06, {"physics.smoothing=\"adaptive\"", "physics.kernel=\"wendland_c2\"",
+                                                "physics.h_over_dx=3"}), plot::Rgb{140, 86, 75}, "worksheet", 16000},
+    {"worksheet_accurate (preset)", {}, plot::black, "worksheet_accurate", 16000},
 };
 
 struct Row {
@@ -58,7 +77,7 @@ Row measure(const Variant& v, int N) {
     sph::SceneOverrides o;
     o.n = N;
     o.set = v.set;
-    const sph::Scene sc = sph::load_scene("worksheet", o);
+    const sph::Scene sc = sph::load_scene(v.preset, o);
     const auto exact = sph::exact_solution(sc);
     std::vector<double> times;
     sph::SceneRun run;
@@ -109,7 +128,7 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
     std::printf("%-38s %6s %6s %10s %10s %8s %10s %10s %6s\n", "variant", "N", "steps", "median s", "spread s",
                 "ns/p-s", "L1 window", "L1 tube", "order");
     for (const auto& v : variants) {
-        for (int N = 125; N <= N_max; N *= 2) {
+        for (int N = 125; N <= std::min(N_max, v.N_max); N *= 2) {
             Row r = measure(v, N);
             if (!rows.empty() && rows.back().variant == r.variant)
                 r.order = std::log(rows.back().L1_window / r.L1_window) / std::log(double(r.N) / rows.back().N);
@@ -146,6 +165,19 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
             summary << v.name << ": wall time grows as N^" << fmt("%.2f", fitted_exponent(n, t))
                     << " (fitted over N >= 1000).\n";
     }
+    // Issue 5's targets for the accurate preset: L1 at N = 1000 and 4000, and
+    // the order from N = 500 to 8000 (end to end).
+    auto L1_of = [&](const std::string& name, int N) {
+        for (const auto& r : rows)
+            if (r.variant == name && r.N == N) return r.L1_window;
+        return double(NAN);
+    };
+    const std::string best = variants.back().name;
+    const double e500 = L1_of(best, 500), e1000 = L1_of(best, 1000), e4000 = L1_of(best, 4000), e8000 = L1_of(best, 8000);
+    summary << best << ": L1 " << fmt("%.3e", e1000) << " at N = 1000, " << fmt("%.3e", e4000) << " at N = 4000";
+    if (std::isfinite(e8000))
+        summary << ", order " << fmt("%.2f", std::log(e500 / e8000) / std::log(16.0)) << " from N = 500 to 8000";
+    summary << ".\n";
     summary << "Peak memory: " << fmt("%.0f", 1024.0 * (rss_after - rss_before) / N_max)
             << " bytes per particle above the start-up footprint (at N = " << N_max << ").\n";
     std::printf("\n%s", summary.str().c_str());

@@ -1,6 +1,6 @@
 #include "sph/density.hpp"
 
-#include "sph/kernel.hpp"
+#include "sph/kernels.hpp"
 
 namespace sph {
 
@@ -9,17 +9,19 @@ namespace {
 // One run of pairs (i, i + k), begin <= i < end. The two halves of each
 // pair's sum are separate loops, so that no iteration writes what another
 // reads, and both vectorise.
+template <class K>
 void add_pair_densities(const double* __restrict x, const double* __restrict m, const double* __restrict inv_h,
                         double* __restrict rho, Index k, Index begin, Index end) {
-    for (Index i = begin; i < end; ++i) rho[i] += m[i + k] * W_inv(x[i] - x[i + k], inv_h[i]);
-    for (Index i = begin; i < end; ++i) rho[i + k] += m[i] * W_inv(x[i] - x[i + k], inv_h[i + k]);
+    for (Index i = begin; i < end; ++i) rho[i] += m[i + k] * K::W(x[i] - x[i + k], inv_h[i]);
+    for (Index i = begin; i < end; ++i) rho[i + k] += m[i] * K::W(x[i] - x[i + k], inv_h[i + k]);
 }
 
 // The same when every particle has one h (the worksheet's): W_ij = W_ji, so
 // one kernel value per pair serves both.
+template <class K>
 void add_pair_densities_one_h(const double* __restrict x, const double* __restrict m, double inv_h,
                               double* __restrict W_k, double* __restrict rho, Index k, Index begin, Index end) {
-    for (Index i = begin; i < end; ++i) W_k[i] = W_inv(x[i] - x[i + k], inv_h);
+    for (Index i = begin; i < end; ++i) W_k[i] = K::W(x[i] - x[i + k], inv_h);
     for (Index i = begin; i < end; ++i) rho[i] += m[i + k] * W_k[i];
     for (Index i = begin; i < end; ++i) rho[i + k] += m[i] * W_k[i];
 }
@@ -39,17 +41,22 @@ void summation_density(Particles& p, Pairs& pairs) {
     pairs.work_a = 1.0 / p.h;   // 1/h, once per particle
     const double* inv_h = pairs.work_a.data();
     double* rho = p.rho.data();
-    for (Index i = 0; i < n; ++i) rho[i] = m[i] * W_inv(0.0, inv_h[i]);   // self
-    // Pair (i, j = i + k), run by run (lesson 02's neighbour search).
-    if (pairs.one_h) {
-        pairs.work_b.resize(n);
-        double* W_k = pairs.work_b.data();
-        pairs.for_each_run([=](const Pairs::Run& run) {
-            add_pair_densities_one_h(x, m, inv_h[0], W_k, rho, run.k, run.begin, run.end);
-        });
-    } else {
-        pairs.for_each_run([=](const Pairs::Run& run) { add_pair_densities(x, m, inv_h, rho, run.k, run.begin, run.end); });
-    }
+    // Lesson 09: with either kernel, chosen here once for all pairs.
+    with_kernel(p.kernel, [&](auto kernel) {
+        using K = decltype(kernel);
+        for (Index i = 0; i < n; ++i) rho[i] = m[i] * K::W(0.0, inv_h[i]);   // self
+        // Pair (i, j = i + k), run by run (lesson 02's neighbour search).
+        if (pairs.one_h) {
+            pairs.work_b.resize(n);
+            double* W_k = pairs.work_b.data();
+            pairs.for_each_run([=](const Pairs::Run& run) {
+                add_pair_densities_one_h<K>(x, m, inv_h[0], W_k, rho, run.k, run.begin, run.end);
+            });
+        } else {
+            pairs.for_each_run(
+                [=](const Pairs::Run& run) { add_pair_densities<K>(x, m, inv_h, rho, run.k, run.begin, run.end); });
+        }
+    });
     p.rho.head(left) = pairs.work_e.head(left);
     p.rho.tail(right) = pairs.work_e.tail(right);
 }

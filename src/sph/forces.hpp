@@ -11,6 +11,7 @@
 // out once, then added to i and to j in two loops that vectorise.
 #pragma once
 
+#include "sph/conductivity.hpp"
 #include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
 #include "sph/viscosity.hpp"
@@ -30,7 +31,15 @@ enum class EnergyEquation { symmetric, pdv };
 // which are held fixed. v_n is the velocity at the time of the force: p.v for lesson
 // 03's integrator, the estimate of eq. (9) for lesson 05's leap-frog.
 // pairs lends its work arrays to the loops.
+//
+// Lessons 06-09 add, each when switched on: the grad-h form (p.grad_h), in
+// which each particle's side of a pair uses its own h and Omega,
+//   a_i    = - sum_j m_j [P_i/(Omega_i rho_i^2) dW_ij(h_i) + P_j/(Omega_j rho_j^2) dW_ij(h_j) + Pi_ij dW_ij]
+//   deps_i =   sum_j m_j [P_i/(Omega_i rho_i^2) dW_ij(h_i) + Pi_ij dW_ij / 2] v_ij        (pdv form)
+// (dW_ij without an h: the mean of the two); the conductivity cond (lesson
+// 07); each particle's alpha_i and the divergence p.div_v that drives it
+// (lesson 08); the kernel p.kernel (lesson 09).
 void compute_forces(Particles& p, Pairs& pairs, const Array& v_n, const Viscosity& visc = no_viscosity,
-                    EnergyEquation energy = EnergyEquation::symmetric);
+                    EnergyEquation energy = EnergyEquation::symmetric, const Conductivity& cond = no_conductivity);
 
 }  // namespace sph

@@ -8,7 +8,7 @@ namespace sph {
 namespace {
 
 void rotate_real(Particles& p, bool last_to_front) {
-    for (Array* a : {&p.x, &p.v, &p.m, &p.rho, &p.eps, &p.h, &p.P, &p.c_s, &p.a, &p.deps}) {  // not v_n: recomputed each step
+    for (Array* a : p.arrays()) {
         double* b = a->data() + p.first;
         double* e = a->data() + p.last;
         if (last_to_front) std::rotate(b, e - 1, e);
@@ -49,13 +49,14 @@ void rebuild_ghosts(Particles& p) {
     q.wall_hi = p.wall_hi;
     q.adaptive_eta = p.adaptive_eta;
     q.h_passes = p.h_passes;
+    q.grad_h = p.grad_h;
+    q.kernel = p.kernel;
     q.first = nl;
     q.last = nl + n;
-    for (Array* a : {&q.x, &q.v, &q.m, &q.rho, &q.eps, &q.h, &q.P, &q.c_s, &q.a, &q.deps}) a->setZero(total);
+    const auto from_arrays = p.arrays(), to_arrays = q.arrays();
+    for (Array* a : to_arrays) a->setZero(total);
     auto copy_real = [&](Index to, Index from) {
-        q.x[to] = p.x[from]; q.v[to] = p.v[from]; q.m[to] = p.m[from]; q.rho[to] = p.rho[from];
-        q.eps[to] = p.eps[from]; q.h[to] = p.h[from]; q.P[to] = p.P[from]; q.c_s[to] = p.c_s[from];
-        q.a[to] = p.a[from]; q.deps[to] = p.deps[from];
+        for (std::size_t k = 0; k < to_arrays.size(); ++k) (*to_arrays[k])[to] = (*from_arrays[k])[from];
     };
     for (Index k = 0; k < n; ++k) copy_real(nl + k, p.first + k);
     q.ghost_source.clear();
@@ -98,6 +99,8 @@ void copy_state_to_ghosts(Particles& p) {
         p.eps[i] = p.eps[s];
         p.P[i] = p.P[s];
         p.c_s[i] = p.c_s[s];
+        p.Omega[i] = p.Omega[s];
+        p.alpha[i] = p.alpha[s];
     });
 }
 

@@ -7,6 +7,7 @@
 #include "sph/eos.hpp"
 #include "sph/forces.hpp"
 #include "sph/ghosts.hpp"
+#include "sph/smoothing_length.hpp"
 
 namespace sph {
 
@@ -18,6 +19,19 @@ Pairs update_density(Particles& p, double gamma) {
 
 void update_density(Particles& p, double gamma, Pairs& pairs) {
     const Index f = p.first, n = p.real_count();
+    // Lesson 06: h and rho solved together, particle by particle; then the
+    // pairs for the forces, which need the new h. (Scenes' ghosts take their
+    // sources' new h when rebuilt: their own h lags one solve behind while
+    // the real particles' is solved.)
+    if (p.grad_h) {
+        rebuild_ghosts(p);
+        solve_smoothing_lengths(p);
+        rebuild_ghosts(p);
+        find_pairs(p.x, p.h, pairs);
+        apply_equation_of_state(p, gamma);
+        copy_state_to_ghosts(p);
+        return;
+    }
     // Lagged adaptive h (scenes): h from the density of the step before, and
     // one sum. Cheap, but a step behind where the density changes fast.
     if (p.adaptive_eta > 0.0 && p.h_passes == 0)

@@ -8,6 +8,7 @@
 
 #include "sph/forces.hpp"
 #include "sph/integrate.hpp"
+#include "sph/viscosity_switch.hpp"
 
 namespace sph {
 
@@ -37,10 +38,11 @@ double signal_time_step(const Particles& p, const Pairs& pairs, const Array& v, 
 }
 
 std::optional<std::string> leapfrog_step(Particles& p, Pairs& pairs, double dt, double gamma, const Viscosity& visc,
-                                         EnergyEquation energy) {
+                                         EnergyEquation energy, const Conductivity& cond) {
     const Index f = p.first, n = p.real_count();
     p.v_n = p.v + 0.5 * dt * p.a;                            // (9); no allocation once sized
-    compute_forces(p, pairs, p.v_n, visc, energy);           // (8), (12)
+    compute_forces(p, pairs, p.v_n, visc, energy, cond);     // (8), (12)
+    if (visc.switched) update_viscosity_switch(p, visc, dt);
     p.v.segment(f, n) += dt * p.a.segment(f, n);             // (7)
     p.eps.segment(f, n) += dt * p.deps.segment(f, n);        // (11)
     p.x.segment(f, n) += dt * p.v.segment(f, n);             // (13)
@@ -73,7 +75,7 @@ std::optional<std::string> advance_to(Particles& p, Pairs& pairs, LeapFrog& cloc
         }
         const bool lands = clock.t + clock.dt_old >= t_out;
         const double dt = lands ? t_out - clock.t : clock.dt_old;   // the last step lands on t_out
-        if (auto why = leapfrog_step(p, pairs, dt, gamma, visc, clock.energy)) {
+        if (auto why = leapfrog_step(p, pairs, dt, gamma, visc, clock.energy, clock.conductivity)) {
             char when[160];
             std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.5f (last good state: t = %.5f): ",
                           clock.steps + 1, clock.t + dt, t_good);

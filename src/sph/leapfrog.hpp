@@ -40,6 +40,7 @@ struct LeapFrog {
     bool signal_step = false;
     double dt_min = 0.0;
     EnergyEquation energy = EnergyEquation::symmetric;   // eq. (12); scenes may choose pdv
+    Conductivity conductivity = no_conductivity;        // lesson 07
 };
 
 // (4)
@@ -57,8 +58,11 @@ double signal_time_step(const Particles& p, const Pairs& pairs, const Array& v, 
 
 // One step; p.v holds v^{n-1/2} before and v^{n+1/2} after, p.a the latest
 // acceleration. On breakdown returns the diagnosis.
+// Lesson 07 adds the conductivity cond; lesson 08 the switch (visc.switched),
+// whose alpha_i step after the forces.
 std::optional<std::string> leapfrog_step(Particles& p, Pairs& pairs, double dt, double gamma, const Viscosity& visc,
-                                         EnergyEquation energy = EnergyEquation::symmetric);
+                                         EnergyEquation energy = EnergyEquation::symmetric,
+                                         const Conductivity& cond = no_conductivity);
 
 // Steps until clock.t == t_out exactly. p must have rho, P, c_s up to date.
 // On breakdown p and clock.t go back to the last good state kept (at most

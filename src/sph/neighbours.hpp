@@ -35,7 +35,7 @@ struct Pairs {
     bool one_h = false; // every particle has the same h (the loops then share one kernel value)
     int threads = 1;   // OpenMP threads for the pair loops (1: none)
     // Per-pair terms of one run, reused by the loops: no allocation per step.
-    Array work_a, work_b, work_c, work_d, work_e;
+    Array work_a, work_b, work_c, work_d, work_e, work_f, work_g;
 
     // Calls work(run) for every run, chunk by chunk (32 blocks, 2048
     // particles): the even chunks first, then the odd ones, each chunk's

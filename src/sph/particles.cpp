@@ -35,6 +35,9 @@ Particles make_particles(const ShockTube& tube, int N, double h_over_dx, Boundar
     p.c_s = Array::Zero(n);
     p.a = Array::Zero(n);
     p.deps = Array::Zero(n);
+    p.Omega = Array::Ones(n);
+    p.alpha = Array::Zero(n);
+    p.div_v = Array::Zero(n);
     for (Index i = 0; i < n; ++i) {
         const GasState& s = tube.state_at(p.x[i]);
         p.rho[i] = s.rho;          // (1)

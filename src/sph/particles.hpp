@@ -5,8 +5,10 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <vector>
 
+#include "sph/kernels.hpp"
 #include "sph/shock_tube.hpp"
 
 namespace sph {
@@ -29,6 +31,14 @@ struct Particles {
     // Lesson 05 adds the velocity at the current time, which the leap-frog
     // keeps only at half steps (eq. (9)).
     Array v_n;
+    // Lesson 06 adds the grad-h factor of each particle,
+    //   Omega_i = 1 - (dh_i/drho_i) sum_j m_j dW_ij(h_i)/dh_i,
+    // 1 when h does not follow the density.
+    Array Omega;
+    // Lesson 08 adds each particle's own viscosity coefficient alpha_i (the
+    // viscosity switch) and the velocity divergence that drives it.
+    Array alpha;
+    Array div_v;
     Index first = 0, last = 0;   // the real particles
 
     // Scenes add walls whose ghost particles are rebuilt from the real ones
@@ -42,6 +52,15 @@ struct Particles {
     // instead of keeping it fixed (eta = 0, the worksheet's way).
     double adaptive_eta = 0.0;
     int h_passes = 2;   // adaptive h: passes of h = eta m/rho per step (0: h lags a step)
+    // Lesson 06: h_i and rho_i solved together (Newton-Raphson) with the
+    // grad-h terms in the forces, instead of the passes above.
+    bool grad_h = false;
+    // Lesson 09: which kernel the density and the forces use.
+    Kernel kernel = Kernel::m4;
+
+    // Every per-particle array, for code that reorders or copies particles
+    // (v_n is left out: it is worked out afresh at every step).
+    std::array<Array*, 13> arrays() { return {&x, &v, &m, &rho, &eps, &h, &P, &c_s, &a, &deps, &Omega, &alpha, &div_v}; }
 
     Index size() const { return x.size(); }
     Index real_count() const { return last - first; }

@@ -18,7 +18,7 @@ const std::vector<std::string> top_keys = {"name", "description", "gamma", "t_en
                                            "layout", "left", "middle", "right", "outputs", "boundary", "physics"};
 const std::vector<std::string> state_keys = {"rho", "v", "P", "eps"};
 const std::vector<std::string> physics_keys = {"alpha", "beta", "cfl", "h_over_dx", "timestep", "energy", "smoothing",
-                                               "max_steps"};
+                                               "max_steps", "conductivity", "viscosity_switch", "alpha_min", "kernel"};
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
     std::vector<std::size_t> row(b.size() + 1);
@@ -325,9 +325,23 @@ Scene load_scene(const std::string& name_or_path, const SceneOverrides& override
         ph.max_steps = long(m->value<std::int64_t>().value());
         if (ph.max_steps < 1) s.fail("physics.max_steps", "must be >= 1");
     }
-    const int smoothing = choice<int>(s, "physics.smoothing", {{"adaptive", 0}, {"lagged", 1}, {"fixed", 2}}, 0);
+    const int smoothing =
+        choice<int>(s, "physics.smoothing", {{"adaptive", 0}, {"lagged", 1}, {"fixed", 2}, {"grad_h", 3}}, 0);
     ph.adaptive_h = smoothing != 2;
     ph.lagged_h = smoothing == 1;
+    ph.grad_h = smoothing == 3;
+    ph.conductivity = number(s, "physics.conductivity", ph.conductivity);
+    if (!(ph.conductivity >= 0.0 && ph.conductivity <= 10.0))
+        s.fail("physics.conductivity", "must be in [0, 10], got " + std::to_string(ph.conductivity));
+    if (const toml::node* b = s.get("physics.viscosity_switch")) {
+        if (!b->is_boolean()) s.fail("physics.viscosity_switch", "expected true or false");
+        ph.viscosity_switch = b->value<bool>().value();
+    }
+    ph.alpha_min = number(s, "physics.alpha_min", ph.alpha_min);
+    if (ph.viscosity_switch && !(ph.alpha_min >= 0.0 && ph.alpha_min <= ph.alpha))
+        s.fail("physics.alpha_min", "must be in [0, physics.alpha = " + std::to_string(ph.alpha) + "], got " +
+                                        std::to_string(ph.alpha_min));
+    ph.kernel = choice<Kernel>(s, "physics.kernel", {{"m4", Kernel::m4}, {"wendland_c2", Kernel::wendland_c2}}, Kernel::m4);
 
     // The domain from the waves: just the gas that the exact solution's
     // outermost waves reach by t_end, plus 10 % of the span on each side.

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "sph/kernels.hpp"
 #include "sph/shock_tube.hpp"
 
 namespace sph {
@@ -33,6 +34,11 @@ struct Physics {
     long max_steps = 10'000'000; // the guard against a run that never ends
     bool adaptive_h = true;      // smoothing = "adaptive" (default, h = h_over_dx m/rho), "lagged" or "fixed"
     bool lagged_h = false;       // smoothing = "lagged": h from the step before's density
+    bool grad_h = false;         // smoothing = "grad_h": h and rho solved together, grad-h forces (lesson 06)
+    double conductivity = 0.0;   // alpha_u of the artificial conductivity (lesson 07), 0: off
+    bool viscosity_switch = false;   // each particle's alpha between alpha_min and alpha (lesson 08)
+    double alpha_min = 0.1;
+    Kernel kernel = Kernel::m4;  // kernel = "m4" (eq. (10)) or "wendland_c2" (lesson 09)
 };
 
 struct Scene {

@@ -7,6 +7,7 @@
 #include "sph/errors.hpp"
 #include "sph/integrate.hpp"
 #include "sph/kernel.hpp"
+#include "sph/viscosity_switch.hpp"
 
 namespace sph {
 namespace {
@@ -79,7 +80,8 @@ Particles make_particles(const Scene& sc) {
     }
     const Index total = nl + n + nr;
     Particles p;
-    for (Array* a : {&p.x, &p.v, &p.m, &p.rho, &p.eps, &p.h, &p.P, &p.c_s, &p.a, &p.deps}) a->setZero(total);
+    for (Array* a : p.arrays()) a->setZero(total);
+    p.Omega.setOnes();
     auto set = [&](Index i, double xi, double mi, double spacing_i, const GasState& s) {
         p.x[i] = xi;
         p.m[i] = mi;
@@ -101,6 +103,8 @@ Particles make_particles(const Scene& sc) {
     }
     if (sc.physics.adaptive_h) p.adaptive_eta = sc.physics.h_over_dx;
     if (sc.physics.lagged_h) p.h_passes = 0;
+    p.grad_h = sc.physics.grad_h;
+    p.kernel = sc.physics.kernel;
     return p;
 }
 
@@ -133,13 +137,16 @@ SceneRun run_scene(const Scene& sc, const std::function<void(const SceneRun&)>& 
     Pairs pairs;
     pairs.threads = threads;
     update_density(run.p, sc.gamma, pairs);
-    const Viscosity visc{sc.physics.alpha, sc.physics.beta, 0.01};
+    const Viscosity visc{sc.physics.alpha, sc.physics.beta, 0.01, sc.physics.viscosity_switch, sc.physics.alpha_min,
+                         0.1};
+    if (visc.switched) start_viscosity_switch(run.p, visc);
     LeapFrog clock;
     clock.cfl = sc.physics.cfl;
     clock.signal_step = sc.physics.timestep == TimeStep::signal;
     clock.dt_min = 1e-12 * sc.t_end;
     clock.max_steps = sc.physics.max_steps;
     clock.energy = sc.physics.pdv_energy ? EnergyEquation::pdv : EnergyEquation::symmetric;
+    clock.conductivity = Conductivity{sc.physics.conductivity};
     auto step_seen = [&](const Particles& q, const LeapFrog& c) {
         if (after_step) after_step(q, c.t);
     };

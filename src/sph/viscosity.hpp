@@ -18,18 +18,37 @@ struct Viscosity {
     double alpha = 0.0;
     double beta = 0.0;
     double eta2_over_h2 = 0.01;
+    // Lesson 08: the viscosity switch. When on, each particle carries its own
+    // alpha_i between alpha_min and alpha (above), and a pair uses
+    // alpha_ij = (alpha_i + alpha_j)/2 and beta alpha_ij / alpha in place of
+    // alpha and beta: full strength at a shock, little elsewhere.
+    bool switched = false;
+    double alpha_min = 0.1;   // where nothing is compressed
+    double sigma = 0.1;       // decay: alpha_i relaxes to alpha_min over h_i / (sigma c_i)
 };
 
 // Off: what lesson 03 runs with.
 inline constexpr Viscosity no_viscosity{0.0, 0.0, 0.01};
 // The usual choice, and the worksheet's (the source does not state one).
 inline constexpr Viscosity monaghan_viscosity{1.0, 2.0, 0.01};
+// Lesson 08: the same with the switch.
+inline constexpr Viscosity switched_viscosity{1.0, 2.0, 0.01, true, 0.1, 0.1};
 
 inline double Pi_ij(const Viscosity& visc, double x_ij, double v_ij, double h_ij, double c_ij, double rho_ij) {
     const double vx = v_ij * x_ij;
     const double mu_ij = h_ij * vx / (x_ij * x_ij + visc.eta2_over_h2 * h_ij * h_ij);
     const double Pi = (-visc.alpha * c_ij * mu_ij + visc.beta * mu_ij * mu_ij) / rho_ij;
     return vx < 0.0 ? Pi : 0.0;   // receding (or passing at equal speed): no viscosity
+}
+
+// Lesson 08: the same with the pair's own alpha_ij (beta scaled with it).
+inline double Pi_ij(const Viscosity& visc, double alpha_ij, double x_ij, double v_ij, double h_ij, double c_ij,
+                    double rho_ij) {
+    const double vx = v_ij * x_ij;
+    const double mu_ij = h_ij * vx / (x_ij * x_ij + visc.eta2_over_h2 * h_ij * h_ij);
+    const double beta_ij = visc.alpha > 0.0 ? visc.beta * alpha_ij / visc.alpha : visc.beta;
+    const double Pi = (-alpha_ij * c_ij * mu_ij + beta_ij * mu_ij * mu_ij) / rho_ij;
+    return vx < 0.0 ? Pi : 0.0;
 }
 
 }  // namespace sph

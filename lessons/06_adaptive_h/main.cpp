@@ -1,0 +1,86 @@
+// Lesson 06: a smoothing length that follows the density. Lesson 05 keeps
+// h = 2 dx for ever; where the rarefaction thins the gas, each particle then
+// has fewer neighbours, and the error stops falling with N (an L1 floor near
+// 6e-3). Here h_i = eta m_i / rho_i, solved together with rho_i by
+// Newton-Raphson, with the grad-h terms in the forces (src/sph/smoothing_length.hpp,
+// src/sph/forces.hpp), on equal-mass particles with eta = 1.
+//
+//   build/bin/lesson06_adaptive_h [FIGURES_DIR]
+//
+// Figure: lesson06_adaptive_h.png. Top: density at t = 0.2, fixed h and
+// grad-h, N = 1000. Bottom: the error against N for both, and h_i along the tube.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "plot/figure.hpp"
+#include "sph/errors.hpp"
+#include "sph/figures.hpp"
+#include "sph/lesson_main.hpp"
+#include "sph/scene.hpp"
+#include "sph/scene_run.hpp"
+
+// What lessons 06-09 share: equal-mass particles (the density jump made by
+// the spacing, not by the masses: a 4:1 mass jump at the contact breaks the
+// grad-h form), h = 1 x m/rho (the M4 sum is exact on a lattice at h/dx = 1,
+// 2, 3 ...: no bias; 1 is the narrowest), the signal-speed step and the P dV
+// energy that goes with the grad-h force.
+const std::vector<std::string> grad_h = {"layout=\"equal_mass\"", "physics.h_over_dx=1", "physics.timestep=\"signal\"",
+                                         "physics.energy=\"pdv\"", "physics.smoothing=\"grad_h\""};
+
+sph::SceneRun run(const std::vector<std::string>& set, int N) {
+    sph::SceneOverrides o;
+    o.n = N;
+    o.set = set;
+    const sph::SceneRun r = sph::run_scene(sph::load_scene("worksheet", o));
+    if (r.stopped) throw std::runtime_error(*r.stopped);
+    return r;
+}
+
+int main(int argc, char** argv) {
+    return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
+        const auto exact = sph::exact_solution(sph::worksheet_tube);
+        const sph::SceneRun fixed = run({}, 1000), adaptive = run(grad_h, 1000);
+
+        plot::Figure fig(1400, 1160, 2);
+        fig.metadata = {{"Lesson", "06"}, {"Parameters", "worksheet tube, t=0.2; grad-h: equal mass, h=m/rho, Newton-Raphson"}};
+        auto& a = sph::add_solution_panel(fig, "Fixed h = 2 dx (lesson 05), N = 1000", sph::Quantity::rho, fixed.p, fixed.v,
+                                          exact, fixed.t, -0.5, 0.5);
+        auto& b = sph::add_solution_panel(fig, "h = m/ρ with grad-h terms, N = 1000", sph::Quantity::rho, adaptive.p,
+                                          adaptive.v, exact, adaptive.t, -0.5, 0.5);
+        for (auto* panel : {&a, &b}) {
+            panel->y.min = 0.0;
+            panel->y.max = 1.15;
+        }
+
+        // The error against N: the fixed h flattens, h = m/rho keeps falling.
+        auto& conv = fig.add_panel("L1 density error on [−0.4, 0.4] at t = 0.2", "N (particles)", "L1 error");
+        conv.x.log = conv.y.log = true;
+        std::vector<double> Ns, e_fixed, e_adaptive;
+        for (int N : {250, 500, 1000, 2000}) {
+            const auto f = run({}, N), g = run(grad_h, N);
+            Ns.push_back(N);
+            e_fixed.push_back(sph::l1_density_error(f.p, exact, f.t, -0.4, 0.4));
+            e_adaptive.push_back(sph::l1_density_error(g.p, exact, g.t, -0.4, 0.4));
+            std::printf("lesson06: N = %4d  L1 fixed h %.3e  grad-h %.3e\n", N, e_fixed.back(), e_adaptive.back());
+        }
+        conv.add(plot::line("fixed h = 2 dx", Ns, e_fixed, plot::vermilion, 2.5f));
+        conv.add(plot::markers("", Ns, e_fixed, plot::vermilion, 9.0f));
+        conv.add(plot::line("h = m/ρ, grad-h", Ns, e_adaptive, plot::blue, 2.5f));
+        conv.add(plot::markers("", Ns, e_adaptive, plot::blue, 9.0f));
+        conv.legend = plot::Corner::bottom_left;
+
+        // h follows the density: small where the gas is dense.
+        auto& h = fig.add_panel("Smoothing length at t = 0.2 (grad-h run)", "x", "h_i");
+        const auto& p = adaptive.p;
+        h.add(plot::markers("h_i = m_i / ρ_i", std::vector<double>(p.x.data() + p.first, p.x.data() + p.last),
+                            std::vector<double>(p.h.data() + p.first, p.h.data() + p.last), plot::blue, 5.0f));
+        h.x.min = -0.5;
+        h.x.max = 0.5;
+        h.y.min = 0.0;
+        h.legend = plot::Corner::top_left;
+        plot::save_png(fig, figures / "lesson06_adaptive_h.png");
+        std::printf("lesson06: N = 1000: fixed h %ld steps, grad-h %ld steps (%.3f s)\n", fixed.steps, adaptive.steps,
+                    adaptive.seconds);
+    });
+}

@@ -1,0 +1,76 @@
+// Lesson 07: artificial conductivity (src/sph/conductivity.hpp). Lesson 06's
+// run has a pressure "blip" at the contact: the density there is smoothed
+// over 2h by the summation, eps is not, so P = (gamma - 1) rho eps is off.
+// Price's conductivity smooths eps over the same 2h and the blip goes.
+//
+//   build/bin/lesson07_conductivity [FIGURES_DIR]
+//
+// Figure: lesson07_conductivity.png: pressure and eps near the contact at
+// t = 0.2, N = 1000, without and with conductivity.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "plot/figure.hpp"
+#include "sph/errors.hpp"
+#include "sph/figures.hpp"
+#include "sph/lesson_main.hpp"
+#include "sph/scene.hpp"
+#include "sph/scene_run.hpp"
+
+const std::vector<std::string> grad_h = {"layout=\"equal_mass\"", "physics.h_over_dx=1", "physics.timestep=\"signal\"",
+                                         "physics.energy=\"pdv\"", "physics.smoothing=\"grad_h\""};
+
+sph::SceneRun run(std::vector<std::string> set, int N) {
+    sph::SceneOverrides o;
+    o.n = N;
+    o.set = std::move(set);
+    const sph::SceneRun r = sph::run_scene(sph::load_scene("worksheet", o));
+    if (r.stopped) throw std::runtime_error(*r.stopped);
+    return r;
+}
+
+// The largest |P/p* - 1| within 0.03 of the contact: the blip.
+double blip(const sph::Particles& p, double contact, double p_star) {
+    double worst = 0.0;
+    for (sph::Index i = p.first; i < p.last; ++i)
+        if (std::abs(p.x[i] - contact) < 0.03) worst = std::max(worst, std::abs(p.P[i] / p_star - 1.0));
+    return worst;
+}
+
+int main(int argc, char** argv) {
+    return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
+        const auto exact = sph::exact_solution(sph::worksheet_tube);
+        auto with_conductivity = grad_h;
+        with_conductivity.push_back("physics.conductivity=1");
+        const sph::SceneRun before = run(grad_h, 1000), after = run(with_conductivity, 1000);
+        const double contact = exact.waves().contact * before.t, p_star = exact.p_star();
+
+        plot::Figure fig(1400, 640, 2);
+        fig.metadata = {{"Lesson", "07"}, {"Parameters", "lesson 06's run, N=1000, t=0.2; conductivity alpha_u=1"}};
+        const sph::Quantity qs[] = {sph::Quantity::P, sph::Quantity::eps};
+        const char* names[] = {"Pressure near the contact", "Specific internal energy near the contact"};
+        for (int k = 0; k < 2; ++k) {
+            auto& panel = sph::add_solution_panel(fig, names[k], qs[k], before.p, before.v, exact, before.t, 0.09, 0.18,
+                                                  "no conductivity", plot::vermilion);
+            panel.series[1].size = 10.0f;   // under the blue markers, a ring around them
+            const auto& p = after.p;
+            const auto& q = k == 0 ? p.P : p.eps;
+            panel.add(plot::markers("α_u = 1", std::vector<double>(p.x.data() + p.first, p.x.data() + p.last),
+                                    std::vector<double>(q.data() + p.first, q.data() + p.last), plot::blue, 7.0f));
+            panel.x.min = 0.09;
+            panel.x.max = 0.18;
+            panel.legend = k == 0 ? plot::Corner::bottom_right : plot::Corner::top_left;
+        }
+        fig.panels[0].y.min = 0.40;
+        fig.panels[0].y.max = 0.46;
+        plot::save_png(fig, figures / "lesson07_conductivity.png");
+        std::printf("lesson07: N = 1000, t = 0.2: pressure blip at the contact %.2f %% without conductivity, %.2f %% with; "
+                    "L1(rho) %.3e and %.3e\n",
+                    100 * blip(before.p, contact, p_star), 100 * blip(after.p, contact, p_star),
+                    sph::l1_density_error(before.p, exact, before.t, -0.4, 0.4),
+                    sph::l1_density_error(after.p, exact, after.t, -0.4, 0.4));
+    });
+}

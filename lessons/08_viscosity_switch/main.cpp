@@ -1,0 +1,72 @@
+// Lesson 08: a viscosity switch (src/sph/viscosity_switch.hpp). Lesson 04's
+// alpha = 1 acts wherever two particles approach, also in the noise behind
+// the shock and at the contact. With the switch each particle's alpha_i
+// rises where the gas is compressed and decays to alpha_min = 0.1 elsewhere.
+//
+//   build/bin/lesson08_viscosity_switch [FIGURES_DIR]
+//
+// Figure: lesson08_viscosity_switch.png. Top: alpha_i along the tube at
+// t = 0.063 and t = 0.2. Bottom: density between the contact and the shock,
+// without and with the switch (N = 1000).
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "plot/figure.hpp"
+#include "sph/errors.hpp"
+#include "sph/figures.hpp"
+#include "sph/lesson_main.hpp"
+#include "sph/scene.hpp"
+#include "sph/scene_run.hpp"
+
+const std::vector<std::string> grad_h = {"layout=\"equal_mass\"", "physics.h_over_dx=1", "physics.timestep=\"signal\"",
+                                         "physics.energy=\"pdv\"", "physics.smoothing=\"grad_h\""};
+
+std::vector<double> real(const sph::Particles& p, const sph::Array& a) {
+    return {a.data() + p.first, a.data() + p.last};
+}
+
+int main(int argc, char** argv) {
+    return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
+        const auto exact = sph::exact_solution(sph::worksheet_tube);
+        auto switched = grad_h;
+        switched.push_back("physics.viscosity_switch=true");
+        sph::SceneOverrides o;
+        o.n = 1000;
+        o.set = grad_h;
+        const sph::SceneRun plain = sph::run_scene(sph::load_scene("worksheet", o));
+        o.set = switched;
+        std::vector<sph::SceneRun> snapshots;   // at each output time
+        const sph::SceneRun with = sph::run_scene(sph::load_scene("worksheet", o),
+                                                  [&](const sph::SceneRun& r) { snapshots.push_back(r); });
+        if (plain.stopped || with.stopped) throw std::runtime_error(plain.stopped ? *plain.stopped : *with.stopped);
+
+        plot::Figure fig(1400, 1160, 1);
+        fig.metadata = {{"Lesson", "08"}, {"Parameters", "lesson 06's run, N=1000; switch alpha in [0.1, 1], sigma=0.1"}};
+        auto& a = fig.add_panel("Each particle's α_i (the shock runs right, the rarefaction left)", "x", "α_i");
+        a.add(plot::markers("t = 0.063", real(snapshots[1].p, snapshots[1].p.x), real(snapshots[1].p, snapshots[1].p.alpha),
+                            plot::orange, 5.0f));
+        a.add(plot::markers("t = 0.2", real(with.p, with.p.x), real(with.p, with.p.alpha), plot::blue, 5.0f));
+        a.x.min = -0.5;
+        a.x.max = 0.5;
+        a.y.min = 0.0;
+        a.y.max = 1.1;
+        a.legend = plot::Corner::top_left;
+        auto& rho = sph::add_solution_panel(fig, "Density at t = 0.2 between the rarefaction and the shock", sph::Quantity::rho,
+                                            plain.p, plain.v, exact, plain.t, -0.12, 0.34, "α = 1 everywhere",
+                                            plot::vermilion);
+        rho.series[1].size = 10.0f;
+        rho.add(plot::markers("with the switch", real(with.p, with.p.x), real(with.p, with.p.rho), plot::blue, 6.0f));
+        rho.x.min = -0.12;
+        rho.x.max = 0.34;
+        rho.y.min = 0.2;
+        rho.y.max = 0.6;
+        rho.legend = plot::Corner::bottom_left;
+        plot::save_png(fig, figures / "lesson08_viscosity_switch.png");
+        std::printf("lesson08: N = 1000, t = 0.2: L1(rho) %.3e with alpha = 1, %.3e with the switch; alpha_i from %.3f to %.3f\n",
+                    sph::l1_density_error(plain.p, exact, plain.t, -0.4, 0.4),
+                    sph::l1_density_error(with.p, exact, with.t, -0.4, 0.4),
+                    with.p.alpha.segment(with.p.first, with.p.real_count()).minCoeff(),
+                    with.p.alpha.segment(with.p.first, with.p.real_count()).maxCoeff());
+    });
+}

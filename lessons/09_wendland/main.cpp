@@ -1,0 +1,93 @@
+// Lesson 09: a second kernel, Wendland C2 (src/sph/kernels.hpp), selectable
+// per scene with physics.kernel. What a kernel does shows in two numbers: how
+// far its density sum on a uniform lattice is from the true density (a bias
+// that no N removes), and how wide it must be for that bias to be small.
+//
+//   build/bin/lesson09_wendland [FIGURES_DIR]
+//
+// Figure: lesson09_wendland.png. Top left: both kernels. Top right: the
+// lattice bias against h/dx. Bottom: density at t = 0.2 with each kernel at
+// the h/dx it needs (M4: 1, Wendland C2: 3), N = 1000.
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "plot/figure.hpp"
+#include "sph/errors.hpp"
+#include "sph/figures.hpp"
+#include "sph/kernels.hpp"
+#include "sph/lesson_main.hpp"
+#include "sph/scene.hpp"
+#include "sph/scene_run.hpp"
+
+// The density sum on an endless uniform lattice of spacing 1 and unit mass,
+// at a particle, with smoothing length h: 1 for a kernel without bias.
+template <class K>
+double lattice_sum(double h) {
+    double sum = 0.0;
+    for (int j = -int(std::ceil(2 * h)); j <= int(std::ceil(2 * h)); ++j) sum += K::W(double(j), 1.0 / h);
+    return sum;
+}
+
+sph::SceneRun run(const std::string& kernel, double h_over_dx, int N) {
+    sph::SceneOverrides o;
+    o.n = N;
+    o.set = {"layout=\"equal_mass\"", "physics.timestep=\"signal\"", "physics.energy=\"pdv\"",
+             "physics.smoothing=\"grad_h\"", "physics.kernel=\"" + kernel + "\"",
+             "physics.h_over_dx=" + std::to_string(h_over_dx)};
+    const sph::SceneRun r = sph::run_scene(sph::load_scene("worksheet", o));
+    if (r.stopped) throw std::runtime_error(*r.stopped);
+    return r;
+}
+
+int main(int argc, char** argv) {
+    return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
+        plot::Figure fig(1400, 1160, 2);
+        fig.metadata = {{"Lesson", "09"}, {"Parameters", "M4 (eq. 10) and Wendland C2, support 2h; runs: grad-h, N=1000"}};
+        auto& k = fig.add_panel("The kernels, h = 1", "q = |r| / h", "W(q)");
+        std::vector<double> q, m4, wc2;
+        for (int s = 0; s <= 240; ++s) {
+            q.push_back(s / 100.0);
+            m4.push_back(sph::W_inv(q.back(), 1.0));
+            wc2.push_back(sph::W_wendland_inv(q.back(), 1.0));
+        }
+        k.add(plot::line("M4, eq. (10)", q, m4, plot::vermilion, 2.5f));
+        k.add(plot::line("Wendland C2", q, wc2, plot::blue, 2.5f));
+        k.legend = plot::Corner::top_right;
+
+        auto& bias = fig.add_panel("Density sum on a uniform lattice: |ρ_sum/ρ − 1|", "h / dx", "bias");
+        bias.y.log = true;
+        std::vector<double> hs, b_m4, b_wc2, hs_m4;
+        for (int s = 0; s <= 40; ++s) {
+            const double h = 1.0 + s * 0.1;
+            hs.push_back(h);
+            b_wc2.push_back(std::abs(lattice_sum<sph::WendlandC2Kernel>(h) - 1.0));
+            const double bm = std::abs(lattice_sum<sph::M4Kernel>(h) - 1.0);
+            if (bm > 1e-9) {   // zero (to round-off) at h/dx = 1, 2, 3 ...: off a log axis
+                hs_m4.push_back(h);
+                b_m4.push_back(bm);
+            }
+        }
+        bias.add(plot::markers("M4 (exact at whole h/dx)", hs_m4, b_m4, plot::vermilion, 8.0f));
+        bias.add(plot::line("Wendland C2", hs, b_wc2, plot::blue, 2.5f));
+        bias.legend = plot::Corner::top_right;
+
+        const auto exact = sph::exact_solution(sph::worksheet_tube);
+        const sph::SceneRun a = run("m4", 1.0, 1000), b = run("wendland_c2", 3.0, 1000);
+        auto& pa = sph::add_solution_panel(fig, "M4, h = m/ρ, N = 1000", sph::Quantity::rho, a.p, a.v, exact, a.t, -0.5, 0.5);
+        auto& pb = sph::add_solution_panel(fig, "Wendland C2, h = 3 m/ρ, N = 1000", sph::Quantity::rho, b.p, b.v, exact, b.t,
+                                           -0.5, 0.5);
+        for (auto* p : {&pa, &pb}) {
+            p->y.min = 0.0;
+            p->y.max = 1.15;
+        }
+        plot::save_png(fig, figures / "lesson09_wendland.png");
+        std::printf("lesson09: lattice bias at h/dx = 2: M4 %.1e, Wendland %.2e; at 3: %.1e, %.2e\n",
+                    lattice_sum<sph::M4Kernel>(2.0) - 1, lattice_sum<sph::WendlandC2Kernel>(2.0) - 1,
+                    lattice_sum<sph::M4Kernel>(3.0) - 1, lattice_sum<sph::WendlandC2Kernel>(3.0) - 1);
+        std::printf("lesson09: N = 1000, t = 0.2: L1(rho) M4 h = m/rho %.3e (%ld steps), Wendland h = 3 m/rho %.3e (%ld steps)\n",
+                    sph::l1_density_error(a.p, exact, a.t, -0.4, 0.4), a.steps,
+                    sph::l1_density_error(b.p, exact, b.t, -0.4, 0.4), b.steps);
+    });
+}

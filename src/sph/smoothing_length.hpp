@@ -1,0 +1,48 @@
+// Lesson 06: a smoothing length that follows the density, solved together
+// with it.
+//
+// Each particle's h is tied to its own density,
+//   h_i = eta m_i / rho_i                      (1D: eta times the spacing m/rho)
+// and its density is the sum of lesson 02 taken with that h,
+//   rho_i = sum_j m_j W(x_i - x_j, h_i).
+// Both at once: a root of f(h) = eta m_i / h - sum_j m_j W(x_ij, h), found by
+// Newton-Raphson from the h of the step before, with bisection whenever a
+// Newton step would leave the bracket that f's signs have established. In
+// the same sum comes the grad-h factor
+//   Omega_i = 1 - (dh_i/drho_i) sum_j m_j dW(x_ij, h_i)/dh_i
+//           = 1 + (h_i / rho_i) sum_j m_j dW(x_ij, h_i)/dh_i,
+// which says how much of a change in rho_i the change of h_i takes back;
+// lesson 06's forces divide by it (Price 2012, J. Comput. Phys. 231, 759,
+// section on variable smoothing lengths).
+#pragma once
+
+#include "sph/particles.hpp"
+
+namespace sph {
+
+// The Newton-Raphson tolerance: stop when the summed density and eta m / h
+// agree to this fraction. Newton converges quadratically, so from the last
+// step's h this costs two or three sums per particle; 1e-6 is far below the
+// errors measured (1e-4 and up) and far above round-off.
+constexpr double h_tolerance = 1e-6;
+
+// The density sum at particle i with smoothing length h, and its derivative
+// with respect to h at fixed positions (all particles, real or not, count).
+struct DensityAt {
+    double rho = 0.0;
+    double drho_dh = 0.0;
+};
+DensityAt density_at(const Particles& p, Index i, double h);
+
+struct SmoothingStats {
+    long sums = 0;         // density sums made, over all particles
+    int most_iterations = 0;
+    long bisections = 0;
+};
+
+// Solves h, rho and Omega of every real particle (eta = p.adaptive_eta),
+// starting from their current h. Boundary particles and ghosts keep theirs.
+// Throws std::runtime_error naming the particle if no root is found.
+SmoothingStats solve_smoothing_lengths(Particles& p);
+
+}  // namespace sph

@@ -1,0 +1,80 @@
+// Lesson 08 checks: the switch keeps alpha_i in its range, raises it at the
+// shock and lets it decay elsewhere, and the solution is the better for it.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "figure_check.hpp"
+#include "sph/errors.hpp"
+#include "sph/scene.hpp"
+#include "sph/scene_run.hpp"
+#include "sph/viscosity_switch.hpp"
+
+namespace {
+
+const std::vector<std::string> grad_h = {"layout=\"equal_mass\"", "physics.h_over_dx=1", "physics.timestep=\"signal\"",
+                                         "physics.energy=\"pdv\"", "physics.smoothing=\"grad_h\""};
+
+sph::SceneRun run(bool switched) {
+    sph::SceneOverrides o;
+    o.n = 1000;
+    o.set = grad_h;
+    if (switched) o.set.push_back("physics.viscosity_switch=true");
+    return sph::run_scene(sph::load_scene("worksheet", o));
+}
+
+}  // namespace
+
+TEST_SUITE("lesson08") {
+
+TEST_CASE("the implicit step: alpha relaxes to alpha_min at rest and rises under compression, within its range") {
+    sph::Particles p = sph::make_particles(sph::worksheet_tube, 100, 2.0, sph::Boundary::fixed);
+    p.c_s.setConstant(1.0);
+    sph::start_viscosity_switch(p, sph::switched_viscosity);
+    CHECK(p.alpha[p.first] == 1.0);
+    // At rest: after many decay times alpha is alpha_min; any dt stays in range.
+    for (double dt : {1e-4, 1.0, 1e6}) {
+        sph::Particles q = p;
+        q.div_v.setZero();
+        for (int k = 0; k < 50; ++k) sph::update_viscosity_switch(q, sph::switched_viscosity, dt);
+        for (sph::Index i = q.first; i < q.last; ++i) {
+            REQUIRE(q.alpha[i] >= 0.1 - 1e-15);
+            REQUIRE(q.alpha[i] <= 1.0);
+        }
+        if (dt >= 1.0) CHECK(q.alpha[q.first] == doctest::Approx(0.1));
+    }
+    // Compressed hard (div v = -1e6 / s): back up towards alpha_max.
+    sph::Particles q = p;
+    q.alpha.setConstant(0.1);
+    q.div_v.setConstant(-1e6);
+    sph::update_viscosity_switch(q, sph::switched_viscosity, 1e-5);
+    CHECK(q.alpha[q.first] > 0.9);
+    CHECK(q.alpha[q.first] <= 1.0);
+}
+
+TEST_CASE("in the run, alpha_i is high at the shock and alpha_min on the plateaus; the error falls") {
+    const auto exact = sph::exact_solution(sph::worksheet_tube);
+    const sph::SceneRun plain = run(false), with = run(true);
+    REQUIRE_FALSE(with.stopped);
+    const double shock = exact.waves().right_head * with.t;
+    double at_shock = 0.0, plateau = 0.0;
+    for (sph::Index i = with.p.first; i < with.p.last; ++i) {
+        const double x = with.p.x[i], a = with.p.alpha[i];
+        REQUIRE(a >= 0.1 - 1e-12);
+        REQUIRE(a <= 1.0);
+        if (std::abs(x - shock) < 0.01) at_shock = std::max(at_shock, a);
+        if (x > -0.05 && x < 0.1) plateau = std::max(plateau, a);
+    }
+    // Measured: 0.42 at the shock, 0.100 on the plateau between the waves.
+    CHECK(at_shock > 0.3);
+    CHECK(plateau < 0.11);
+    // Measured L1: 1.41e-3 with alpha = 1, 1.26e-3 with the switch.
+    CHECK(sph::l1_density_error(with.p, exact, with.t, -0.4, 0.4) <
+          0.95 * sph::l1_density_error(plain.p, exact, plain.t, -0.4, 0.4));
+}
+
+TEST_CASE("lesson 08's figure matches the expected one") {
+    sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson08", {"lesson08_viscosity_switch.png"});
+}
+
+}  // TEST_SUITE
