@@ -222,7 +222,7 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
         // last variant (the points of all are in the same N order).
         if (&v != &variants.front() && &v != &variants.back()) p.series.back().point_labels.clear();
     }
-    p.legend = plot::Corner::top_right;
+    p.legend = plot::Corner::bottom_left;   // the curves fall from top left to bottom right: that corner is empty
     plot::save_png(fig, out_dir / "speed_vs_error.png");
     std::printf("wrote %s/speed_vs_error.{png,csv,md}\n", out_dir.c_str());
     return 0;
