@@ -78,8 +78,7 @@ void compute_worksheet_forces(Particles& p, Pairs& pairs, const Array& v_n, cons
 // and the pair may conduct heat. With Omega = 1, one h_ij and no
 // conductivity or switch, this is exactly add_pair_forces above.
 struct GeneralTerms {
-    bool grad_h, pdv, viscous, switched;
-    double alpha_u;
+    bool grad_h, pdv, viscous, switched, conducting;
 };
 
 template <class K>
@@ -102,8 +101,12 @@ void general_pair_forces(const Particles& p, In v, In A, In inv_h, Out dWi_k, Ou
         Pi_k[i] = !t.viscous ? 0.0
                   : t.switched ? Pi_ij(visc, 0.5 * (alpha[i] + alpha[j]), r, v_k[i], h_ij, c_ij, rho_ij)
                                : Pi_ij(visc, r, v_k[i], h_ij, c_ij, rho_ij);
-        const double rhat_dW = std::copysign(1.0, r) * 0.5 * (dWi_k[i] + dWj_k[i]);   // <= 0
-        C_k[i] = cond.alpha_u * conductivity_signal_speed(P[i], P[j], rho_ij) * (eps[i] - eps[j]) / rho_ij * rhat_dW;
+        if (t.conducting) {
+            const double rhat_dW = std::copysign(1.0, r) * 0.5 * (dWi_k[i] + dWj_k[i]);   // <= 0
+            C_k[i] = cond.alpha_u * conductivity_signal_speed(P[i], P[j], rho_ij) * (eps[i] - eps[j]) / rho_ij * rhat_dW;
+        } else {
+            C_k[i] = 0.0;
+        }
     }
     for (Index i = begin; i < end; ++i) {   // what j = i + k does to i
         const Index j = i + k;
@@ -127,7 +130,7 @@ void compute_general_forces(Particles& p, Pairs& pairs, const Array& v_n, const 
                             const Conductivity& cond) {
     const Index n = p.size();
     const GeneralTerms terms{p.grad_h, energy == EnergyEquation::pdv, visc.alpha > 0.0 || visc.beta > 0.0,
-                             visc.switched, cond.alpha_u};
+                             visc.switched, cond.alpha_u > 0.0};
     pairs.work_a = p.P / (p.Omega * p.rho * p.rho);   // A_i = P_i / (Omega_i rho_i^2)
     pairs.work_f = 1.0 / p.h;
     for (Array* w : {&pairs.work_b, &pairs.work_c, &pairs.work_d, &pairs.work_e, &pairs.work_g}) w->resize(n);

@@ -99,8 +99,6 @@ void copy_state_to_ghosts(Particles& p) {
         p.eps[i] = p.eps[s];
         p.P[i] = p.P[s];
         p.c_s[i] = p.c_s[s];
-        p.Omega[i] = p.Omega[s];
-        p.alpha[i] = p.alpha[s];
     });
 }
 
