@@ -14,20 +14,12 @@
 
 namespace {
 
-sph::Scene scene(int N, std::vector<std::string> set) {
-    sph::SceneOverrides o;
-    o.n = N;
-    o.set = std::move(set);
-    return sph::load_scene("worksheet", o);
-}
-
-const std::vector<std::string> grad_h = {"layout=\"equal_mass\"", "physics.h_over_dx=1", "physics.timestep=\"signal\"",
-                                         "physics.energy=\"pdv\"", "physics.smoothing=\"grad_h\""};
+sph::Scene scene(int N, const std::vector<std::string>& set) { return sph::load_scene("worksheet", {.n = N, .set = set}); }
 
 // The worksheet's start, equal masses, h and rho solved: the particles at the
 // membrane see neighbours of two spacings, so h varies there.
 sph::Particles solved_start() {
-    sph::Particles p = sph::make_particles(scene(400, grad_h));
+    sph::Particles p = sph::make_particles(scene(400, sph::grad_h_options));
     sph::Pairs pairs;
     sph::update_density(p, 1.4, pairs);
     return p;
@@ -79,7 +71,7 @@ TEST_CASE("h = m/rho with grad-h terms converges where fixed h stalls, and conse
     // claim checked: at least twice as accurate, and below 3e-3.
     const auto exact = sph::exact_solution(sph::worksheet_tube);
     const sph::SceneRun fixed = sph::run_scene(scene(500, {}));
-    const sph::Scene sc = scene(500, grad_h);
+    const sph::Scene sc = scene(500, sph::grad_h_options);
     const sph::SceneRun run = sph::run_scene(sc);
     REQUIRE_FALSE(run.stopped);
     const double e_fixed = sph::l1_density_error(fixed.p, exact, fixed.t, -0.4, 0.4);

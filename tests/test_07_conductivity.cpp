@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "figure_check.hpp"
+#include "sph/errors.hpp"
 #include "sph/forces.hpp"
 #include "sph/integrate.hpp"
 #include "sph/scene.hpp"
@@ -13,16 +14,8 @@
 
 namespace {
 
-const std::vector<std::string> grad_h = {"layout=\"equal_mass\"", "physics.h_over_dx=1", "physics.timestep=\"signal\"",
-                                         "physics.energy=\"pdv\"", "physics.smoothing=\"grad_h\""};
-
 double blip(const sph::SceneRun& r) {
-    const auto exact = sph::exact_solution(sph::worksheet_tube);
-    const double contact = exact.waves().contact * r.t;
-    double worst = 0.0;
-    for (sph::Index i = r.p.first; i < r.p.last; ++i)
-        if (std::abs(r.p.x[i] - contact) < 0.03) worst = std::max(worst, std::abs(r.p.P[i] / exact.p_star() - 1.0));
-    return worst;
+    return sph::contact_pressure_blip(r.p, sph::exact_solution(sph::worksheet_tube), r.t);
 }
 
 }  // namespace
@@ -59,7 +52,7 @@ TEST_CASE("the pressure blip at the contact: measured 4.8 % without, 0.5 % with 
     // the issue's 2 %, and at least five times smaller.
     sph::SceneOverrides o;
     o.n = 1000;
-    o.set = grad_h;
+    o.set = sph::grad_h_options;
     const sph::SceneRun before = sph::run_scene(sph::load_scene("worksheet", o));
     o.set.push_back("physics.conductivity=1");
     const sph::SceneRun after = sph::run_scene(sph::load_scene("worksheet", o));

@@ -12,13 +12,10 @@
 
 namespace {
 
-const std::vector<std::string> grad_h = {"layout=\"equal_mass\"", "physics.h_over_dx=1", "physics.timestep=\"signal\"",
-                                         "physics.energy=\"pdv\"", "physics.smoothing=\"grad_h\""};
-
 sph::SceneRun run(bool switched) {
     sph::SceneOverrides o;
     o.n = 1000;
-    o.set = grad_h;
+    o.set = sph::grad_h_options;
     if (switched) o.set.push_back("physics.viscosity_switch=true");
     return sph::run_scene(sph::load_scene("worksheet", o));
 }

@@ -10,17 +10,6 @@
 #include "sph/scene.hpp"
 #include "sph/scene_run.hpp"
 
-namespace {
-
-template <class K>
-double lattice_sum(double h) {
-    double sum = 0.0;
-    for (int j = -20; j <= 20; ++j) sum += K::W(double(j), 1.0 / h);
-    return sum;
-}
-
-}  // namespace
-
 TEST_SUITE("lesson09") {
 
 TEST_CASE("Wendland C2 integrates to one, vanishes at 2h, and is smooth at the origin") {
@@ -51,19 +40,20 @@ TEST_CASE("dW and dW/dh agree with finite differences, for both kernels") {
 }
 
 TEST_CASE("lattice bias: M4 exact at whole h/dx, Wendland C2 biased high and falling with h/dx") {
-    for (double h : {1.0, 2.0, 3.0, 4.0}) CHECK(std::abs(lattice_sum<sph::M4Kernel>(h) - 1.0) < 1e-14);
-    CHECK(lattice_sum<sph::M4Kernel>(1.2) - 1.0 == doctest::Approx(1.80e-3).epsilon(0.01));   // the notes' +0.18 %
+    for (double h : {1.0, 2.0, 3.0, 4.0}) CHECK(std::abs(sph::lattice_sum<sph::M4Kernel>(h) - 1.0) < 1e-14);
+    CHECK(sph::lattice_sum<sph::M4Kernel>(1.2) - 1.0 == doctest::Approx(1.80e-3).epsilon(0.01));   // the notes' +0.18 %
     // Wendland: +9.77e-4 at 2, +1.93e-4 at 3, +6.1e-5 at 4 (computed here by hand too).
-    CHECK(lattice_sum<sph::WendlandC2Kernel>(2.0) - 1.0 == doctest::Approx(9.766e-4).epsilon(1e-3));
-    CHECK(lattice_sum<sph::WendlandC2Kernel>(3.0) - 1.0 == doctest::Approx(1.929e-4).epsilon(1e-2));
-    CHECK(lattice_sum<sph::WendlandC2Kernel>(4.0) - 1.0 < lattice_sum<sph::WendlandC2Kernel>(3.0) - 1.0);
+    CHECK(sph::lattice_sum<sph::WendlandC2Kernel>(2.0) - 1.0 == doctest::Approx(9.766e-4).epsilon(1e-3));
+    CHECK(sph::lattice_sum<sph::WendlandC2Kernel>(3.0) - 1.0 == doctest::Approx(1.929e-4).epsilon(1e-2));
+    CHECK(sph::lattice_sum<sph::WendlandC2Kernel>(4.0) - 1.0 < sph::lattice_sum<sph::WendlandC2Kernel>(3.0) - 1.0);
 }
 
 TEST_CASE("a run with Wendland C2 at h = 3 m/rho: stable, and below its measured error bound") {
     sph::SceneOverrides o;
     o.n = 500;
-    o.set = {"layout=\"equal_mass\"", "physics.timestep=\"signal\"", "physics.energy=\"pdv\"",
-             "physics.smoothing=\"grad_h\"", "physics.kernel=\"wendland_c2\"", "physics.h_over_dx=3"};
+    o.set = sph::grad_h_options;
+    o.set.push_back("physics.kernel=\"wendland_c2\"");
+    o.set.push_back("physics.h_over_dx=3");   // in place of lesson 06's 1
     const sph::SceneRun r = sph::run_scene(sph::load_scene("worksheet", o));
     REQUIRE_FALSE(r.stopped);
     const auto exact = sph::exact_solution(sph::worksheet_tube);

@@ -20,27 +20,16 @@
 #include "sph/scene.hpp"
 #include "sph/scene_run.hpp"
 
-// What lessons 06-09 share: equal-mass particles (the density jump made by
-// the spacing, not by the masses: a 4:1 mass jump at the contact breaks the
-// grad-h form), h = 1 x m/rho (the M4 sum is exact on a lattice at h/dx = 1,
-// 2, 3 ...: no bias; 1 is the narrowest), the signal-speed step and the P dV
-// energy that goes with the grad-h force.
-const std::vector<std::string> grad_h = {"layout=\"equal_mass\"", "physics.h_over_dx=1", "physics.timestep=\"signal\"",
-                                         "physics.energy=\"pdv\"", "physics.smoothing=\"grad_h\""};
-
+// The worksheet scene at N particles with the scene overrides set (none:
+// lesson 05's run; sph::grad_h_options: this lesson's, and why each).
 sph::SceneRun run(const std::vector<std::string>& set, int N) {
-    sph::SceneOverrides o;
-    o.n = N;
-    o.set = set;
-    const sph::SceneRun r = sph::run_scene(sph::load_scene("worksheet", o));
-    if (r.stopped) throw std::runtime_error(*r.stopped);
-    return r;
+    return sph::run_scene_or_throw(sph::load_scene("worksheet", {.n = N, .set = set}));
 }
 
 int main(int argc, char** argv) {
     return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
         const auto exact = sph::exact_solution(sph::worksheet_tube);
-        const sph::SceneRun fixed = run({}, 1000), adaptive = run(grad_h, 1000);
+        const sph::SceneRun fixed = run({}, 1000), adaptive = run(sph::grad_h_options, 1000);
 
         plot::Figure fig(1400, 1160, 2);
         fig.metadata = {{"Lesson", "06"}, {"Parameters", "worksheet tube, t=0.2; grad-h: equal mass, h=m/rho, Newton-Raphson"}};
@@ -58,7 +47,7 @@ int main(int argc, char** argv) {
         conv.x.log = conv.y.log = true;
         std::vector<double> Ns, e_fixed, e_adaptive;
         for (int N : {250, 500, 1000, 2000}) {
-            const auto f = run({}, N), g = run(grad_h, N);
+            const auto f = run({}, N), g = run(sph::grad_h_options, N);
             Ns.push_back(N);
             e_fixed.push_back(sph::l1_density_error(f.p, exact, f.t, -0.4, 0.4));
             e_adaptive.push_back(sph::l1_density_error(g.p, exact, g.t, -0.4, 0.4));

@@ -7,8 +7,6 @@
 //
 // Figure: lesson07_conductivity.png: pressure and eps near the contact at
 // t = 0.2, N = 1000, without and with conductivity.
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -20,33 +18,16 @@
 #include "sph/scene.hpp"
 #include "sph/scene_run.hpp"
 
-const std::vector<std::string> grad_h = {"layout=\"equal_mass\"", "physics.h_over_dx=1", "physics.timestep=\"signal\"",
-                                         "physics.energy=\"pdv\"", "physics.smoothing=\"grad_h\""};
-
-sph::SceneRun run(std::vector<std::string> set, int N) {
-    sph::SceneOverrides o;
-    o.n = N;
-    o.set = std::move(set);
-    const sph::SceneRun r = sph::run_scene(sph::load_scene("worksheet", o));
-    if (r.stopped) throw std::runtime_error(*r.stopped);
-    return r;
-}
-
-// The largest |P/p* - 1| within 0.03 of the contact: the blip.
-double blip(const sph::Particles& p, double contact, double p_star) {
-    double worst = 0.0;
-    for (sph::Index i = p.first; i < p.last; ++i)
-        if (std::abs(p.x[i] - contact) < 0.03) worst = std::max(worst, std::abs(p.P[i] / p_star - 1.0));
-    return worst;
+sph::SceneRun run(const std::vector<std::string>& set, int N) {
+    return sph::run_scene_or_throw(sph::load_scene("worksheet", {.n = N, .set = set}));
 }
 
 int main(int argc, char** argv) {
     return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
         const auto exact = sph::exact_solution(sph::worksheet_tube);
-        auto with_conductivity = grad_h;
+        auto with_conductivity = sph::grad_h_options;   // lesson 06's run, and conductivity
         with_conductivity.push_back("physics.conductivity=1");
-        const sph::SceneRun before = run(grad_h, 1000), after = run(with_conductivity, 1000);
-        const double contact = exact.waves().contact * before.t, p_star = exact.p_star();
+        const sph::SceneRun before = run(sph::grad_h_options, 1000), after = run(with_conductivity, 1000);
 
         plot::Figure fig(1400, 640, 2);
         fig.metadata = {{"Lesson", "07"}, {"Parameters", "lesson 06's run, N=1000, t=0.2; conductivity alpha_u=1"}};
@@ -69,7 +50,8 @@ int main(int argc, char** argv) {
         plot::save_png(fig, figures / "lesson07_conductivity.png");
         std::printf("lesson07: N = 1000, t = 0.2: pressure blip at the contact %.2f %% without conductivity, %.2f %% with; "
                     "L1(rho) %.3e and %.3e\n",
-                    100 * blip(before.p, contact, p_star), 100 * blip(after.p, contact, p_star),
+                    100 * sph::contact_pressure_blip(before.p, exact, before.t),
+                    100 * sph::contact_pressure_blip(after.p, exact, after.t),
                     sph::l1_density_error(before.p, exact, before.t, -0.4, 0.4),
                     sph::l1_density_error(after.p, exact, after.t, -0.4, 0.4));
     });

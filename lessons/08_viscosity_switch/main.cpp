@@ -19,9 +19,6 @@
 #include "sph/scene.hpp"
 #include "sph/scene_run.hpp"
 
-const std::vector<std::string> grad_h = {"layout=\"equal_mass\"", "physics.h_over_dx=1", "physics.timestep=\"signal\"",
-                                         "physics.energy=\"pdv\"", "physics.smoothing=\"grad_h\""};
-
 std::vector<double> real(const sph::Particles& p, const sph::Array& a) {
     return {a.data() + p.first, a.data() + p.last};
 }
@@ -29,17 +26,12 @@ std::vector<double> real(const sph::Particles& p, const sph::Array& a) {
 int main(int argc, char** argv) {
     return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
         const auto exact = sph::exact_solution(sph::worksheet_tube);
-        auto switched = grad_h;
+        auto switched = sph::grad_h_options;   // lesson 06's run, and the switch
         switched.push_back("physics.viscosity_switch=true");
-        sph::SceneOverrides o;
-        o.n = 1000;
-        o.set = grad_h;
-        const sph::SceneRun plain = sph::run_scene(sph::load_scene("worksheet", o));
-        o.set = switched;
+        const sph::SceneRun plain = sph::run_scene_or_throw(sph::load_scene("worksheet", {.n = 1000, .set = sph::grad_h_options}));
         std::vector<sph::SceneRun> snapshots;   // at each output time
-        const sph::SceneRun with = sph::run_scene(sph::load_scene("worksheet", o),
-                                                  [&](const sph::SceneRun& r) { snapshots.push_back(r); });
-        if (plain.stopped || with.stopped) throw std::runtime_error(plain.stopped ? *plain.stopped : *with.stopped);
+        const sph::SceneRun with = sph::run_scene_or_throw(sph::load_scene("worksheet", {.n = 1000, .set = switched}),
+                                                           [&](const sph::SceneRun& r) { snapshots.push_back(r); });
 
         plot::Figure fig(1400, 1160, 1);
         fig.metadata = {{"Lesson", "08"}, {"Parameters", "lesson 06's run, N=1000; switch alpha in [0.1, 1], sigma=0.1"}};

@@ -21,24 +21,12 @@
 #include "sph/scene.hpp"
 #include "sph/scene_run.hpp"
 
-// The density sum on an endless uniform lattice of spacing 1 and unit mass,
-// at a particle, with smoothing length h: 1 for a kernel without bias.
-template <class K>
-double lattice_sum(double h) {
-    double sum = 0.0;
-    for (int j = -int(std::ceil(2 * h)); j <= int(std::ceil(2 * h)); ++j) sum += K::W(double(j), 1.0 / h);
-    return sum;
-}
-
+// Lesson 06's run with the given kernel and h / (m/rho).
 sph::SceneRun run(const std::string& kernel, double h_over_dx, int N) {
-    sph::SceneOverrides o;
-    o.n = N;
-    o.set = {"layout=\"equal_mass\"", "physics.timestep=\"signal\"", "physics.energy=\"pdv\"",
-             "physics.smoothing=\"grad_h\"", "physics.kernel=\"" + kernel + "\"",
-             "physics.h_over_dx=" + std::to_string(h_over_dx)};
-    const sph::SceneRun r = sph::run_scene(sph::load_scene("worksheet", o));
-    if (r.stopped) throw std::runtime_error(*r.stopped);
-    return r;
+    auto set = sph::grad_h_options;
+    set.push_back("physics.kernel=\"" + kernel + "\"");
+    set.push_back("physics.h_over_dx=" + std::to_string(h_over_dx));   // in place of lesson 06's 1
+    return sph::run_scene_or_throw(sph::load_scene("worksheet", {.n = N, .set = set}));
 }
 
 int main(int argc, char** argv) {
@@ -62,8 +50,8 @@ int main(int argc, char** argv) {
         for (int s = 0; s <= 40; ++s) {
             const double h = 1.0 + s * 0.1;
             hs.push_back(h);
-            b_wc2.push_back(std::abs(lattice_sum<sph::WendlandC2Kernel>(h) - 1.0));
-            const double bm = std::abs(lattice_sum<sph::M4Kernel>(h) - 1.0);
+            b_wc2.push_back(std::abs(sph::lattice_sum<sph::WendlandC2Kernel>(h) - 1.0));
+            const double bm = std::abs(sph::lattice_sum<sph::M4Kernel>(h) - 1.0);
             if (bm > 1e-9) {   // zero (to round-off) at h/dx = 1, 2, 3 ...: off a log axis
                 hs_m4.push_back(h);
                 b_m4.push_back(bm);
@@ -84,8 +72,8 @@ int main(int argc, char** argv) {
         }
         plot::save_png(fig, figures / "lesson09_wendland.png");
         std::printf("lesson09: lattice bias at h/dx = 2: M4 %.1e, Wendland %.2e; at 3: %.1e, %.2e\n",
-                    lattice_sum<sph::M4Kernel>(2.0) - 1, lattice_sum<sph::WendlandC2Kernel>(2.0) - 1,
-                    lattice_sum<sph::M4Kernel>(3.0) - 1, lattice_sum<sph::WendlandC2Kernel>(3.0) - 1);
+                    sph::lattice_sum<sph::M4Kernel>(2.0) - 1, sph::lattice_sum<sph::WendlandC2Kernel>(2.0) - 1,
+                    sph::lattice_sum<sph::M4Kernel>(3.0) - 1, sph::lattice_sum<sph::WendlandC2Kernel>(3.0) - 1);
         std::printf("lesson09: N = 1000, t = 0.2: L1(rho) M4 h = m/rho %.3e (%ld steps), Wendland h = 3 m/rho %.3e (%ld steps)\n",
                     sph::l1_density_error(a.p, exact, a.t, -0.4, 0.4), a.steps,
                     sph::l1_density_error(b.p, exact, b.t, -0.4, 0.4), b.steps);

@@ -30,25 +30,24 @@ struct Variant {
     int N_max = 64000;              // the full run's largest N (the slow variants stop earlier)
 };
 
-// Lessons 06-09's options, each on its own on top of what they share: equal
-// masses, h = 1 x m/rho, the signal-speed step and the P dV energy.
-const std::vector<std::string> lesson06 = {"layout=\"equal_mass\"", "physics.h_over_dx=1", "physics.timestep=\"signal\"",
-                                           "physics.energy=\"pdv\""};
-std::vector<std::string> with(std::vector<std::string> base, std::initializer_list<std::string> more) {
-    base.insert(base.end(), more);
-    return base;
+// Lessons 06-09's options, each on its own on top of what they share
+// (sph::equal_mass_options).
+std::vector<std::string> with(std::initializer_list<std::string> more) {
+    std::vector<std::string> set = sph::equal_mass_options;
+    set.insert(set.end(), more);
+    return set;
 }
 
 const std::vector<Variant> variants = {
     {"fixed h = 2 dx (the worksheet's)", {}, plot::vermilion},
     {"adaptive h = 2 m/ρ (no grad-h terms)", {"physics.smoothing=adaptive"}, plot::blue},
     {"adaptive h, lagged (one sum a step)", {"physics.smoothing=lagged"}, plot::green},
-    {"grad-h, Newton-Raphson, h = m/ρ, equal mass", with(lesson06, {"physics.smoothing=\"grad_h\""}), plot::orange, "worksheet", 16000},
-    {"adaptive h = m/ρ + conductivity", with(lesson06, {"physics.smoothing=\"adaptive\"", "physics.conductivity=1"}),
+    {"grad-h, Newton-Raphson, h = m/ρ, equal mass", with({"physics.smoothing=\"grad_h\""}), plot::orange, "worksheet", 16000},
+    {"adaptive h = m/ρ + conductivity", with({"physics.smoothing=\"adaptive\"", "physics.conductivity=1"}),
      plot::sky, "worksheet", 16000},
-    {"adaptive h = m/ρ + viscosity switch", with(lesson06, {"physics.smoothing=\"adaptive\"", "physics.viscosity_switch=true"}),
+    {"adaptive h = m/ρ + viscosity switch", with({"physics.smoothing=\"adaptive\"", "physics.viscosity_switch=true"}),
      plot::purple, "worksheet", 16000},
-    {"Wendland C2, h = 3 m/ρ", with(lesson06, {"physics.smoothing=\"adaptive\"", "physics.kernel=\"wendland_c2\"",
+    {"Wendland C2, h = 3 m/ρ", with({"physics.smoothing=\"adaptive\"", "physics.kernel=\"wendland_c2\"",
                                                 "physics.h_over_dx=3"}), plot::Rgb{140, 86, 75}, "worksheet", 16000},
     {"worksheet_accurate (preset)", {}, plot::black, "worksheet_accurate", 16000},
 };

@@ -1,6 +1,9 @@
 // Lesson 03: how far the particles are from the exact solution.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "sph/particles.hpp"
 #include "sph/riemann.hpp"
 #include "sph/shock_tube.hpp"
@@ -24,6 +27,16 @@ inline double l1_density_error(const Particles& p, const ExactRiemann& exact, do
         ++n;
     }
     return n ? sum / n : 0.0;
+}
+
+// Lesson 07: the pressure "blip" at the contact, the largest |P_i / p* - 1|
+// over the real particles within half_width of the contact at time t.
+inline double contact_pressure_blip(const Particles& p, const ExactRiemann& exact, double t, double half_width = 0.03) {
+    const double contact = exact.x0() + exact.waves().contact * t;
+    double worst = 0.0;
+    for (Index i = p.first; i < p.last; ++i)
+        if (std::abs(p.x[i] - contact) < half_width) worst = std::max(worst, std::abs(p.P[i] / exact.p_star() - 1.0));
+    return worst;
 }
 
 }  // namespace sph

@@ -55,6 +55,16 @@ decltype(auto) with_kernel(Kernel kernel, F&& f) {
     return f(M4Kernel{});
 }
 
+// The density sum at a particle of an endless uniform lattice (spacing 1,
+// unit masses) with smoothing length h = h/dx: 1 for a kernel without bias.
+template <class K>
+double lattice_sum(double h_over_dx) {
+    double sum = 0.0;
+    const int reach = int(std::ceil(kernel_support * h_over_dx));
+    for (int j = -reach; j <= reach; ++j) sum += K::W(double(j), 1.0 / h_over_dx);
+    return sum;
+}
+
 // dW/dh at fixed r, for lesson 06's grad-h terms. In 1D W = f(|r|/h)/h, so
 //   dW/dh = -(W + r dW/dr) / h,
 // whatever the kernel.

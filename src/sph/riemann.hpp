@@ -28,6 +28,7 @@ public:
     double u_star() const { return u_star_; }
     double rho_star_left() const { return rho_star_L_; }
     double rho_star_right() const { return rho_star_R_; }
+    double x0() const { return x0_; }   // where the two states met at t = 0
     int newton_iterations() const { return iterations_; }
 
     // The state at position x and time t > 0 (t = 0 gives the initial step).

@@ -65,10 +65,12 @@ struct Scene {
 
 constexpr int max_particles = 1'000'000;
 
+// Each member may be left out of a designated initializer, e.g.
+// load_scene("worksheet", {.n = 500, .set = {"physics.alpha=0.5"}}).
 struct SceneOverrides {
-    std::optional<int> n;
-    std::optional<double> t_end;           // outputs after it are dropped
-    std::vector<std::string> set;          // "key=value", value in TOML syntax
+    std::optional<int> n{};
+    std::optional<double> t_end{};         // outputs after it are dropped
+    std::vector<std::string> set{};        // "key=value", value in TOML syntax
 };
 
 // A preset name (scenes/NAME.toml) or the path of a TOML file.

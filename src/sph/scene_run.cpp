@@ -124,6 +124,12 @@ std::optional<ExactRiemann> exact_solution(const Scene& sc) {
     }
 }
 
+SceneRun run_scene_or_throw(const Scene& sc, const std::function<void(const SceneRun&)>& at_output) {
+    SceneRun run = run_scene(sc, at_output);
+    if (run.stopped) throw std::runtime_error(sc.name + ": " + *run.stopped);
+    return run;
+}
+
 std::pair<double, double> error_window(const Scene& sc, double t) {
     const bool moving = sc.boundary == Walls::fixed;
     const double lo = sc.x_min + (moving ? sc.left.v * t : 0.0), hi = sc.x_max + (moving ? sc.right.v * t : 0.0);
