@@ -325,11 +325,10 @@ Scene load_scene(const std::string& name_or_path, const SceneOverrides& override
         ph.max_steps = long(m->value<std::int64_t>().value());
         if (ph.max_steps < 1) s.fail("physics.max_steps", "must be >= 1");
     }
-    const int smoothing =
-        choice<int>(s, "physics.smoothing", {{"adaptive", 0}, {"lagged", 1}, {"fixed", 2}, {"grad_h", 3}}, 0);
-    ph.adaptive_h = smoothing != 2;
-    ph.lagged_h = smoothing == 1;
-    ph.grad_h = smoothing == 3;
+    ph.smoothing = choice<Smoothing>(s, "physics.smoothing",
+                                     {{"adaptive", Smoothing::adaptive}, {"lagged", Smoothing::lagged},
+                                      {"fixed", Smoothing::fixed}, {"grad_h", Smoothing::grad_h}},
+                                     Smoothing::adaptive);
     ph.conductivity = number(s, "physics.conductivity", ph.conductivity);
     if (!(ph.conductivity >= 0.0 && ph.conductivity <= 10.0))
         s.fail("physics.conductivity", "must be in [0, 10], got " + std::to_string(ph.conductivity));

@@ -23,6 +23,12 @@ struct SceneError : std::runtime_error {
 enum class Layout { equal_spacing, equal_mass };
 enum class Walls { fixed, reflecting, periodic };
 enum class TimeStep { sound, signal };
+// physics.smoothing: how h is found (scenes/README.md).
+//   adaptive: h = h_over_dx m/rho, from two passes of the density sum a step;
+//   lagged:   the same from the step before's density (one sum a step);
+//   fixed:    h_over_dx times the initial spacing for ever (the worksheet's);
+//   grad_h:   h and rho solved together by Newton-Raphson, grad-h forces (lesson 06).
+enum class Smoothing { adaptive, lagged, fixed, grad_h };
 
 struct Physics {
     double alpha = 1.0;          // Monaghan viscosity, linear term
@@ -32,9 +38,7 @@ struct Physics {
     TimeStep timestep = TimeStep::signal;
     bool pdv_energy = true;      // energy = "pdv" (default) or "symmetric" (eq. (12))
     long max_steps = 10'000'000; // the guard against a run that never ends
-    bool adaptive_h = true;      // smoothing = "adaptive" (default, h = h_over_dx m/rho), "lagged" or "fixed"
-    bool lagged_h = false;       // smoothing = "lagged": h from the step before's density
-    bool grad_h = false;         // smoothing = "grad_h": h and rho solved together, grad-h forces (lesson 06)
+    Smoothing smoothing = Smoothing::adaptive;
     double conductivity = 0.0;   // alpha_u of the artificial conductivity (lesson 07), 0: off
     bool viscosity_switch = false;   // each particle's alpha between alpha_min and alpha (lesson 08)
     double alpha_min = 0.1;

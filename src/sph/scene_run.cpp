@@ -101,9 +101,10 @@ Particles make_particles(const Scene& sc) {
         p.wall_lo = sc.x_min;
         p.wall_hi = sc.x_max;
     }
-    if (sc.physics.adaptive_h) p.adaptive_eta = sc.physics.h_over_dx;
-    if (sc.physics.lagged_h) p.h_passes = 0;
-    p.grad_h = sc.physics.grad_h;
+    const Smoothing smoothing = sc.physics.smoothing;
+    if (smoothing != Smoothing::fixed) p.adaptive_eta = sc.physics.h_over_dx;
+    if (smoothing == Smoothing::lagged) p.h_passes = 0;
+    p.grad_h = smoothing == Smoothing::grad_h;
     p.kernel = sc.physics.kernel;
     return p;
 }
