@@ -85,4 +85,19 @@ enum class Boundary { none, fixed };
 // density is the initial state's; lesson 02's summation density replaces it.
 Particles make_particles(const ShockTube& tube, int N, double h_over_dx, Boundary boundary);
 
+// What that is made of, and what the scenes (src/sph/scene_run.hpp) use for
+// other layouts: real particles at x (ascending) on the tube [x_lo, x_hi],
+// each with its mass, the spacing of the lattice it sits on, and its state.
+struct Lattice {
+    double x_lo = 0.0, x_hi = 0.0;
+    std::vector<double> x, m, spacing;
+    std::vector<GasState> state;
+};
+
+// The particles of a lattice with h = h_over_dx times each one's spacing.
+// With a fixed boundary the end lattices continue beyond x_lo and x_hi for
+// as far as the kernel reaches (k spacing < 2h), with the end particles'
+// mass, spacing and state.
+Particles make_particles(const Lattice& lattice, double h_over_dx, Boundary boundary);
+
 }  // namespace sph

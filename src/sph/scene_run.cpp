@@ -6,7 +6,6 @@
 
 #include "sph/errors.hpp"
 #include "sph/integrate.hpp"
-#include "sph/kernel.hpp"
 #include "sph/viscosity_switch.hpp"
 
 namespace sph {
@@ -40,15 +39,18 @@ std::string remedy(const std::string& why) {
 }  // namespace
 
 Particles make_particles(const Scene& sc) {
-    std::vector<double> x, m, rho, spacing;
+    Lattice lattice{sc.x_min, sc.x_max, {}, {}, {}, {}};
+    auto add = [&](double x, double spacing, const GasState& s) {
+        lattice.x.push_back(x);
+        lattice.m.push_back(s.rho * spacing);   // (3)
+        lattice.spacing.push_back(spacing);
+        lattice.state.push_back(s);
+    };
     if (sc.layout == Layout::equal_spacing) {
         const double dx = (sc.x_max - sc.x_min) / sc.n;
         for (int j = 0; j < sc.n; ++j) {
             const double xj = sc.x_min + (j + 0.5) * dx;
-            x.push_back(xj);
-            rho.push_back(state_at(sc, xj).rho);
-            m.push_back(rho.back() * dx);   // (3)
-            spacing.push_back(dx);
+            add(xj, dx, state_at(sc, xj));
         }
     } else {
         const auto rs = regions(sc);
@@ -60,42 +62,12 @@ Particles make_particles(const Scene& sc) {
             const int n_r = k + 1 == rs.size() ? sc.n - placed
                                                : std::max(1, int(std::lround(sc.n * r.s.rho * (r.b - r.a) / M)));
             const double d = (r.b - r.a) / n_r;
-            for (int j = 0; j < n_r; ++j) {
-                x.push_back(r.a + (j + 0.5) * d);
-                rho.push_back(r.s.rho);
-                m.push_back(r.s.rho * d);
-                spacing.push_back(d);
-            }
+            for (int j = 0; j < n_r; ++j) add(r.a + (j + 0.5) * d, d, r.s);
             placed += n_r;
         }
     }
-    // Boundary particles ("fixed"): the end lattices continued for the
-    // kernel's reach, with the end states.
-    int nl = 0, nr = 0;
-    const int n = int(x.size());
-    if (sc.boundary == Walls::fixed) {
-        const double hl = sc.physics.h_over_dx * spacing.front(), hr = sc.physics.h_over_dx * spacing.back();
-        while ((nl + 1) * spacing.front() < kernel_support * hl) ++nl;
-        while ((nr + 1) * spacing.back() < kernel_support * hr) ++nr;
-    }
-    const Index total = nl + n + nr;
-    Particles p;
-    for (Array* a : p.arrays()) a->setZero(total);
-    p.Omega.setOnes();
-    auto set = [&](Index i, double xi, double mi, double spacing_i, const GasState& s) {
-        p.x[i] = xi;
-        p.m[i] = mi;
-        p.rho[i] = s.rho;
-        p.v[i] = s.v;
-        p.eps[i] = s.eps;
-        p.h[i] = sc.physics.h_over_dx * spacing_i;
-    };
-    for (int k = 0; k < nl; ++k)
-        set(nl - 1 - k, x.front() - (k + 1) * spacing.front(), m.front(), spacing.front(), sc.left);
-    for (int j = 0; j < n; ++j) set(nl + j, x[j], m[j], spacing[j], state_at(sc, x[j]));
-    for (int k = 0; k < nr; ++k) set(nl + n + k, x.back() + (k + 1) * spacing.back(), m.back(), spacing.back(), sc.right);
-    p.first = nl;
-    p.last = nl + n;
+    // Boundary particles for "fixed" walls; ghost machinery for the others.
+    Particles p = make_particles(lattice, sc.physics.h_over_dx, sc.boundary == Walls::fixed ? Boundary::fixed : Boundary::none);
     if (sc.boundary != Walls::fixed) {
         p.ghosts = sc.boundary == Walls::reflecting ? Particles::Ghosts::mirror : Particles::Ghosts::periodic;
         p.wall_lo = sc.x_min;
