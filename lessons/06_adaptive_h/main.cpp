@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
         conv.add(plot::markers("", Ns, e_fixed, plot::vermilion, 9.0f));
         conv.add(plot::line("h = m/ρ, grad-h", Ns, e_adaptive, plot::blue, 2.5f));
         conv.add(plot::markers("", Ns, e_adaptive, plot::blue, 9.0f));
+        for (double N : Ns) conv.series.back().point_labels.push_back("N=" + std::to_string(int(N)));   // 250 has no tick
         conv.legend = plot::Corner::bottom_left;
 
         // h follows the density: small where the gas is dense.

@@ -301,7 +301,8 @@ void draw_panel_text(Image& image, const Panel& p, const Layout& L) {
                 long cover = 0;
                 for (const auto& [ix, iy] : ink) cover += ix >= r.x0 - 2 && ix < r.x1 + 2 && iy >= r.y0 - 2 && iy < r.y1 + 2;
                 for (const Rect& q : placed) cover += 1000 * (r.x0 < q.x1 && q.x0 < r.x1 && r.y0 < q.y1 && q.y0 < r.y1);
-                if (r.x0 < 0 || r.x1 > image.width) cover += 100000;   // never off the image
+                // never outside the panel's frame (into a neighbouring panel, or off the image)
+                if (r.x0 < L.plot.x0 || r.x1 > L.plot.x1 || r.y0 < L.plot.y0 || r.y1 > L.plot.y1) cover += 100000;
                 if (fewest < 0 || cover < fewest) { fewest = cover; best = r; }
             }
             placed.push_back(best);
