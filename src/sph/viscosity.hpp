@@ -41,14 +41,13 @@ inline double Pi_ij(const Viscosity& visc, double x_ij, double v_ij, double h_ij
     return vx < 0.0 ? Pi : 0.0;   // receding (or passing at equal speed): no viscosity
 }
 
-// Lesson 08: the same with the pair's own alpha_ij (beta scaled with it).
+// Lesson 08: the same with the pair's own alpha_ij, and beta scaled with it.
 inline double Pi_ij(const Viscosity& visc, double alpha_ij, double x_ij, double v_ij, double h_ij, double c_ij,
                     double rho_ij) {
-    const double vx = v_ij * x_ij;
-    const double mu_ij = h_ij * vx / (x_ij * x_ij + visc.eta2_over_h2 * h_ij * h_ij);
-    const double beta_ij = visc.alpha > 0.0 ? visc.beta * alpha_ij / visc.alpha : visc.beta;
-    const double Pi = (-alpha_ij * c_ij * mu_ij + beta_ij * mu_ij * mu_ij) / rho_ij;
-    return vx < 0.0 ? Pi : 0.0;
+    Viscosity pair = visc;
+    pair.alpha = alpha_ij;
+    pair.beta = visc.alpha > 0.0 ? visc.beta * alpha_ij / visc.alpha : visc.beta;
+    return Pi_ij(pair, x_ij, v_ij, h_ij, c_ij, rho_ij);
 }
 
 }  // namespace sph
