@@ -60,8 +60,11 @@ TEST_CASE("from a start 30 times too large or too small, the solve finds the sam
         sph::Particles p = good;
         p.h.segment(p.first, p.real_count()) *= factor;
         const auto stats = sph::solve_smoothing_lengths(p);
-        MESSAGE("h x " << factor << ": " << stats.most_iterations << " iterations at most, " << stats.bisections
-                       << " bisection steps");
+        MESSAGE("h x " << factor << ": " << stats.sums << " density sums for " << p.real_count() << " particles, "
+                       << stats.most_iterations << " iterations at most, " << stats.bisections << " bisection steps");
+        // From 30 times too large, Newton's steps leave the bracket (measured:
+        // 1603 bisection steps for 400 particles), so the fallback is exercised.
+        if (factor > 1.0) CHECK(stats.bisections > 0);
         for (sph::Index i = p.first; i < p.last; ++i) REQUIRE(p.h[i] == doctest::Approx(good.h[i]).epsilon(1e-5));
     }
 }

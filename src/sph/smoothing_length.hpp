@@ -21,8 +21,9 @@
 namespace sph {
 
 // The Newton-Raphson tolerance: stop when the summed density and eta m / h
-// agree to this fraction. Newton converges quadratically, so from the last
-// step's h this costs two or three sums per particle; 1e-6 is far below the
+// agree to this fraction. Newton converges quadratically and starts from the
+// last step's h: in lesson 06's run (N = 1000) that is 1.24 sums per particle
+// a step on average, at most 4, and no bisection. 1e-6 is far below the
 // errors measured (1e-4 and up) and far above round-off.
 constexpr double h_tolerance = 1e-6;
 
