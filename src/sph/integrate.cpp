@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "sph/density.hpp"
 #include "sph/eos.hpp"
@@ -60,6 +61,22 @@ void drift_boundary_particles(Particles& p, double dt) {
 }
 
 std::optional<std::string> breakdown(const Particles& p) {
+    // Almost always all is well: a few whole-array minima and maxima say so
+    // (Eigen vectorises them; PropagateNaN makes a NaN anywhere the result),
+    // and only a failure pays for the search below that names the particle.
+    // A comparison with NaN is false, and |value| <= max is false for an
+    // infinity: each test fails for values that are not finite.
+    {
+        constexpr double max = std::numeric_limits<double>::max();
+        const Index f = p.first, n = p.real_count(), all = p.size();
+        auto largest = [](const auto& a) { return a.abs().template maxCoeff<Eigen::PropagateNaN>(); };
+        auto smallest = [](const auto& a) { return a.template minCoeff<Eigen::PropagateNaN>(); };
+        if (largest(p.x.segment(f, n)) <= max && largest(p.v.segment(f, n)) <= max &&
+            largest(p.P.segment(f, n)) <= max && largest(p.eps.segment(f, n)) <= max &&
+            largest(p.rho.segment(f, n)) <= max && smallest(p.rho.segment(f, n)) > 0.0 &&
+            smallest(p.eps.segment(f, n)) >= 0.0 && smallest(p.x.tail(all - 1) - p.x.head(all - 1)) > 0.0)
+            return std::nullopt;
+    }
     char why[200];
     for (Index i = p.first; i < p.last; ++i) {
         const double values[] = {p.x[i], p.v[i], p.eps[i], p.rho[i], p.P[i]};
