@@ -36,8 +36,14 @@ inline constexpr Viscosity switched_viscosity{1.0, 2.0, 0.01, true, 0.1, 0.1};
 
 inline double Pi_ij(const Viscosity& visc, double x_ij, double v_ij, double h_ij, double c_ij, double rho_ij) {
     const double vx = v_ij * x_ij;
-    const double mu_ij = h_ij * vx / (x_ij * x_ij + visc.eta2_over_h2 * h_ij * h_ij);
-    const double Pi = (-visc.alpha * c_ij * mu_ij + visc.beta * mu_ij * mu_ij) / rho_ij;
+    // mu_ij = h_ij vx / d with d = x_ij^2 + eta^2, so
+    //   Pi_ij = mu_ij (-alpha c_ij + beta mu_ij) / rho_ij
+    //         = h_ij vx (-alpha c_ij d + beta h_ij vx) / (d^2 rho_ij):
+    // the same number with one division instead of two (a division costs
+    // several multiplications, and the pair loops are limited by them).
+    const double d = x_ij * x_ij + visc.eta2_over_h2 * h_ij * h_ij;
+    const double h_vx = h_ij * vx;   // mu_ij d
+    const double Pi = h_vx * (-visc.alpha * c_ij * d + visc.beta * h_vx) / (d * d * rho_ij);
     return vx < 0.0 ? Pi : 0.0;   // receding (or passing at equal speed): no viscosity
 }
 
