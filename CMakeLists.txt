@@ -17,9 +17,11 @@ add_compile_options(-Wall -Wextra)
 # is built where it runs, so this is on; turn it off for a binary that must
 # run on other machines. (ISO C++ mode keeps floating-point contraction off,
 # so results do not depend on it beyond Eigen's own fused multiply-adds.)
+# (With GCC 12.2 and AVX-512, src/sph/particles.hpp silences a false warning
+# from GCC's own intrinsics header; see the comment there.)
 option(SPH_NATIVE "Compile for this machine's CPU (-march=native)" ON)
 if(SPH_NATIVE)
-  add_compile_options(-march=native -mno-avx512f)
+  add_compile_options(-march=native)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 

@@ -3,6 +3,17 @@
 // particles; all stay ordered by x. Real particles are [first, last).
 #pragma once
 
+// GCC 12.0 to 12.2 (Debian 12 has 12.2) warns "may be used uninitialized"
+// inside its own AVX-512 intrinsics, which leave the unused lanes of some
+// instructions undefined on purpose (GCC bug 105593, fixed in 12.3). Eigen
+// uses those intrinsics when built for a CPU with AVX-512. The warning is
+// silenced for the lines of that header only: our own code keeps it.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12 && __GNUC_MINOR__ < 3 && defined(__AVX512F__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+#pragma GCC diagnostic pop
+#endif
 #include <Eigen/Core>
 
 #include <array>
