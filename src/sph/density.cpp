@@ -38,21 +38,23 @@ void summation_density(Particles& p, Pairs& pairs) {
     const Index n = p.size();
     const double* x = p.x.data();
     const double* m = p.m.data();
-    pairs.work_a = 1.0 / p.h;   // 1/h, once per particle
-    const double* inv_h = pairs.work_a.data();
     double* rho = p.rho.data();
     // Lesson 09: with either kernel, chosen here once for all pairs.
     with_kernel(p.kernel, [&](auto kernel) {
         using K = decltype(kernel);
-        for (Index i = 0; i < n; ++i) rho[i] = m[i] * K::W(0.0, inv_h[i]);   // self
         // Pair (i, j = i + k), run by run (lesson 02's neighbour search).
         if (pairs.one_h) {
+            const double inv_h = 1.0 / p.h[0];
+            for (Index i = 0; i < n; ++i) rho[i] = m[i] * K::W(0.0, inv_h);   // self
             pairs.work_b.resize(n);
             double* W_k = pairs.work_b.data();
             pairs.for_each_run([=](const Pairs::Run& run) {
-                add_pair_densities_one_h<K>(x, m, inv_h[0], W_k, rho, run.k, run.begin, run.end);
+                add_pair_densities_one_h<K>(x, m, inv_h, W_k, rho, run.k, run.begin, run.end);
             });
         } else {
+            pairs.work_a = 1.0 / p.h;   // 1/h, once per particle
+            const double* inv_h = pairs.work_a.data();
+            for (Index i = 0; i < n; ++i) rho[i] = m[i] * K::W(0.0, inv_h[i]);   // self
             pairs.for_each_run(
                 [=](const Pairs::Run& run) { add_pair_densities<K>(x, m, inv_h, rho, run.k, run.begin, run.end); });
         }

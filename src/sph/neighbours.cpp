@@ -13,43 +13,47 @@ Pairs find_pairs(const Array& x, const Array& h) {
 
 void find_pairs(const Array& x, const Array& h, Pairs& pairs) {
     const Index n = x.size();
-    for (Index i = 1; i < n; ++i)
-        if (!(x[i] >= x[i - 1]))
-            throw std::runtime_error("particles out of order: x[" + std::to_string(i) + "] = " +
-                                     std::to_string(x[i]) + " < x[" + std::to_string(i - 1) +
-                                     "] = " + std::to_string(x[i - 1]));
     // No pair can be farther apart than the largest reach.
-    const double reach_max = kernel_support * h.maxCoeff();
+    const double h_max = n > 0 ? h.maxCoeff() : 0.0, reach_max = kernel_support * h_max;
+    const bool one_h = pairs.one_h = n > 0 && h.minCoeff() == h_max;
     pairs.k_max = 0;
     pairs.count = 0;
     pairs.runs.clear();
     pairs.block_runs.assign(1, 0);
-    // With one h for all, particle i's neighbours to the right end just before
-    // the first particle out of reach, and that end only moves right as i
-    // does: one pass of two pointers, O(N). Otherwise each pair is tested.
-    const bool one_h = pairs.one_h = n > 0 && (h == h[0]).all();
-    Index reach_end = 0;   // one_h: the first particle out of reach of i
+    Index disorder = 0;   // how many x[i + 1] < x[i]: must be none
+    // Block by block, offset by offset: the pairs (i, i + k) of the block's
+    // particles i. Because x is sorted, once no particle of the block reaches
+    // its k-th neighbour on the right, none reaches a farther one either: the
+    // block's band ends there. Each offset is one branch-free count over the
+    // block (it vectorises); with one h, in reach is interacting.
     for (Index begin = 0; begin < n; begin += Pairs::block) {
         const Index end = std::min(n, begin + Pairs::block);
         Index k_block = 0;   // the farthest neighbour of any particle in the block
-        for (Index i = begin; i < end; ++i) {
+        for (Index k = 1; begin < std::min(end, n - k); ++k) {
+            const Index stop = std::min(end, n - k);
+            Index in_reach = 0, count = 0;
+            for (Index i = begin; i < stop; ++i) in_reach += x[i + k] - x[i] < reach_max;
+            if (k == 1)
+                for (Index i = begin; i < stop; ++i) disorder += !(x[i + 1] >= x[i]);
+            if (in_reach == 0) break;
             if (one_h) {
-                reach_end = std::max(reach_end, i + 1);
-                while (reach_end < n && x[reach_end] - x[i] < reach_max) ++reach_end;
-                pairs.count += reach_end - 1 - i;
-                k_block = std::max(k_block, reach_end - 1 - i);
-                continue;
+                count = in_reach;
+            } else {
+                for (Index i = begin; i < stop; ++i) count += interacting(x, h, i, i + k);
             }
-            for (Index j = i + 1; j < n && x[j] - x[i] < reach_max; ++j)
-                if (interacting(x, h, i, j)) {
-                    ++pairs.count;
-                    k_block = std::max(k_block, j - i);
-                }
+            pairs.count += count;
+            if (count > 0) k_block = k;
         }
         for (Index k = 1; k <= k_block; ++k) pairs.runs.push_back({k, begin, std::min(end, n - k)});
         pairs.block_runs.push_back(pairs.runs.size());
         pairs.k_max = std::max(pairs.k_max, k_block);
     }
+    if (disorder > 0)
+        for (Index i = 1; i < n; ++i)
+            if (!(x[i] >= x[i - 1]))
+                throw std::runtime_error("particles out of order: x[" + std::to_string(i) + "] = " +
+                                         std::to_string(x[i]) + " < x[" + std::to_string(i - 1) +
+                                         "] = " + std::to_string(x[i - 1]));
 }
 
 }  // namespace sph

@@ -4,9 +4,10 @@
 // when either particle reaches the other: |x_i - x_j| < 2 max(h_i, h_j).
 //
 // In one dimension the particles stay ordered along x, so the neighbours of i
-// to its right are i+1, i+2, ... up to the first one out of reach. One sorted
-// sweep, O(N k) for k neighbours, finds how far that goes for every i; the
-// largest offset, k_max, is all the loops need. They visit the pairs
+// to its right are i+1, i+2, ... up to the first one out of reach. Counting,
+// offset by offset, the particles that reach their k-th neighbour finds how
+// far that goes (O(N k) for k neighbours); the largest offset, k_max, is all
+// the loops need. They visit the pairs
 // (i, i+k) offset by offset, k = 1 ... k_max, each pair once. The few pairs in
 // that band that are out of reach add exactly zero (W and dW vanish beyond
 // 2h), so the sums are those over the interacting pairs, and each offset's
