@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "figure_check.hpp"
@@ -123,6 +124,34 @@ TEST_CASE("without viscosity the run stops cleanly and says why") {
     CHECK(run.stopped.find("crossed") != std::string::npos);
     CHECK(run.t < 0.01);
     CHECK_FALSE(sph::breakdown(p).has_value());   // p is the last good state
+}
+
+TEST_CASE("breakdown() names each kind of failure, for a particle anywhere") {
+    // Every kind of bad value, put in the first, a middle and the last real
+    // particle in turn (the quick whole-array test must not miss the ends),
+    // must be reported with its particle; the good state must not be.
+    const auto good = sph::make_particles(sph::worksheet_tube, 200, 2.0, sph::Boundary::fixed);
+    REQUIRE_FALSE(sph::breakdown(good).has_value());
+    const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+    struct Case { sph::Array sph::Particles::*field; double value; const char* says; };
+    const Case cases[] = {{&sph::Particles::x, nan, "x = nan"},    {&sph::Particles::v, inf, "v = inf"},
+                          {&sph::Particles::v, -inf, "v = -inf"},  {&sph::Particles::eps, nan, "eps = nan"},
+                          {&sph::Particles::P, inf, "P = inf"},    {&sph::Particles::rho, 0.0, "rho = 0 <= 0"},
+                          {&sph::Particles::rho, -1.0, "rho = -1"}, {&sph::Particles::eps, -1e-3, "eps = -0.001"}};
+    for (const sph::Index i : {good.first, (good.first + good.last) / 2, good.last - 1})
+        for (const auto& c : cases) {
+            auto p = good;
+            (p.*c.field)[i] = c.value;
+            const auto why = sph::breakdown(p);
+            REQUIRE(why.has_value());
+            CHECK_MESSAGE(why->find(c.says) != std::string::npos, *why);
+            CHECK_MESSAGE(why->find("particle " + std::to_string(i - good.first)) != std::string::npos, *why);
+        }
+    auto crossed = good;
+    std::swap(crossed.x[good.last - 2], crossed.x[good.last - 1]);
+    const auto why = sph::breakdown(crossed);
+    REQUIRE(why.has_value());
+    CHECK(why->find("crossed") != std::string::npos);
 }
 
 TEST_CASE("figures match the committed expected figures") {

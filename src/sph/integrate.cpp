@@ -61,21 +61,20 @@ void drift_boundary_particles(Particles& p, double dt) {
 }
 
 std::optional<std::string> breakdown(const Particles& p) {
-    // Almost always all is well: a few whole-array minima and maxima say so
-    // (Eigen vectorises them; PropagateNaN makes a NaN anywhere the result),
-    // and only a failure pays for the search below that names the particle.
-    // A comparison with NaN is false, and |value| <= max is false for an
-    // infinity: each test fails for values that are not finite.
+    // Almost always all is well: one branch-free count of the particles that
+    // fail a test says so (it vectorises), and only a failure pays for the
+    // search below that names the particle. A comparison with NaN is false,
+    // and |value| <= max is false for an infinity: the tests fail for values
+    // that are not finite.
     {
         constexpr double max = std::numeric_limits<double>::max();
-        const Index f = p.first, n = p.real_count(), all = p.size();
-        auto largest = [](const auto& a) { return a.abs().template maxCoeff<Eigen::PropagateNaN>(); };
-        auto smallest = [](const auto& a) { return a.template minCoeff<Eigen::PropagateNaN>(); };
-        if (largest(p.x.segment(f, n)) <= max && largest(p.v.segment(f, n)) <= max &&
-            largest(p.P.segment(f, n)) <= max && largest(p.eps.segment(f, n)) <= max &&
-            largest(p.rho.segment(f, n)) <= max && smallest(p.rho.segment(f, n)) > 0.0 &&
-            smallest(p.eps.segment(f, n)) >= 0.0 && smallest(p.x.tail(all - 1) - p.x.head(all - 1)) > 0.0)
-            return std::nullopt;
+        const double *x = p.x.data(), *v = p.v.data(), *eps = p.eps.data(), *rho = p.rho.data(), *P = p.P.data();
+        Index failures = 0;
+        for (Index i = p.first; i < p.last; ++i)
+            failures += !((std::abs(x[i]) <= max) & (std::abs(v[i]) <= max) & (std::abs(P[i]) <= max) &
+                          (eps[i] >= 0.0) & (eps[i] <= max) & (rho[i] > 0.0) & (rho[i] <= max));
+        for (Index i = 1; i < p.size(); ++i) failures += !(x[i] > x[i - 1]);
+        if (failures == 0) return std::nullopt;
     }
     char why[200];
     for (Index i = p.first; i < p.last; ++i) {
