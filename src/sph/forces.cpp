@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "sph/ghosts.hpp"
 #include "sph/kernel.hpp"
@@ -16,59 +17,69 @@ namespace {
 using In = const double* __restrict;
 using Out = double* __restrict;
 
-void pair_terms(In x, In h, In v, In c, In rho, Out dW_k, Out v_k, Out Pi_k, Index k, Index begin, Index end,
-                const Viscosity& visc, bool viscous, bool one_h) {
-    if (one_h) {   // every h_ij is h: no division
-        const double inv_h = 1.0 / h[0];
-        for (Index i = begin; i < end; ++i) dW_k[i] = dW_inv(x[i] - x[i + k], inv_h);
-    } else {
-        for (Index i = begin; i < end; ++i) dW_k[i] = dW_inv(x[i] - x[i + k], 2.0 / (h[i] + h[i + k]));   // h_ij = (h_i + h_j) / 2
+// One run of pairs (i, j = i + k), begin <= i < end, in two plain loops.
+// The first works out each pair's terms and what j does to i; it keeps, per
+// pair, the two numbers that i's side does not share with j's: F, the force
+// factor, and E_j, j's heating. The second adds j's side. No iteration of
+// either loop writes what another reads, so both vectorise. The three
+// switches are template parameters: each combination compiles to its own
+// loop without branches (the vectoriser cannot choose per iteration on a
+// run-time flag).
+template <bool one_h, bool viscous, bool pdv>
+void add_pair_forces(In x, In h, In v, In c, In rho, In m, In Pr2, Out F_k, Out Ej_k, Out a, Out deps, Index k,
+                     Index begin, Index end, const Viscosity& visc) {
+    const double inv_h = 1.0 / h[0];   // used only when every h is the same
+    for (Index i = begin; i < end; ++i) {
+        const Index j = i + k;
+        const double x_ij = x[i] - x[j], v_ij = v[i] - v[j];
+        const double h_ij = 0.5 * (h[i] + h[j]);
+        const double dW = dW_inv(x_ij, one_h ? inv_h : 1.0 / h_ij);
+        double Pi = 0.0;
+        if constexpr (viscous) Pi = Pi_ij(visc, x_ij, v_ij, h_ij, 0.5 * (c[i] + c[j]), 0.5 * (rho[i] + rho[j]));
+        const double bracket = Pr2[i] + Pr2[j] + Pi;
+        const double work = v_ij * dW;
+        F_k[i] = bracket * dW;
+        a[i] -= m[j] * F_k[i];                                               // (8)
+        deps[i] += m[j] * (pdv ? Pr2[i] + 0.5 * Pi : 0.5 * bracket) * work;   // (12)
+        Ej_k[i] = (pdv ? Pr2[j] + 0.5 * Pi : 0.5 * bracket) * work;
     }
-    for (Index i = begin; i < end; ++i) v_k[i] = v[i] - v[i + k];
-    if (!viscous) {
-        std::fill(Pi_k + begin, Pi_k + end, 0.0);
-        return;
+    for (Index i = begin; i < end; ++i) {   // what i does to j: equal and opposite
+        a[i + k] += m[i] * F_k[i];          // (8), dW_ji = -dW_ij
+        deps[i + k] += m[i] * Ej_k[i];      // (12)
     }
-    for (Index i = begin; i < end; ++i)
-        Pi_k[i] = Pi_ij(visc, x[i] - x[i + k], v_k[i], 0.5 * (h[i] + h[i + k]), 0.5 * (c[i] + c[i + k]),
-                        0.5 * (rho[i] + rho[i + k]));
 }
 
-// What j = i + k does to i, then what i does to j: equal and opposite.
-void add_pair_forces(In m, In Pr2, In dW_k, In Pi_k, In v_k, Out a, Out deps, Index k, Index begin, Index end,
-                     bool pdv) {
-    for (Index i = begin; i < end; ++i) {
-        const double bracket = Pr2[i] + Pr2[i + k] + Pi_k[i];
-        a[i] -= m[i + k] * bracket * dW_k[i];                                                   // (8)
-        deps[i] += m[i + k] * (pdv ? Pr2[i] + 0.5 * Pi_k[i] : 0.5 * bracket) * v_k[i] * dW_k[i];   // (12)
-    }
-    for (Index i = begin; i < end; ++i) {
-        const double bracket = Pr2[i] + Pr2[i + k] + Pi_k[i];
-        a[i + k] += m[i] * bracket * dW_k[i];                                                   // (8), dW_ji = -dW_ij
-        deps[i + k] += m[i] * (pdv ? Pr2[i + k] + 0.5 * Pi_k[i] : 0.5 * bracket) * v_k[i] * dW_k[i];   // (12)
-    }
+// Calls f(std::bool_constant<b>{}): a run-time flag made a compile-time one.
+template <class F>
+void with_flag(bool b, F f) {
+    if (b) f(std::true_type{});
+    else f(std::false_type{});
 }
 
 // Lessons 03-05: the worksheet's form, eqs. (8) and (12), with one dW_ij per pair.
 void compute_worksheet_forces(Particles& p, Pairs& pairs, const Array& v_n, const Viscosity& visc,
                               EnergyEquation energy) {
-    const bool pdv = energy == EnergyEquation::pdv;
-    const bool viscous = visc.alpha > 0.0 || visc.beta > 0.0;   // only the physics that is switched on
     const Index n = p.size();
     pairs.work_a = p.P / (p.rho * p.rho);   // P / rho^2 of each particle
-    pairs.work_b.resize(n);                 // dW_ij of the pairs (i, i+k) of a run
-    pairs.work_c.resize(n);                 // Pi_ij of the same pairs
-    pairs.work_d.resize(n);                 // v_ij of the same pairs
+    pairs.work_b.resize(n);                 // F of the pairs (i, i+k) of a run
+    pairs.work_c.resize(n);                 // E_j of the same pairs
     p.a.setZero();
     p.deps.setZero();
-    double *dW_k = pairs.work_b.data(), *Pi_k = pairs.work_c.data(), *v_k = pairs.work_d.data();
-    const bool one_h = pairs.one_h;   // found with these h by the neighbour search
+    double *F_k = pairs.work_b.data(), *Ej_k = pairs.work_c.data();
     const double *x = p.x.data(), *h = p.h.data(), *c = p.c_s.data(), *rho = p.rho.data(), *m = p.m.data();
     const double *v = v_n.data(), *Pr2 = pairs.work_a.data();
     double *a = p.a.data(), *deps = p.deps.data();
-    pairs.for_each_run([=, &visc](const Pairs::Run& run) {
-        pair_terms(x, h, v, c, rho, dW_k, v_k, Pi_k, run.k, run.begin, run.end, visc, viscous, one_h);
-        add_pair_forces(m, Pr2, dW_k, Pi_k, v_k, a, deps, run.k, run.begin, run.end, pdv);
+    // Only the physics that is switched on; one_h was found with these h by
+    // the neighbour search.
+    with_flag(pairs.one_h, [&](auto one_h) {
+        with_flag(visc.alpha > 0.0 || visc.beta > 0.0, [&](auto viscous) {
+            with_flag(energy == EnergyEquation::pdv, [&](auto pdv) {
+                pairs.for_each_run([&](const Pairs::Run& run) {
+                    add_pair_forces<one_h, viscous, pdv>(x, h, v, c, rho, m, Pr2, F_k, Ej_k, a, deps, run.k,
+                                                         run.begin, run.end, visc);
+                });
+            });
+        });
     });
 }
 
