@@ -21,8 +21,10 @@ void add_pair_densities(const double* __restrict x, const double* __restrict m, 
 template <class K>
 void add_pair_densities_one_h(const double* __restrict x, const double* __restrict m, double inv_h,
                               double* __restrict W_k, double* __restrict rho, Index k, Index begin, Index end) {
-    for (Index i = begin; i < end; ++i) W_k[i] = K::W(x[i] - x[i + k], inv_h);
-    for (Index i = begin; i < end; ++i) rho[i] += m[i + k] * W_k[i];
+    for (Index i = begin; i < end; ++i) {
+        W_k[i] = K::W(x[i] - x[i + k], inv_h);
+        rho[i] += m[i + k] * W_k[i];
+    }
     for (Index i = begin; i < end; ++i) rho[i + k] += m[i] * W_k[i];
 }
 

@@ -32,7 +32,7 @@ void add_pair_forces(In x, In h, In v, In c, In rho, In m, In Pr2, Out F_k, Out 
     for (Index i = begin; i < end; ++i) {
         const Index j = i + k;
         const double x_ij = x[i] - x[j], v_ij = v[i] - v[j];
-        const double h_ij = 0.5 * (h[i] + h[j]);
+        const double h_ij = one_h ? h[0] : 0.5 * (h[i] + h[j]);
         const double dW = dW_inv(x_ij, one_h ? inv_h : 1.0 / h_ij);
         double Pi = 0.0;
         if constexpr (viscous) Pi = Pi_ij(visc, x_ij, v_ij, h_ij, 0.5 * (c[i] + c[j]), 0.5 * (rho[i] + rho[j]));

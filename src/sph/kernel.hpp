@@ -34,7 +34,9 @@ inline double W(double r, double h) { return W_inv(r, 1.0 / h); }
 inline double dW_inv(double r, double inv_h) {
     const double q = std::abs(r) * inv_h;
     const double a = std::max(0.0, 2.0 - q), b = std::max(0.0, 1.0 - q);
-    return std::copysign(1.0, r) * 2.0 / 3.0 * inv_h * inv_h * (-0.75 * a * a + 3.0 * b * b);
+    // 2/3 first, so that the compiler folds it: sign * 2.0 / 3.0 would be a
+    // division in every pair (the same number: +-2, then / 3, rounds as 2/3).
+    return 2.0 / 3.0 * std::copysign(1.0, r) * inv_h * inv_h * (-0.75 * a * a + 3.0 * b * b);
 }
 
 inline double dW(double r, double h) { return dW_inv(r, 1.0 / h); }
