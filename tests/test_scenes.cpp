@@ -5,10 +5,12 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "sph/conserved.hpp"
 #include "sph/integrate.hpp"
 #include "sph/leapfrog.hpp"
+#include "sph/parallel.hpp"
 #include "sph/scene.hpp"
 #include "sph/scene_run.hpp"
 
@@ -97,13 +99,19 @@ TEST_CASE("the time-step floor stops a run instead of letting it crawl") {
 TEST_CASE("OpenMP threads do not change the results, to the last bit") {
     // The pair loops run even blocks, then odd blocks; blocks of one parity
     // write disjoint particles, so every sum is made in the same order with
-    // one thread or two.
-    for (const char* smoothing : {"fixed", "adaptive"}) {
+    // one thread or two. The passes over particles compute each particle
+    // alone, and their minima and counts do not depend on the order. N is
+    // large enough for both to start threads (sph::min_particles_per_thread).
+    static_assert(16384 >= 2 * sph::min_particles_per_thread);
+    struct Case { const char* scene; std::vector<std::string> set; };
+    const Case cases[] = {{"worksheet", {}}, {"worksheet", {"physics.smoothing=adaptive"}}, {"worksheet_accurate", {}}};
+    for (const auto& [scene, set] : cases) {
         sph::SceneOverrides o;
-        o.n = 4000;
-        o.t_end = 0.05;
-        o.set = {std::string("physics.smoothing=") + smoothing};
-        const auto sc = sph::load_scene("worksheet", o);
+        o.n = 16384;
+        o.t_end = 0.005;
+        o.set = set;
+        CAPTURE(std::string(scene));
+        const auto sc = sph::load_scene(scene, o);
         const auto one = sph::run_scene(sc, {}, {}, 1);
         const auto two = sph::run_scene(sc, {}, {}, 2);
         REQUIRE_FALSE(one.stopped.has_value());

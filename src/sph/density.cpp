@@ -1,6 +1,7 @@
 #include "sph/density.hpp"
 
 #include "sph/kernels.hpp"
+#include "sph/parallel.hpp"
 
 namespace sph {
 
@@ -47,7 +48,10 @@ void summation_density(Particles& p, Pairs& pairs) {
         // Pair (i, j = i + k), run by run (lesson 02's neighbour search).
         if (pairs.one_h) {
             const double inv_h = 1.0 / p.h[0];
-            for (Index i = 0; i < n; ++i) rho[i] = m[i] * K::W(0.0, inv_h);   // self
+            const double W_0 = K::W(0.0, inv_h);
+            for_each_piece(0, n, pairs.threads, [&](Index b, Index e) {
+                p.rho.segment(b, e - b) = W_0 * p.m.segment(b, e - b);   // self
+            });
             pairs.work_b.resize(n);
             double* W_k = pairs.work_b.data();
             pairs.for_each_run([=](const Pairs::Run& run) {

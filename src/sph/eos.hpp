@@ -19,11 +19,19 @@ inline double sound_speed(double gamma, double rho, double P) {
     return std::sqrt(gamma * P / rho);   // (5)
 }
 
-// P and c_s of every particle from its rho and eps: the two functions above,
-// written for whole arrays (which vectorises).
+// P and c_s of particles begin ... end - 1 from their rho and eps: the two
+// functions above, written for whole arrays (which vectorises).
+inline void apply_equation_of_state(Particles& p, double gamma, Index begin, Index end) {
+    const Index n = end - begin;
+    p.P.segment(begin, n) = (gamma - 1.0) * p.rho.segment(begin, n) * p.eps.segment(begin, n);   // (6)
+    p.c_s.segment(begin, n) = (gamma * p.P.segment(begin, n) / p.rho.segment(begin, n)).sqrt();   // (5)
+}
+
+// The same for every particle.
 inline void apply_equation_of_state(Particles& p, double gamma) {
-    p.P = (gamma - 1.0) * p.rho * p.eps;   // (6)
-    p.c_s = (gamma * p.P / p.rho).sqrt();  // (5)
+    p.P.resize(p.size());
+    p.c_s.resize(p.size());
+    apply_equation_of_state(p, gamma, 0, p.size());
 }
 
 }  // namespace sph

@@ -6,6 +6,7 @@
 
 #include "sph/ghosts.hpp"
 #include "sph/kernel.hpp"
+#include "sph/parallel.hpp"
 
 namespace sph {
 
@@ -60,11 +61,17 @@ void with_flag(bool b, F f) {
 void compute_worksheet_forces(Particles& p, Pairs& pairs, const Array& v_n, const Viscosity& visc,
                               EnergyEquation energy) {
     const Index n = p.size();
-    pairs.work_a = p.P / (p.rho * p.rho);   // P / rho^2 of each particle
-    pairs.work_b.resize(n);                 // F of the pairs (i, i+k) of a run
-    pairs.work_c.resize(n);                 // E_j of the same pairs
-    p.a.setZero();
-    p.deps.setZero();
+    pairs.work_a.resize(n);   // P / rho^2 of each particle
+    pairs.work_b.resize(n);   // F of the pairs (i, i+k) of a run
+    pairs.work_c.resize(n);   // E_j of the same pairs
+    p.a.resize(n);
+    p.deps.resize(n);
+    for_each_piece(0, n, pairs.threads, [&](Index b, Index e) {
+        const Index len = e - b;
+        pairs.work_a.segment(b, len) = p.P.segment(b, len) / (p.rho.segment(b, len) * p.rho.segment(b, len));
+        p.a.segment(b, len).setZero();
+        p.deps.segment(b, len).setZero();
+    });
     double *F_k = pairs.work_b.data(), *Ej_k = pairs.work_c.data();
     const double *x = p.x.data(), *h = p.h.data(), *c = p.c_s.data(), *rho = p.rho.data(), *m = p.m.data();
     const double *v = v_n.data(), *Pr2 = pairs.work_a.data();

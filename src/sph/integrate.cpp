@@ -8,6 +8,7 @@
 #include "sph/eos.hpp"
 #include "sph/forces.hpp"
 #include "sph/ghosts.hpp"
+#include "sph/parallel.hpp"
 #include "sph/smoothing_length.hpp"
 
 namespace sph {
@@ -49,7 +50,9 @@ void update_density(Particles& p, double gamma, Pairs& pairs) {
         find_pairs(p.x, p.h, pairs);
         summation_density(p, pairs);
     }
-    apply_equation_of_state(p, gamma);
+    p.P.resize(p.size());   // no allocation once sized
+    p.c_s.resize(p.size());
+    for_each_piece(0, p.size(), pairs.threads, [&](Index b, Index e) { apply_equation_of_state(p, gamma, b, e); });
     copy_state_to_ghosts(p);
 }
 
@@ -60,7 +63,7 @@ void drift_boundary_particles(Particles& p, double dt) {
     p.x.tail(right) += dt * p.v.tail(right);
 }
 
-std::optional<std::string> breakdown(const Particles& p) {
+std::optional<std::string> breakdown(const Particles& p, int threads) {
     // Almost always all is well: one branch-free count of the particles that
     // fail a test says so (it vectorises), and only a failure pays for the
     // search below that names the particle. A comparison with NaN is false,
@@ -70,10 +73,15 @@ std::optional<std::string> breakdown(const Particles& p) {
         constexpr double max = std::numeric_limits<double>::max();
         const double *x = p.x.data(), *v = p.v.data(), *eps = p.eps.data(), *rho = p.rho.data(), *P = p.P.data();
         Index failures = 0;
-        for (Index i = p.first; i < p.last; ++i)
-            failures += !((std::abs(x[i]) <= max) & (std::abs(v[i]) <= max) & (std::abs(P[i]) <= max) &
+        for_each_piece(0, p.size(), threads, [&](Index b, Index e) {
+            Index mine = 0;
+            for (Index i = std::max(b, p.first); i < std::min(e, p.last); ++i)
+                mine += !((std::abs(x[i]) <= max) & (std::abs(v[i]) <= max) & (std::abs(P[i]) <= max) &
                           (eps[i] >= 0.0) & (eps[i] <= max) & (rho[i] > 0.0) & (rho[i] <= max));
-        for (Index i = 1; i < p.size(); ++i) failures += !(x[i] > x[i - 1]);
+            for (Index i = std::max(b, Index(1)); i < e; ++i) mine += !(x[i] > x[i - 1]);
+#pragma omp atomic
+            failures += mine;
+        });
         if (failures == 0) return std::nullopt;
     }
     char why[200];
@@ -138,9 +146,14 @@ Run run_symplectic_euler(Particles& p, double gamma, double dt, double t_end, co
     return run;
 }
 
-double cfl_time_step(const Particles& p, double cfl) {
-    const Index f = p.first, n = p.real_count();
-    return cfl * (p.h.segment(f, n) / p.c_s.segment(f, n)).minCoeff();
+double cfl_time_step(const Particles& p, double cfl, int threads) {
+    double dt = std::numeric_limits<double>::infinity();
+    for_each_piece(p.first, p.last, threads, [&](Index b, Index e) {
+        const double mine = cfl * (p.h.segment(b, e - b) / p.c_s.segment(b, e - b)).minCoeff();
+#pragma omp critical
+        dt = std::min(dt, mine);
+    });
+    return dt;
 }
 
 }  // namespace sph

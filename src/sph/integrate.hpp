@@ -28,8 +28,9 @@ void update_density(Particles& p, double gamma, Pairs& pairs);
 void drift_boundary_particles(Particles& p, double dt);
 
 // What went wrong, or nothing: a value that is not finite, rho <= 0,
-// eps < 0, or particles out of order (one overtook another).
-std::optional<std::string> breakdown(const Particles& p);
+// eps < 0, or particles out of order (one overtook another). threads: as
+// for the step (sph/parallel.hpp); the answer does not depend on them.
+std::optional<std::string> breakdown(const Particles& p, int threads = 1);
 
 // One step; on breakdown returns the diagnosis, and p holds the broken state.
 std::optional<std::string> symplectic_euler_step(Particles& p, Pairs& pairs, double dt, double gamma,
@@ -50,6 +51,6 @@ Run run_symplectic_euler(Particles& p, double gamma, double dt, double t_end, co
 
 // The largest stable step for sound waves: CFL h / max c_s (eq. (4) without
 // dt_old), over the real particles.
-double cfl_time_step(const Particles& p, double cfl);
+double cfl_time_step(const Particles& p, double cfl, int threads = 1);
 
 }  // namespace sph

@@ -8,12 +8,13 @@
 
 #include "sph/forces.hpp"
 #include "sph/integrate.hpp"
+#include "sph/parallel.hpp"
 #include "sph/viscosity_switch.hpp"
 
 namespace sph {
 
-double worksheet_time_step(const Particles& p, double cfl, double dt_old) {
-    return std::min(dt_old, cfl_time_step(p, cfl));   // (4)
+double worksheet_time_step(const Particles& p, double cfl, double dt_old, int threads) {
+    return std::min(dt_old, cfl_time_step(p, cfl, threads));   // (4)
 }
 
 double signal_time_step(const Particles& p, const Pairs& pairs, const Array& v, double cfl) {
@@ -39,19 +40,24 @@ double signal_time_step(const Particles& p, const Pairs& pairs, const Array& v, 
 
 std::optional<std::string> leapfrog_step(Particles& p, Pairs& pairs, double dt, double gamma, const Viscosity& visc,
                                          EnergyEquation energy, const Conductivity& cond) {
-    const Index f = p.first, n = p.real_count();
-    p.v_n = p.v + 0.5 * dt * p.a;                            // (9); no allocation once sized
+    p.v_n.resize(p.size());   // no allocation once sized
+    for_each_piece(0, p.size(), pairs.threads, [&](Index b, Index e) {
+        p.v_n.segment(b, e - b) = p.v.segment(b, e - b) + 0.5 * dt * p.a.segment(b, e - b);   // (9)
+    });
     compute_forces(p, pairs, p.v_n, visc, energy, cond);     // (8), (12)
     if (visc.switched) update_viscosity_switch(p, visc, dt);
-    p.v.segment(f, n) += dt * p.a.segment(f, n);             // (7)
-    p.eps.segment(f, n) += dt * p.deps.segment(f, n);        // (11)
-    p.x.segment(f, n) += dt * p.v.segment(f, n);             // (13)
+    for_each_piece(p.first, p.last, pairs.threads, [&](Index b, Index e) {   // the real particles
+        const Index n = e - b;
+        p.v.segment(b, n) += dt * p.a.segment(b, n);         // (7)
+        p.eps.segment(b, n) += dt * p.deps.segment(b, n);    // (11)
+        p.x.segment(b, n) += dt * p.v.segment(b, n);         // (13)
+    });
     drift_boundary_particles(p, dt);
     try {
         update_density(p, gamma, pairs);
     } catch (const std::runtime_error&) {   // particles out of order: breakdown() says which
     }
-    return breakdown(p);
+    return breakdown(p, pairs.threads);
 }
 
 std::optional<std::string> advance_to(Particles& p, Pairs& pairs, LeapFrog& clock, double t_out, double gamma,
@@ -66,7 +72,7 @@ std::optional<std::string> advance_to(Particles& p, Pairs& pairs, LeapFrog& cloc
             return "stopped at t = " + std::to_string(clock.t) + " after " + std::to_string(clock.steps) +
                    " steps (the step limit)";
         clock.dt_old = clock.signal_step ? signal_time_step(p, pairs, p.v, clock.cfl)
-                                         : worksheet_time_step(p, clock.cfl, clock.dt_old);
+                                         : worksheet_time_step(p, clock.cfl, clock.dt_old, pairs.threads);
         if (!(clock.dt_old > clock.dt_min)) {
             char why[160];
             std::snprintf(why, sizeof why, "at t = %.6g the time step fell to %.3g, below its floor %.3g", clock.t,

@@ -44,7 +44,7 @@ struct LeapFrog {
 };
 
 // (4)
-double worksheet_time_step(const Particles& p, double cfl, double dt_old);
+double worksheet_time_step(const Particles& p, double cfl, double dt_old, int threads = 1);
 
 // For scenes with fast flows or strong shocks, where eq. (4), which sees only
 // the sound speed, is not enough: the smallest over real particles of

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sph/parallel.hpp"
+
 namespace sph {
 
 Pairs find_pairs(const Array& x, const Array& h) {
@@ -16,34 +18,49 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs) {
     // No pair can be farther apart than the largest reach.
     const double h_max = n > 0 ? h.maxCoeff() : 0.0, reach_max = kernel_support * h_max;
     const bool one_h = pairs.one_h = n > 0 && h.minCoeff() == h_max;
-    pairs.k_max = 0;
-    pairs.count = 0;
-    pairs.runs.clear();
-    pairs.block_runs.assign(1, 0);
-    Index disorder = 0;   // how many x[i + 1] < x[i]: must be none
     // Block by block, offset by offset: the pairs (i, i + k) of the block's
     // particles i. Because x is sorted, once no particle of the block reaches
     // its k-th neighbour on the right, none reaches a farther one either: the
     // block's band ends there. Each offset is one branch-free count over the
-    // block (it vectorises); with one h, in reach is interacting.
-    for (Index begin = 0; begin < n; begin += Pairs::block) {
-        const Index end = std::min(n, begin + Pairs::block);
-        Index k_block = 0;   // the farthest neighbour of any particle in the block
-        for (Index k = 1; begin < std::min(end, n - k); ++k) {
-            const Index stop = std::min(end, n - k);
-            Index in_reach = 0, count = 0;
-            for (Index i = begin; i < stop; ++i) in_reach += x[i + k] - x[i] < reach_max;
-            if (k == 1)
-                for (Index i = begin; i < stop; ++i) disorder += !(x[i + 1] >= x[i]);
-            if (in_reach == 0) break;
-            if (one_h) {
-                count = in_reach;
-            } else {
-                for (Index i = begin; i < stop; ++i) count += interacting(x, h, i, i + k);
+    // block (it vectorises); with one h, in reach is interacting. Blocks are
+    // independent, so threads (sph/parallel.hpp) may share them; the runs are
+    // then listed in order.
+    const Index blocks = (n + Pairs::block - 1) / Pairs::block;
+    pairs.block_k.resize(std::size_t(blocks));   // the farthest neighbour of any particle in the block
+    Index disorder = 0, count = 0;              // how many x[i + 1] < x[i] (must be none); pairs
+    for_each_piece(0, blocks, pairs.threads, [&](Index first_block, Index last_block) {
+        Index my_disorder = 0, my_count = 0;
+        for (Index b = first_block; b < last_block; ++b) {
+            const Index begin = b * Pairs::block, end = std::min(n, begin + Pairs::block);
+            Index k_block = 0;
+            for (Index k = 1; begin < std::min(end, n - k); ++k) {
+                const Index stop = std::min(end, n - k);
+                Index in_reach = 0, interact = 0;
+                for (Index i = begin; i < stop; ++i) in_reach += x[i + k] - x[i] < reach_max;
+                if (k == 1)
+                    for (Index i = begin; i < stop; ++i) my_disorder += !(x[i + 1] >= x[i]);
+                if (in_reach == 0) break;
+                if (one_h) {
+                    interact = in_reach;
+                } else {
+                    for (Index i = begin; i < stop; ++i) interact += interacting(x, h, i, i + k);
+                }
+                my_count += interact;
+                if (interact > 0) k_block = k;
             }
-            pairs.count += count;
-            if (count > 0) k_block = k;
+            pairs.block_k[std::size_t(b)] = k_block;
         }
+#pragma omp atomic
+        disorder += my_disorder;
+#pragma omp atomic
+        count += my_count;
+    }, Pairs::block);
+    pairs.count = count;
+    pairs.k_max = 0;
+    pairs.runs.clear();
+    pairs.block_runs.assign(1, 0);
+    for (Index b = 0; b < blocks; ++b) {
+        const Index begin = b * Pairs::block, end = std::min(n, begin + Pairs::block), k_block = pairs.block_k[std::size_t(b)];
         for (Index k = 1; k <= k_block; ++k) pairs.runs.push_back({k, begin, std::min(end, n - k)});
         pairs.block_runs.push_back(pairs.runs.size());
         pairs.k_max = std::max(pairs.k_max, k_block);

@@ -31,10 +31,11 @@ struct Pairs {
     struct Run { Index k, begin, end; };
     std::vector<Run> runs;
     std::vector<std::size_t> block_runs;   // block b's runs: runs[block_runs[b]] ... runs[block_runs[b + 1] - 1]
+    std::vector<Index> block_k;            // block b's farthest offset
     Index k_max = 0;   // the widest band
     Index count = 0;   // how many pairs interact
     bool one_h = false; // every particle has the same h (the loops then share one kernel value)
-    int threads = 1;   // OpenMP threads for the pair loops (1: none)
+    int threads = 1;   // OpenMP threads of the step, for the pair loops and the passes over particles (1: none)
     // Per-pair terms of one run, reused by the loops: no allocation per step.
     Array work_a, work_b, work_c, work_d, work_e, work_f, work_g;
 
