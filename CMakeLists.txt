@@ -15,8 +15,10 @@ add_compile_options(-Wall -Wextra)
 # The pair loops vectorise; with the machine's own vector width (AVX2, AVX-512)
 # they run about twice as fast as with the x86-64 baseline (SSE2). The course
 # is built where it runs, so this is on; turn it off for a binary that must
-# run on other machines. (ISO C++ mode keeps floating-point contraction off,
-# so results do not depend on it beyond Eigen's own fused multiply-adds.)
+# run on other machines. (Where the CPU has fused multiply-adds, GCC uses them
+# for a * b + c also in ISO C++ mode, and Eigen does in its vector code: a
+# native build and a baseline build differ in the last bits, which the tests'
+# tolerances allow for.)
 # (With GCC 12.2 and AVX-512, src/sph/particles.hpp silences a false warning
 # from GCC's own intrinsics header; see the comment there.)
 option(SPH_NATIVE "Compile for this machine's CPU (-march=native)" ON)

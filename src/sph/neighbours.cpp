@@ -36,9 +36,15 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs) {
             for (Index k = 1; begin < std::min(end, n - k); ++k) {
                 const Index stop = std::min(end, n - k);
                 Index in_reach = 0, interact = 0;
-                for (Index i = begin; i < stop; ++i) in_reach += x[i + k] - x[i] < reach_max;
-                if (k == 1)
-                    for (Index i = begin; i < stop; ++i) my_disorder += !(x[i + 1] >= x[i]);
+                if (k == 1) {   // and the order, on the way
+                    for (Index i = begin; i < stop; ++i) {
+                        const double dx = x[i + 1] - x[i];
+                        in_reach += dx < reach_max;
+                        my_disorder += !(dx >= 0.0);
+                    }
+                } else {
+                    for (Index i = begin; i < stop; ++i) in_reach += x[i + k] - x[i] < reach_max;
+                }
                 if (in_reach == 0) break;
                 if (one_h) {
                     interact = in_reach;
