@@ -12,6 +12,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 add_compile_options(-Wall -Wextra)
+# sqrt and friends need not set errno (nothing here reads it): without this
+# GCC cannot vectorise a loop that takes a square root. Results are unchanged.
+add_compile_options(-fno-math-errno)
 # The pair loops vectorise; with the machine's own vector width (AVX2, AVX-512)
 # they run about twice as fast as with the x86-64 baseline (SSE2). The course
 # is built where it runs, so this is on; turn it off for a binary that must

@@ -94,21 +94,18 @@ void compute_worksheet_forces(Particles& p, Pairs& pairs, const Array& v_n, cons
 // has its own kernel gradient, dWi with h_i and dWj with h_j (the same, with
 // h_ij, when h does not follow the density), its own A = P/(Omega rho^2),
 // and the pair may conduct heat. With Omega = 1, one h_ij and no
-// conductivity or switch, this is exactly add_pair_forces above.
-struct GeneralTerms {
-    bool grad_h, pdv, viscous, switched, conducting;
-};
-
-template <class K>
+// conductivity or switch, these are add_pair_forces's sums (to round-off).
+// The five switches are template parameters, as in add_pair_forces.
+template <class K, bool grad_h, bool pdv, bool viscous, bool switched, bool conducting>
 void general_pair_forces(const Particles& p, In v, In A, In inv_h, Out dWi_k, Out dWj_k, Out v_k, Out Pi_k, Out C_k,
                          Out a, Out deps, Out S, Index k, Index begin, Index end, const Viscosity& visc,
-                         const Conductivity& cond, const GeneralTerms& t) {
-    const double *x = p.x.data(), *h = p.h.data(), *c = p.c_s.data(), *rho = p.rho.data(), *m = p.m.data();
-    const double *eps = p.eps.data(), *P = p.P.data(), *alpha = p.alpha.data();
+                         const Conductivity& cond) {
+    In x = p.x.data(), h = p.h.data(), c = p.c_s.data(), rho = p.rho.data(), m = p.m.data();
+    In eps = p.eps.data(), P = p.P.data(), alpha = p.alpha.data();
     for (Index i = begin; i < end; ++i) {
         const Index j = i + k;
         const double r = x[i] - x[j];
-        if (t.grad_h) {
+        if constexpr (grad_h) {
             dWi_k[i] = K::dW(r, inv_h[i]);
             dWj_k[i] = K::dW(r, inv_h[j]);
         } else {
@@ -116,10 +113,10 @@ void general_pair_forces(const Particles& p, In v, In A, In inv_h, Out dWi_k, Ou
         }
         v_k[i] = v[i] - v[j];
         const double h_ij = 0.5 * (h[i] + h[j]), c_ij = 0.5 * (c[i] + c[j]), rho_ij = 0.5 * (rho[i] + rho[j]);
-        Pi_k[i] = !t.viscous ? 0.0
-                  : t.switched ? Pi_ij(visc, 0.5 * (alpha[i] + alpha[j]), r, v_k[i], h_ij, c_ij, rho_ij)
-                               : Pi_ij(visc, r, v_k[i], h_ij, c_ij, rho_ij);
-        if (t.conducting) {
+        if constexpr (!viscous) Pi_k[i] = 0.0;
+        else if constexpr (switched) Pi_k[i] = Pi_ij(visc, 0.5 * (alpha[i] + alpha[j]), r, v_k[i], h_ij, c_ij, rho_ij);
+        else Pi_k[i] = Pi_ij(visc, r, v_k[i], h_ij, c_ij, rho_ij);
+        if constexpr (conducting) {
             const double rhat_dW = std::copysign(1.0, r) * 0.5 * (dWi_k[i] + dWj_k[i]);   // <= 0
             C_k[i] = cond.alpha_u * conductivity_signal_speed(P[i], P[j], rho_ij) * (eps[i] - eps[j]) / rho_ij * rhat_dW;
         } else {
@@ -131,7 +128,7 @@ void general_pair_forces(const Particles& p, In v, In A, In inv_h, Out dWi_k, Ou
         const double dW = 0.5 * (dWi_k[i] + dWj_k[i]);
         const double Gi = A[i] * dWi_k[i], Gj = A[j] * dWj_k[i], GPi = Pi_k[i] * dW;
         a[i] -= m[j] * (Gi + Gj + GPi);                                           // (8), grad-h form
-        deps[i] += m[j] * ((t.pdv ? Gi + 0.5 * GPi : 0.5 * (Gi + Gj + GPi)) * v_k[i] + C_k[i]);   // (12), grad-h form
+        deps[i] += m[j] * ((pdv ? Gi + 0.5 * GPi : 0.5 * (Gi + Gj + GPi)) * v_k[i] + C_k[i]);   // (12), grad-h form
         S[i] += m[j] * v_k[i] * dWi_k[i];
     }
     for (Index i = begin; i < end; ++i) {   // and i back to j
@@ -139,7 +136,7 @@ void general_pair_forces(const Particles& p, In v, In A, In inv_h, Out dWi_k, Ou
         const double dW = 0.5 * (dWi_k[i] + dWj_k[i]);
         const double Gi = A[i] * dWi_k[i], Gj = A[j] * dWj_k[i], GPi = Pi_k[i] * dW;
         a[j] += m[i] * (Gi + Gj + GPi);
-        deps[j] += m[i] * ((t.pdv ? Gj + 0.5 * GPi : 0.5 * (Gi + Gj + GPi)) * v_k[i] - C_k[i]);
+        deps[j] += m[i] * ((pdv ? Gj + 0.5 * GPi : 0.5 * (Gi + Gj + GPi)) * v_k[i] - C_k[i]);
         S[j] += m[i] * v_k[i] * dWj_k[i];
     }
 }
@@ -147,8 +144,6 @@ void general_pair_forces(const Particles& p, In v, In A, In inv_h, Out dWi_k, Ou
 void compute_general_forces(Particles& p, Pairs& pairs, const Array& v_n, const Viscosity& visc, EnergyEquation energy,
                             const Conductivity& cond) {
     const Index n = p.size();
-    const GeneralTerms terms{p.grad_h, energy == EnergyEquation::pdv, visc.alpha > 0.0 || visc.beta > 0.0,
-                             visc.switched, cond.alpha_u > 0.0};
     pairs.work_a = p.P / (p.Omega * p.rho * p.rho);   // A_i = P_i / (Omega_i rho_i^2)
     pairs.work_f = 1.0 / p.h;
     for (Array* w : {&pairs.work_b, &pairs.work_c, &pairs.work_d, &pairs.work_e, &pairs.work_g}) w->resize(n);
@@ -160,11 +155,21 @@ void compute_general_forces(Particles& p, Pairs& pairs, const Array& v_n, const 
     double *dWj_k = pairs.work_e.data(), *C_k = pairs.work_g.data();
     double *a = p.a.data(), *deps = p.deps.data(), *S = p.div_v.data();
     with_kernel(p.kernel, [&](auto kernel) {
-        using K = decltype(kernel);
-        pairs.for_each_run([&](const Pairs::Run& run) {
-            general_pair_forces<K>(p, v, A, inv_h, dWi_k, dWj_k, v_k, Pi_k, C_k, a, deps, S, run.k, run.begin, run.end,
-                                   visc, cond, terms);
+      with_flag(p.grad_h, [&](auto grad_h) {
+        with_flag(energy == EnergyEquation::pdv, [&](auto pdv) {
+          with_flag(visc.alpha > 0.0 || visc.beta > 0.0, [&](auto viscous) {
+            with_flag(visc.switched, [&](auto switched) {
+              with_flag(cond.alpha_u > 0.0, [&](auto conducting) {
+                pairs.for_each_run([&](const Pairs::Run& run) {
+                    general_pair_forces<decltype(kernel), grad_h, pdv, viscous, switched, conducting>(
+                        p, v, A, inv_h, dWi_k, dWj_k, v_k, Pi_k, C_k, a, deps, S, run.k, run.begin, run.end, visc,
+                        cond);
+                });
+              });
+            });
+          });
         });
+      });
     });
     p.div_v = -p.div_v / (p.Omega * p.rho);   // div v_i = -1/(Omega_i rho_i) sum_j m_j v_ij dW_ij(h_i)
 }

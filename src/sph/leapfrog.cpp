@@ -17,25 +17,37 @@ double worksheet_time_step(const Particles& p, double cfl, double dt_old, int th
     return std::min(dt_old, cfl_time_step(p, cfl, threads));   // (4)
 }
 
-double signal_time_step(const Particles& p, const Pairs& pairs, const Array& v, double cfl) {
-    Array v_sig = p.c_s;
+double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double cfl) {
+    // Branch-free loops over the runs of pairs (they vectorise), as for the
+    // forces: each pair's signal speed s, or 0 for a pair out of reach.
+    const Index n = p.size();
+    pairs.work_a = p.c_s;   // v_sig of each particle; no allocation once sized
+    pairs.work_b.resize(n);
+    double *v_sig = pairs.work_a.data(), *s_k = pairs.work_b.data();
+    const double *x = p.x.data(), *h = p.h.data(), *c = p.c_s.data(), *u = v.data();
     for (const auto [k, begin, end] : pairs.runs) {
         for (Index i = begin; i < end; ++i) {
             const Index j = i + k;
-            if (!interacting(p.x, p.h, i, j)) continue;
-            const double w_ij = v[i] - v[j];   // j is right of i: positive when i gains on j
-            const double s = 0.5 * (p.c_s[i] + p.c_s[j]) + 2.0 * std::max(0.0, w_ij);
-            v_sig[i] = std::max(v_sig[i], s);
-            v_sig[j] = std::max(v_sig[j], s);
+            const double w_ij = u[i] - u[j];   // j is right of i: positive when i gains on j
+            const bool reach = std::abs(x[i] - x[j]) < kernel_support * std::max(h[i], h[j]);   // interacting()
+            s_k[i] = reach ? 0.5 * (c[i] + c[j]) + 2.0 * std::max(0.0, w_ij) : 0.0;
+            v_sig[i] = std::max(v_sig[i], s_k[i]);
         }
+        for (Index i = begin; i < end; ++i) v_sig[i + k] = std::max(v_sig[i + k], s_k[i]);
     }
-    double dt = std::numeric_limits<double>::infinity();
+    // The three limits of each particle (infinity where one does not apply),
+    // then the smallest.
+    pairs.work_c.resize(n);
+    double* dt_i = pairs.work_c.data();
+    const double *a = p.a.data(), *deps = p.deps.data(), *eps = p.eps.data();
+    constexpr double none = std::numeric_limits<double>::infinity();
     for (Index i = p.first; i < p.last; ++i) {
-        if (v_sig[i] > 0.0) dt = std::min(dt, cfl * p.h[i] / v_sig[i]);
-        if (p.a[i] != 0.0) dt = std::min(dt, cfl * std::sqrt(p.h[i] / std::abs(p.a[i])));
-        if (p.deps[i] < 0.0 && p.eps[i] > 0.0) dt = std::min(dt, cfl * p.eps[i] / -p.deps[i]);   // no overcooling
+        const double by_signal = v_sig[i] > 0.0 ? cfl * h[i] / v_sig[i] : none;
+        const double by_force = a[i] != 0.0 ? cfl * std::sqrt(h[i] / std::abs(a[i])) : none;
+        const double by_cooling = deps[i] < 0.0 && eps[i] > 0.0 ? cfl * eps[i] / -deps[i] : none;   // no overcooling
+        dt_i[i] = std::min(by_signal, std::min(by_force, by_cooling));
     }
-    return dt;
+    return p.last > p.first ? pairs.work_c.segment(p.first, p.last - p.first).minCoeff() : none;
 }
 
 std::optional<std::string> leapfrog_step(Particles& p, Pairs& pairs, double dt, double gamma, const Viscosity& visc,

@@ -54,7 +54,8 @@ double worksheet_time_step(const Particles& p, double cfl, double dt_old, int th
 // cools (so that no step takes more heat than a fraction of what there is).
 // At rest v_sig = c_s, the step of (4); the
 // factor 2 on the approach speed is the weight beta = 2 gives it in Pi_ij.
-double signal_time_step(const Particles& p, const Pairs& pairs, const Array& v, double cfl);
+// (pairs lends its work arrays.)
+double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double cfl);
 
 // One step; p.v holds v^{n-1/2} before and v^{n+1/2} after, p.a the latest
 // acceleration. On breakdown returns the diagnosis.
