@@ -156,6 +156,18 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
                 << fmt("%.1f", per_step[1]) << " ns per particle-step (median of 3, " << fmt("%.1f", per_step[0])
                 << " to " << fmt("%.1f", per_step[2]) << ").\n";
     }
+    // The two wall-time targets: the worksheet at N = 1000, and the
+    // quickest run of any variant that reaches L1 <= 2e-3.
+    for (const auto& r : rows)
+        if (r.variant == variants.front().name && r.N == 1000)
+            summary << "The worksheet (fixed h) at N = 1000: " << fmt("%.4f", r.median) << " s, L1 "
+                    << fmt("%.3e", r.L1_window) << ".\n";
+    const Row* quickest = nullptr;
+    for (const auto& r : rows)
+        if (r.L1_window <= 2e-3 && (!quickest || r.median < quickest->median)) quickest = &r;
+    if (quickest)
+        summary << "Quickest to L1 <= 2e-3: " << quickest->variant << " at N = " << quickest->N << ", L1 "
+                << fmt("%.3e", quickest->L1_window) << " in " << fmt("%.4f", quickest->median) << " s.\n";
     for (const auto& v : variants) {
         std::vector<double> n, t;
         for (const auto& r : rows)
