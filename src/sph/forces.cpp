@@ -12,9 +12,8 @@ namespace sph {
 
 namespace {
 
-// One run of pairs (i, j = i + k), begin <= i < end, in plain loops over
-// plain arrays, which the compiler vectorises. The arrays are all distinct,
-// and __restrict says so (otherwise the compiler would have to check).
+// The pair loops' arrays are all distinct, and __restrict says so (otherwise
+// the compiler would have to check before it vectorises).
 using In = const double* __restrict;
 using Out = double* __restrict;
 
