@@ -20,11 +20,18 @@ inline double sound_speed(double gamma, double rho, double P) {
 }
 
 // P and c_s of particles begin ... end - 1 from their rho and eps: the two
-// functions above, written for whole arrays (which vectorises).
+// functions above, particle by particle. The compiler vectorises the loop,
+// with the exact square root. (Not Eigen's .sqrt(): for AVX-512 its default
+// "fast math" takes an estimate and two Newton steps, 1-2 bits short.)
 inline void apply_equation_of_state(Particles& p, double gamma, Index begin, Index end) {
-    const Index n = end - begin;
-    p.P.segment(begin, n) = (gamma - 1.0) * p.rho.segment(begin, n) * p.eps.segment(begin, n);   // (6)
-    p.c_s.segment(begin, n) = (gamma * p.P.segment(begin, n) / p.rho.segment(begin, n)).sqrt();   // (5)
+    const double* __restrict rho = p.rho.data();
+    const double* __restrict eps = p.eps.data();
+    double* __restrict P = p.P.data();
+    double* __restrict c_s = p.c_s.data();
+    for (Index i = begin; i < end; ++i) {
+        P[i] = pressure_from_density_energy(gamma, rho[i], eps[i]);   // (6)
+        c_s[i] = sound_speed(gamma, rho[i], P[i]);                      // (5)
+    }
 }
 
 // The same for every particle.

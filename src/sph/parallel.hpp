@@ -5,16 +5,18 @@
 //
 // Each thread takes one contiguous piece of the particles, about the same
 // piece in every pass and every step (and about the half the pair loops give
-// it), and so finds its particles in its own core's cache. (A pass left on one thread after a threaded one runs at half speed
-// on this machine: half of its arrays were last written by the other core.)
+// it), and so finds its particles in its own core's cache. (A pass left on
+// one thread after a threaded one runs at half speed on this machine: half
+// of its arrays were last written by the other core.)
 // A pass computes each particle from its own values, and the reductions
 // made from the pieces (a minimum, a count) do not depend on the order:
 // the results are the same, to the last bit, for any number of threads.
-// For that, pieces meet at multiples of 64 particles: Eigen works out
-// a + b * c with a fused multiply-add in its vector loop, but not in the
-// scalar steps it takes up to the first aligned element and after the last
-// whole vector, so each particle must land in the same place whatever the
-// split. (Eigen's arrays start on a 64-byte boundary, 8 doubles.)
+// Pieces meet at multiples of 64 particles (Eigen's arrays start on a
+// 64-byte boundary), so that each particle goes through the same code in
+// Eigen's loops, the vector loop or the scalar steps before and after it,
+// whatever the split: the two need not round alike. (They do not for
+// Eigen's AVX-512 square root, an estimate in the vector loop and the exact
+// root in the scalar steps; the equation of state does without it.)
 #pragma once
 
 #include <algorithm>
