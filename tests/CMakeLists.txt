@@ -8,6 +8,11 @@ target_link_libraries(test_support PUBLIC sph doctest::doctest)
 target_compile_definitions(test_support PUBLIC
   SPH_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-figures")
 
+# Each ctest test runs one doctest case by name. A name that CMake cannot pass
+# on (a ';' splits a CMake list) would select no case and pass without
+# running anything: such a test fails instead.
+set(no_case_ran "test cases: 0 ")
+
 file(GLOB test_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS test_[0-9][0-9]_*.cpp)
 list(SORT test_sources)
 foreach(source IN LISTS test_sources)
@@ -25,7 +30,8 @@ foreach(source IN LISTS test_sources)
   endif()
   doctest_discover_tests(${target}
     TEST_PREFIX "lesson${number}: "
-    PROPERTIES LABELS lesson${number} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+    PROPERTIES LABELS lesson${number} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true"
+      FAIL_REGULAR_EXPRESSION "${no_case_ran}")
 endforeach()
 
 # Suites beyond the lessons: tests/test_topic.cpp -> test_topic, label topic
@@ -41,5 +47,6 @@ foreach(source IN LISTS other_sources)
     SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   doctest_discover_tests(test_${topic}
     TEST_PREFIX "${topic}: "
-    PROPERTIES LABELS ${topic} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+    PROPERTIES LABELS ${topic} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true"
+      FAIL_REGULAR_EXPRESSION "${no_case_ran}")
 endforeach()

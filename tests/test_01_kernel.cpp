@@ -117,7 +117,7 @@ TEST_CASE("renderer: an impossible GL version gives a clear error, not a crash")
     }
 }
 
-TEST_CASE("renderer: same figure, same bytes; markers land where the data says") {
+TEST_CASE("renderer: same figure, same bytes, and markers land where the data says") {
     plot::Figure fig(400, 300);
     auto& p = fig.add_panel("t", "x", "y");
     p.add(plot::markers("", {0.0, 1.0}, {0.0, 1.0}, plot::blue, 9.0f));

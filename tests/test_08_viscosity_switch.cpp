@@ -49,7 +49,7 @@ TEST_CASE("the implicit step: alpha relaxes to alpha_min at rest and rises under
     CHECK(q.alpha[q.first] <= 1.0);
 }
 
-TEST_CASE("in the run, alpha_i is high at the shock and alpha_min on the plateaus; the error falls") {
+TEST_CASE("in the run, alpha_i is high at the shock and alpha_min on the plateaus, and the error falls") {
     const auto exact = sph::exact_solution(sph::worksheet_tube);
     const sph::SceneRun plain = run(false), with = run(true);
     REQUIRE_FALSE(with.stopped);
