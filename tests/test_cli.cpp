@@ -187,4 +187,26 @@ TEST_CASE("bad input: an unwritable output folder") {
     CHECK(r.err.find("is a directory") != std::string::npos);
 }
 
+TEST_CASE("sph bench --replot: the figure from the CSV, and a broken CSV is bad input") {
+    const fs::path dir = work_dir() / "bench";
+    fs::create_directories(dir);
+    const fs::path csv = dir / "speed_vs_error.csv", png = dir / "speed_vs_error.png";
+    const std::string header =
+        "variant,N,steps,wall_median_s,wall_min_s,wall_max_s,ns_per_particle_step,L1_window,L1_tube,order\n";
+    std::ofstream(csv) << header << "\"fixed h = 2 dx (the worksheet's)\",125,61,0.0001,0.0001,0.0002,11.0,0.0149,0.0119,\n"
+                       << "\"fixed h = 2 dx (the worksheet's)\",250,120,0.0004,0.0003,0.0005,10.1,0.0099,0.0079,0.59\n";
+    const Result good = sph("bench --replot --out '" + dir.string() + "'");
+    CHECK(good.status == 0);
+    CHECK(fs::file_size(png) > 10000);
+    // One row cut short: exit 2, the file and line named, the figure untouched.
+    std::ofstream(csv) << header << "\"fixed h = 2 dx (the worksheet's)\",125,61\n";
+    const auto before = fs::last_write_time(png);
+    const Result bad = sph("bench --replot --out '" + dir.string() + "'");
+    INFO("stderr: " << bad.err);
+    CHECK(bad.status == 2);
+    CHECK(lines(bad.err) == 1);
+    CHECK(bad.err.find("speed_vs_error.csv:2") != std::string::npos);
+    CHECK(fs::last_write_time(png) == before);
+}
+
 }  // TEST_SUITE

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -118,6 +119,36 @@ std::string fmt(const char* f, double v) {
     return b;
 }
 
+// The figure: L1 against wall time, one curve per variant, N at the points.
+void plot_report(const std::vector<Row>& rows, const std::filesystem::path& out_dir) {
+    plot::Figure fig(1200, 820);
+    fig.metadata = {{"Report", "sph bench"}, {"Problem", "worksheet, t = 0.2"}};
+    auto& p = fig.add_panel("Speed against error, the worksheet problem at t = 0.2 (points: N doubling from 125)",
+                            "wall time of the run [s]",
+                            "L1 density error on [−0.4, 0.4]");
+    p.x.log = p.y.log = true;
+    for (const auto& v : variants) {
+        std::vector<double> t, e;
+        std::vector<std::string> labels;
+        for (const auto& r : rows)
+            if (r.variant == v.name) {
+                t.push_back(r.median);
+                e.push_back(r.L1_window);
+                // The adaptive curves run close together: N is written at
+                // the first variant's points, and at the last's where it
+                // leaves the bundle (the points of all are in the same N
+                // order). An empty label is none.
+                const bool labelled = &v == &variants.front() || (&v == &variants.back() && r.N >= 2000);
+                labels.push_back(labelled ? "N=" + std::to_string(r.N) : "");
+            }
+        p.add(plot::line(v.name, t, e, v.colour, 2.5f));
+        p.add(plot::markers("", t, e, v.colour, 9.0f));
+        p.series.back().point_labels = labels;
+    }
+    p.legend = plot::Corner::bottom_left;   // the curves fall from top left to bottom right: that corner is empty
+    plot::save_png(fig, out_dir / "speed_vs_error.png");
+}
+
 }  // namespace
 
 int bench(bool quick, const std::filesystem::path& out_dir) {
@@ -211,31 +242,48 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
                 << (std::isfinite(r.order) ? fmt("%.2f", r.order) : "") << " |\n";
         out << "\n" << summary.str();
     });
-    plot::Figure fig(1200, 820);
-    fig.metadata = {{"Report", "sph bench"}, {"Problem", "worksheet, t = 0.2"}};
-    auto& p = fig.add_panel("Speed against error, the worksheet problem at t = 0.2 (points: N doubling from 125)",
-                            "wall time of the run [s]",
-                            "L1 density error on [−0.4, 0.4]");
-    p.x.log = p.y.log = true;
-    for (const auto& v : variants) {
-        std::vector<double> t, e;
-        std::vector<std::string> labels;
-        for (const auto& r : rows)
-            if (r.variant == v.name) {
-                t.push_back(r.median);
-                e.push_back(r.L1_window);
-                labels.push_back("N=" + std::to_string(r.N));
-            }
-        p.add(plot::line(v.name, t, e, v.colour, 2.5f));
-        p.add(plot::markers("", t, e, v.colour, 9.0f));
-        p.series.back().point_labels = labels;
-        // The adaptive curves run close together: label the first and the
-        // last variant (the points of all are in the same N order).
-        if (&v != &variants.front() && &v != &variants.back()) p.series.back().point_labels.clear();
-    }
-    p.legend = plot::Corner::bottom_left;   // the curves fall from top left to bottom right: that corner is empty
-    plot::save_png(fig, out_dir / "speed_vs_error.png");
+    plot_report(rows, out_dir);
     std::printf("wrote %s/speed_vs_error.{png,csv,md}\n", out_dir.c_str());
+    return 0;
+}
+
+int replot(const std::filesystem::path& out_dir) {
+    // The rows back from the CSV that a run wrote: "variant",N,steps,median,
+    // fastest,slowest,ns,L1 window,L1 tube,order (the variant may hold commas).
+    const auto csv = out_dir / "speed_vs_error.csv";
+    std::ifstream in(csv);
+    if (!in) throw std::runtime_error(csv.string() + ": cannot be read (run sph bench first)");
+    std::vector<Row> rows;
+    std::string line;
+    std::getline(in, line);   // the header
+    for (int number = 2; std::getline(in, line); ++number) {
+        const auto bad = [&] { return std::runtime_error(csv.string() + ":" + std::to_string(number) + ": not a row of sph bench"); };
+        const auto close = line.find('"', 1);
+        if (line.empty() || line[0] != '"' || close == std::string::npos || close + 1 >= line.size()) throw bad();
+        Row r;
+        r.variant = line.substr(1, close - 1);
+        std::istringstream fields(line.substr(close + 2));
+        std::string f[9];
+        for (auto& field : f) std::getline(fields, field, ',');
+        try {
+            r.N = std::stoi(f[0]);
+            r.steps = std::stol(f[1]);
+            r.median = std::stod(f[2]);
+            r.fastest = std::stod(f[3]);
+            r.slowest = std::stod(f[4]);
+            r.ns_per_particle_step = std::stod(f[5]);
+            r.L1_window = std::stod(f[6]);
+            r.L1_tube = std::stod(f[7]);
+            r.order = f[8].empty() ? NAN : std::stod(f[8]);
+        } catch (const std::exception&) {
+            throw bad();
+        }
+        if (!(r.median > 0.0) || !(r.L1_window > 0.0)) throw bad();
+        rows.push_back(r);
+    }
+    if (rows.empty()) throw std::runtime_error(csv.string() + ": no rows");
+    plot_report(rows, out_dir);
+    std::printf("wrote %s/speed_vs_error.png from its CSV\n", out_dir.c_str());
     return 0;
 }
 

@@ -280,7 +280,7 @@ int main(int argc, char** argv) {
     run->add_option("--set", sets, "override a scene key, e.g. --set physics.alpha=0.5 (repeatable)");
     run->add_flag("--quiet", quiet, "no progress bar");
     int threads = 1;
-    run->add_option("--threads", threads, "OpenMP threads for the pair loops (default 1; same results for any number)")
+    run->add_option("--threads", threads, "OpenMP threads for the step (default 1; same results for any number)")
         ->check(CLI::Range(1, 256));
 
     auto* list = app.add_subcommand("list", "list the preset scenes");
@@ -290,6 +290,8 @@ int main(int argc, char** argv) {
     std::string bench_out = SPH_FIGURES_DIR;
     bench->add_flag("--quick", quick, "N up to 4000 instead of 64000 (seconds instead of a quarter of an hour)");
     bench->add_option("--out", bench_out, "folder for speed_vs_error.{png,csv,md} (default: figures/)");
+    bool replot = false;
+    bench->add_flag("--replot", replot, "only redraw speed_vs_error.png from the CSV in --out (no measuring)");
 
     try {
         app.parse(argc, argv);
@@ -301,6 +303,13 @@ int main(int argc, char** argv) {
     if (bench->parsed())
         return exit_status_of([&] {
             check_writable_dir("--out", bench_out);
+            if (replot) {
+                try {
+                    return sph_cli::replot(bench_out);
+                } catch (const std::runtime_error& e) {   // a missing or broken CSV: bad input
+                    throw BadInput(e.what());
+                }
+            }
             fs::create_directories(bench_out);
             return sph_cli::bench(quick, bench_out);
         });

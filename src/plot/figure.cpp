@@ -276,21 +276,26 @@ void draw_panel_text(Image& image, const Panel& p, const Layout& L) {
                   Align::end, text_colour);
     // Point labels go to whichever corner of their point (above right, below
     // left, above left, below right) covers the least of the data and of the
-    // labels placed before them.
-    std::vector<std::pair<double, double>> ink;   // pixel positions of the data, lines sampled finely
+    // labels placed before them. A marker counts as much as a whole line
+    // segment, and as covered when the label touches any of it: a label may
+    // cross a line, but should not hide a point.
+    struct Ink { double x, y, reach; long weight; };
+    std::vector<Ink> ink;   // pixel positions of the data, lines sampled finely
     for (const auto& s : p.series)
         for (std::size_t k = 0; k < s.x.size(); ++k) {
-            ink.emplace_back(L.px(s.x[k]), L.py(s.y[k]));
-            if (s.style == Series::Style::line && k + 1 < s.x.size())
+            const bool marker = s.style == Series::Style::markers;
+            ink.push_back({L.px(s.x[k]), L.py(s.y[k]), marker ? 2.0 + 0.5 * s.size : 2.0, marker ? 16 : 1});
+            if (!marker && k + 1 < s.x.size())
                 for (int f = 1; f < 16; ++f) {
                     const double u = f / 16.0;
-                    ink.emplace_back((1 - u) * L.px(s.x[k]) + u * L.px(s.x[k + 1]),
-                                     (1 - u) * L.py(s.y[k]) + u * L.py(s.y[k + 1]));
+                    ink.push_back({(1 - u) * L.px(s.x[k]) + u * L.px(s.x[k + 1]),
+                                   (1 - u) * L.py(s.y[k]) + u * L.py(s.y[k + 1]), 2.0, 1});
                 }
         }
     std::vector<Rect> placed;
     for (const auto& s : p.series)
         for (std::size_t k = 0; k < s.point_labels.size() && k < s.x.size(); ++k) {
+            if (s.point_labels[k].empty()) continue;
             const TextBitmap text = font().render(s.point_labels[k], point_label_size);
             const int x = int(L.px(s.x[k])), y = int(L.py(s.y[k]));
             Rect best{};
@@ -299,7 +304,9 @@ void draw_panel_text(Image& image, const Panel& p, const Layout& L) {
                 const int x0 = dx > 0 ? x + 7 : x - 7 - text.width, y0 = dy < 0 ? y - 5 - text.height : y + 5;
                 const Rect r{x0, y0, x0 + text.width, y0 + text.height};
                 long cover = 0;
-                for (const auto& [ix, iy] : ink) cover += ix >= r.x0 - 2 && ix < r.x1 + 2 && iy >= r.y0 - 2 && iy < r.y1 + 2;
+                for (const Ink& i : ink)
+                    cover += i.weight * (i.x >= r.x0 - i.reach && i.x < r.x1 + i.reach && i.y >= r.y0 - i.reach &&
+                                         i.y < r.y1 + i.reach);
                 for (const Rect& q : placed) cover += 1000 * (r.x0 < q.x1 && q.x0 < r.x1 && r.y0 < q.y1 && q.y0 < r.y1);
                 // never outside the panel's frame (into a neighbouring panel, or off the image)
                 if (r.x0 < L.plot.x0 || r.x1 > L.plot.x1 || r.y0 < L.plot.y0 || r.y1 > L.plot.y1) cover += 100000;

@@ -38,7 +38,7 @@ struct Series {
     Rgb colour = black;
     float size = 2.0f;            // line width or marker diameter, pixels
     float opacity = 1.0f;
-    std::vector<std::string> point_labels;   // optional: a small label beside each point
+    std::vector<std::string> point_labels;   // optional: a small label beside each point (empty: none)
 };
 
 Series line(std::string label, std::vector<double> x, std::vector<double> y, Rgb colour,
