@@ -39,7 +39,7 @@ struct SceneRun {
 // Runs the scene to t_end, calling at_output at each output time and
 // after_step after every step (progress, recording). Stops at the first
 // breakdown, with SceneRun::stopped saying when, where and a likely remedy.
-// threads: OpenMP threads for the pair loops; the results are the same for any number.
+// threads: OpenMP threads for the step (sph/parallel.hpp); the results are the same for any number.
 SceneRun run_scene(const Scene& scene, const std::function<void(const SceneRun&)>& at_output = {},
                    const std::function<void(const Particles&, double t)>& after_step = {}, int threads = 1);
 
