@@ -288,7 +288,7 @@ int main(int argc, char** argv) {
     auto* bench = app.add_subcommand("bench", "speed against error on the worksheet problem (writes figures/speed_vs_error.*)");
     bool quick = false;
     std::string bench_out = SPH_FIGURES_DIR;
-    bench->add_flag("--quick", quick, "N up to 4000 instead of 64000 (seconds instead of a quarter of an hour)");
+    bench->add_flag("--quick", quick, "N up to 4000 instead of 64000 (under a minute instead of about 25)");
     bench->add_option("--out", bench_out, "folder for speed_vs_error.{png,csv,md} (default: figures/)");
     bool replot = false;
     bench->add_flag("--replot", replot, "only redraw speed_vs_error.png from the CSV in --out (no measuring)");
