@@ -96,47 +96,43 @@ void compute_worksheet_forces(Particles& p, Pairs& pairs, const Array& v_n, cons
 // conductivity or switch, these are add_pair_forces's sums (to round-off).
 // The five switches are template parameters, as in add_pair_forces.
 template <class K, bool grad_h, bool pdv, bool viscous, bool switched, bool conducting>
-void general_pair_forces(const Particles& p, In v, In A, In inv_h, Out dWi_k, Out dWj_k, Out v_k, Out Pi_k, Out C_k,
-                         Out a, Out deps, Out S, Index k, Index begin, Index end, const Viscosity& visc,
-                         const Conductivity& cond) {
+void general_pair_forces(const Particles& p, In v, In A, In inv_h, Out F_k, Out Ej_k, Out Sj_k, Out a, Out deps,
+                         Out S, Index k, Index begin, Index end, const Viscosity& visc, const Conductivity& cond) {
     In x = p.x.data(), h = p.h.data(), c = p.c_s.data(), rho = p.rho.data(), m = p.m.data();
     In eps = p.eps.data(), P = p.P.data(), alpha = p.alpha.data();
-    for (Index i = begin; i < end; ++i) {
+    for (Index i = begin; i < end; ++i) {   // the pair's terms, and what j = i + k does to i
         const Index j = i + k;
         const double r = x[i] - x[j];
+        double dWi, dWj;
         if constexpr (grad_h) {
-            dWi_k[i] = K::dW(r, inv_h[i]);
-            dWj_k[i] = K::dW(r, inv_h[j]);
+            dWi = K::dW(r, inv_h[i]);
+            dWj = K::dW(r, inv_h[j]);
         } else {
-            dWi_k[i] = dWj_k[i] = K::dW(r, 2.0 / (h[i] + h[j]));   // h_ij = (h_i + h_j) / 2
+            dWi = dWj = K::dW(r, 2.0 / (h[i] + h[j]));   // h_ij = (h_i + h_j) / 2
         }
-        v_k[i] = v[i] - v[j];
+        const double v_ij = v[i] - v[j];
         const double h_ij = 0.5 * (h[i] + h[j]), c_ij = 0.5 * (c[i] + c[j]), rho_ij = 0.5 * (rho[i] + rho[j]);
-        if constexpr (!viscous) Pi_k[i] = 0.0;
-        else if constexpr (switched) Pi_k[i] = Pi_ij(visc, 0.5 * (alpha[i] + alpha[j]), r, v_k[i], h_ij, c_ij, rho_ij);
-        else Pi_k[i] = Pi_ij(visc, r, v_k[i], h_ij, c_ij, rho_ij);
+        double Pi = 0.0;
+        if constexpr (viscous && switched) Pi = Pi_ij(visc, 0.5 * (alpha[i] + alpha[j]), r, v_ij, h_ij, c_ij, rho_ij);
+        else if constexpr (viscous) Pi = Pi_ij(visc, r, v_ij, h_ij, c_ij, rho_ij);
+        double C = 0.0;
         if constexpr (conducting) {
-            const double rhat_dW = std::copysign(1.0, r) * 0.5 * (dWi_k[i] + dWj_k[i]);   // <= 0
-            C_k[i] = cond.alpha_u * conductivity_signal_speed(P[i], P[j], rho_ij) * (eps[i] - eps[j]) / rho_ij * rhat_dW;
-        } else {
-            C_k[i] = 0.0;
+            const double rhat_dW = std::copysign(1.0, r) * 0.5 * (dWi + dWj);   // <= 0
+            C = cond.alpha_u * conductivity_signal_speed(P[i], P[j], rho_ij) * (eps[i] - eps[j]) / rho_ij * rhat_dW;
         }
-    }
-    for (Index i = begin; i < end; ++i) {   // what j = i + k does to i
-        const Index j = i + k;
-        const double dW = 0.5 * (dWi_k[i] + dWj_k[i]);
-        const double Gi = A[i] * dWi_k[i], Gj = A[j] * dWj_k[i], GPi = Pi_k[i] * dW;
-        a[i] -= m[j] * (Gi + Gj + GPi);                                           // (8), grad-h form
-        deps[i] += m[j] * ((pdv ? Gi + 0.5 * GPi : 0.5 * (Gi + Gj + GPi)) * v_k[i] + C_k[i]);   // (12), grad-h form
-        S[i] += m[j] * v_k[i] * dWi_k[i];
+        const double dW = 0.5 * (dWi + dWj);
+        const double Gi = A[i] * dWi, Gj = A[j] * dWj, GPi = Pi * dW;
+        F_k[i] = Gi + Gj + GPi;
+        a[i] -= m[j] * F_k[i];                                                              // (8), grad-h form
+        deps[i] += m[j] * ((pdv ? Gi + 0.5 * GPi : 0.5 * (Gi + Gj + GPi)) * v_ij + C);      // (12), grad-h form
+        S[i] += m[j] * v_ij * dWi;
+        Ej_k[i] = (pdv ? Gj + 0.5 * GPi : 0.5 * (Gi + Gj + GPi)) * v_ij - C;
+        Sj_k[i] = v_ij * dWj;
     }
     for (Index i = begin; i < end; ++i) {   // and i back to j
-        const Index j = i + k;
-        const double dW = 0.5 * (dWi_k[i] + dWj_k[i]);
-        const double Gi = A[i] * dWi_k[i], Gj = A[j] * dWj_k[i], GPi = Pi_k[i] * dW;
-        a[j] += m[i] * (Gi + Gj + GPi);
-        deps[j] += m[i] * ((pdv ? Gj + 0.5 * GPi : 0.5 * (Gi + Gj + GPi)) * v_k[i] - C_k[i]);
-        S[j] += m[i] * v_k[i] * dWj_k[i];
+        a[i + k] += m[i] * F_k[i];
+        deps[i + k] += m[i] * Ej_k[i];
+        S[i + k] += m[i] * Sj_k[i];
     }
 }
 
@@ -145,13 +141,12 @@ void compute_general_forces(Particles& p, Pairs& pairs, const Array& v_n, const 
     const Index n = p.size();
     pairs.work_a = p.P / (p.Omega * p.rho * p.rho);   // A_i = P_i / (Omega_i rho_i^2)
     pairs.work_f = 1.0 / p.h;
-    for (Array* w : {&pairs.work_b, &pairs.work_c, &pairs.work_d, &pairs.work_e, &pairs.work_g}) w->resize(n);
+    for (Array* w : {&pairs.work_b, &pairs.work_c, &pairs.work_d}) w->resize(n);
     p.a.setZero();
     p.deps.setZero();
     p.div_v.setZero(n);   // sum_j m_j v_ij dW_ij(h_i) first; the divergence below
     const double *v = v_n.data(), *A = pairs.work_a.data(), *inv_h = pairs.work_f.data();
-    double *dWi_k = pairs.work_b.data(), *Pi_k = pairs.work_c.data(), *v_k = pairs.work_d.data();
-    double *dWj_k = pairs.work_e.data(), *C_k = pairs.work_g.data();
+    double *F_k = pairs.work_b.data(), *Ej_k = pairs.work_c.data(), *Sj_k = pairs.work_d.data();   // j's side of a run's pairs
     double *a = p.a.data(), *deps = p.deps.data(), *S = p.div_v.data();
     with_kernel(p.kernel, [&](auto kernel) {
       with_flag(p.grad_h, [&](auto grad_h) {
@@ -161,8 +156,7 @@ void compute_general_forces(Particles& p, Pairs& pairs, const Array& v_n, const 
               with_flag(cond.alpha_u > 0.0, [&](auto conducting) {
                 pairs.for_each_run([&](const Pairs::Run& run) {
                     general_pair_forces<decltype(kernel), grad_h, pdv, viscous, switched, conducting>(
-                        p, v, A, inv_h, dWi_k, dWj_k, v_k, Pi_k, C_k, a, deps, S, run.k, run.begin, run.end, visc,
-                        cond);
+                        p, v, A, inv_h, F_k, Ej_k, Sj_k, a, deps, S, run.k, run.begin, run.end, visc, cond);
                 });
               });
             });
