@@ -46,15 +46,45 @@ find_package(CLI11 REQUIRED)
 find_file(SPH_FONT_REGULAR DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED NO_DEFAULT_PATH)
 find_file(SPH_FONT_BOLD DejaVuSans-Bold.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED NO_DEFAULT_PATH)
 
-# Where the lessons write their figures unless told otherwise: the committed
-# expected figures in the source tree.
-set(SPH_FIGURES_DIR ${CMAKE_SOURCE_DIR}/figures)
+# The layers, each a library in its own folder under src/, each lower one
+# knowing nothing of those above it:
+#
+#   sph_solver  src/sph/     kernels, particles, neighbours, density, forces,
+#                            integrators, the exact Riemann solver (no plotting, no TOML)
+#   sph_io      src/io/      files written atomically, CSV
+#   sph_scene   src/scene/   TOML scenes: parsed, checked, and run (solver, io, toml++)
+#   sph_plot    src/plot/    figures to PNG: OSMesa, FreeType, libpng (io only)
+#   sph_course  src/course/  what the lessons' mains share (solver, plot, io)
+#
+# A layer's headers can be included only by code that links it: each target's
+# include root is a folder of its own in the build tree holding one link, to
+# its source folder. So `#include "sph/forces.hpp"` in src/plot/ does not
+# compile, and the configure step refuses includes that climb out of a folder
+# ("../") to get round that.
+set(SPH_INCLUDE_ROOTS ${CMAKE_BINARY_DIR}/include)
+function(sph_layer target folder)
+  set(root ${SPH_INCLUDE_ROOTS}/${folder})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/${folder} ${root}/${folder} SYMBOLIC)
+  target_include_directories(${target} PUBLIC ${root})
+endfunction()
+file(GLOB_RECURSE sph_all_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.hpp ${CMAKE_SOURCE_DIR}/src/*.cpp
+     ${CMAKE_SOURCE_DIR}/lessons/*.cpp ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/*.hpp)
+foreach(source IN LISTS sph_all_sources)
+  file(STRINGS ${source} climbing REGEX "^#include \"\\.\\./")
+  if(climbing)
+    message(FATAL_ERROR "${source}: an include climbs out of its folder (${climbing}); include a layer's header by its layer name")
+  endif()
+endforeach()
 
-add_library(sph
-  src/sph/atomic_file.cpp
-  src/sph/csv.cpp
+# Where the lessons write their figures unless told otherwise: a folder in the
+# build tree. The committed expected figures in figures/ are written only on
+# purpose, by the `figures` target (README command (1)).
+set(SPH_FIGURES_DIR ${CMAKE_SOURCE_DIR}/figures)
+set(SPH_OUTPUT_DIR ${CMAKE_BINARY_DIR}/figures)
+
+add_library(sph_solver
   src/sph/density.cpp
-  src/sph/figures.cpp
   src/sph/forces.cpp
   src/sph/ghosts.cpp
   src/sph/integrate.cpp
@@ -62,31 +92,39 @@ add_library(sph
   src/sph/neighbours.cpp
   src/sph/particles.cpp
   src/sph/riemann.cpp
-  src/sph/scene.cpp
-  src/sph/scene_run.cpp
   src/sph/smoothing_length.cpp
   src/sph/viscosity_switch.cpp
-  src/sph/lesson_main.cpp
-  src/plot/canvas.cpp
-  src/plot/figure.cpp
-  src/plot/png.cpp
-  src/plot/text.cpp
 )
-target_include_directories(sph PUBLIC src)
+sph_layer(sph_solver sph)
 # Floating-point operations never trap here, and saying so lets the compiler
 # vectorise the pair loops' max(0, 2 - q) (it changes no result: rounding and
 # NaN and infinity handling stay IEEE).
-target_compile_options(sph PRIVATE -fno-trapping-math)
-target_compile_definitions(sph
-  PRIVATE SPH_FONT_REGULAR="${SPH_FONT_REGULAR}" SPH_FONT_BOLD="${SPH_FONT_BOLD}"
-  PUBLIC SPH_FIGURES_DIR="${SPH_FIGURES_DIR}" SPH_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
-target_link_libraries(sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
-  PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype tomlplusplus::tomlplusplus)
+target_compile_options(sph_solver PRIVATE -fno-trapping-math)
+target_link_libraries(sph_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+add_library(sph_io src/io/atomic_file.cpp src/io/csv.cpp)
+sph_layer(sph_io io)
+
+add_library(sph_scene src/scene/scene.cpp src/scene/scene_run.cpp)
+sph_layer(sph_scene scene)
+target_compile_definitions(sph_scene PRIVATE SPH_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
+target_link_libraries(sph_scene PUBLIC sph_solver sph_io PRIVATE tomlplusplus::tomlplusplus)
+
+add_library(sph_plot src/plot/canvas.cpp src/plot/figure.cpp src/plot/png.cpp src/plot/text.cpp)
+sph_layer(sph_plot plot)
+target_compile_definitions(sph_plot PRIVATE SPH_FONT_REGULAR="${SPH_FONT_REGULAR}" SPH_FONT_BOLD="${SPH_FONT_BOLD}")
+target_link_libraries(sph_plot PUBLIC sph_io PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
+
+add_library(sph_course src/course/figures.cpp src/course/lesson_main.cpp)
+sph_layer(sph_course course)
+target_compile_definitions(sph_course PRIVATE SPH_FIGURES_DIR="${SPH_FIGURES_DIR}")
+target_link_libraries(sph_course PUBLIC sph_solver sph_plot sph_io)
 
 # The `sph` command: scenes from TOML files (scenes/), run from the command line.
 add_executable(sph_command src/cli/sph.cpp src/cli/bench.cpp)
 set_target_properties(sph_command PROPERTIES OUTPUT_NAME sph)
-target_link_libraries(sph_command PRIVATE sph CLI11::CLI11)
+target_link_libraries(sph_command PRIVATE sph_scene sph_course CLI11::CLI11)
+target_compile_definitions(sph_command PRIVATE SPH_OUTPUT_DIR="${SPH_OUTPUT_DIR}" SPH_FIGURES_DIR="${SPH_FIGURES_DIR}")
 
 # One executable per lesson: lessons/01_kernel/main.cpp -> build/bin/lesson01_kernel.
 file(GLOB lesson_dirs RELATIVE ${CMAKE_SOURCE_DIR}/lessons CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lessons/*)
@@ -96,7 +134,7 @@ foreach(dir IN LISTS lesson_dirs)
   if(EXISTS ${CMAKE_SOURCE_DIR}/lessons/${dir}/main.cpp)
     set(target lesson${dir})
     add_executable(${target} lessons/${dir}/main.cpp)
-    target_link_libraries(${target} PRIVATE sph)
+    target_link_libraries(${target} PRIVATE sph_course sph_scene)
     list(APPEND SPH_LESSONS ${target})
   endif()
 endforeach()

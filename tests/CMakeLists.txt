@@ -4,9 +4,9 @@ find_package(doctest REQUIRED)
 include(doctest)
 
 add_library(test_support STATIC test_main.cpp figure_check.cpp)
-target_link_libraries(test_support PUBLIC sph doctest::doctest)
+target_link_libraries(test_support PUBLIC sph_scene sph_course doctest::doctest)
 target_compile_definitions(test_support PUBLIC
-  SPH_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-figures")
+  SPH_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-figures" SPH_FIGURES_DIR="${SPH_FIGURES_DIR}")
 
 # Each ctest test runs one doctest case by name. A name that CMake cannot pass
 # on (a ';' splits a CMake list) would select no case and pass without

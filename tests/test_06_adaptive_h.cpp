@@ -8,8 +8,8 @@
 #include "sph/conserved.hpp"
 #include "sph/errors.hpp"
 #include "sph/integrate.hpp"
-#include "sph/scene.hpp"
-#include "sph/scene_run.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_run.hpp"
 #include "sph/smoothing_length.hpp"
 
 namespace {

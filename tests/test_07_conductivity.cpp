@@ -9,8 +9,8 @@
 #include "sph/errors.hpp"
 #include "sph/forces.hpp"
 #include "sph/integrate.hpp"
-#include "sph/scene.hpp"
-#include "sph/scene_run.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_run.hpp"
 
 namespace {
 

@@ -6,8 +6,8 @@
 
 #include "figure_check.hpp"
 #include "sph/errors.hpp"
-#include "sph/scene.hpp"
-#include "sph/scene_run.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_run.hpp"
 #include "sph/viscosity_switch.hpp"
 
 namespace {

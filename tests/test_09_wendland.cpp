@@ -7,8 +7,8 @@
 #include "figure_check.hpp"
 #include "sph/errors.hpp"
 #include "sph/kernels.hpp"
-#include "sph/scene.hpp"
-#include "sph/scene_run.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_run.hpp"
 
 TEST_SUITE("lesson09") {
 

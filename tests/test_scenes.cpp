@@ -11,8 +11,8 @@
 #include "sph/integrate.hpp"
 #include "sph/leapfrog.hpp"
 #include "sph/parallel.hpp"
-#include "sph/scene.hpp"
-#include "sph/scene_run.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_run.hpp"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include "plot/figure.hpp"
 #include "sph/interpolant.hpp"
 #include "sph/kernel.hpp"
-#include "sph/lesson_main.hpp"
+#include "course/lesson_main.hpp"
 #include "sph/shock_tube.hpp"
 
 constexpr int N = 200;                                 // coarse, so that the smoothing is visible

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "plot/figure.hpp"
-#include "sph/csv.hpp"
+#include "io/csv.hpp"
 #include "sph/density.hpp"
-#include "sph/lesson_main.hpp"
+#include "course/lesson_main.hpp"
 #include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
 

@@ -13,10 +13,10 @@
 #include "plot/figure.hpp"
 #include "sph/conserved.hpp"
 #include "sph/errors.hpp"
-#include "sph/figures.hpp"
+#include "course/figures.hpp"
 #include "sph/integrate.hpp"
 #include "sph/leapfrog.hpp"
-#include "sph/lesson_main.hpp"
+#include "course/lesson_main.hpp"
 #include "sph/particles.hpp"
 #include "sph/viscosity.hpp"
 

@@ -15,10 +15,10 @@
 
 #include "plot/figure.hpp"
 #include "sph/errors.hpp"
-#include "sph/figures.hpp"
-#include "sph/lesson_main.hpp"
-#include "sph/scene.hpp"
-#include "sph/scene_run.hpp"
+#include "course/figures.hpp"
+#include "course/lesson_main.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_run.hpp"
 
 // The worksheet scene at N particles with the scene overrides set (none:
 // lesson 05's run; sph::grad_h_options: this lesson's, and why each).

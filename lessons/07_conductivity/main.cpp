@@ -13,10 +13,10 @@
 
 #include "plot/figure.hpp"
 #include "sph/errors.hpp"
-#include "sph/figures.hpp"
-#include "sph/lesson_main.hpp"
-#include "sph/scene.hpp"
-#include "sph/scene_run.hpp"
+#include "course/figures.hpp"
+#include "course/lesson_main.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_run.hpp"
 
 sph::SceneRun run(const std::vector<std::string>& set, int N) {
     return sph::run_scene_or_throw(sph::load_scene("worksheet", {.n = N, .set = set}));

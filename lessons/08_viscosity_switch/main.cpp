@@ -14,10 +14,10 @@
 
 #include "plot/figure.hpp"
 #include "sph/errors.hpp"
-#include "sph/figures.hpp"
-#include "sph/lesson_main.hpp"
-#include "sph/scene.hpp"
-#include "sph/scene_run.hpp"
+#include "course/figures.hpp"
+#include "course/lesson_main.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_run.hpp"
 
 std::vector<double> real(const sph::Particles& p, const sph::Array& a) {
     return {a.data() + p.first, a.data() + p.last};

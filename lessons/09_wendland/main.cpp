@@ -15,11 +15,11 @@
 
 #include "plot/figure.hpp"
 #include "sph/errors.hpp"
-#include "sph/figures.hpp"
+#include "course/figures.hpp"
 #include "sph/kernels.hpp"
-#include "sph/lesson_main.hpp"
-#include "sph/scene.hpp"
-#include "sph/scene_run.hpp"
+#include "course/lesson_main.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_run.hpp"
 
 // Lesson 06's run with the given kernel and h / (m/rho).
 sph::SceneRun run(const std::string& kernel, double h_over_dx, int N) {

@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "plot/figure.hpp"
-#include "sph/atomic_file.hpp"
-#include "sph/scene.hpp"
-#include "sph/scene_run.hpp"
+#include "io/atomic_file.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_run.hpp"
 
 namespace sph_cli {
 namespace {

@@ -21,9 +21,9 @@
 
 #include "bench.hpp"
 #include "plot/figure.hpp"
-#include "sph/figures.hpp"
-#include "sph/scene.hpp"
-#include "sph/scene_run.hpp"
+#include "course/figures.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_run.hpp"
 
 namespace fs = std::filesystem;
 

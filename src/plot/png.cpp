@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "sph/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 namespace plot {
 namespace {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "plot/figure.hpp"
-#include "sph/csv.hpp"
+#include "io/csv.hpp"
 #include "sph/particles.hpp"
 #include "sph/riemann.hpp"
 

@@ -1,4 +1,4 @@
-#include "sph/scene.hpp"
+#include "scene/scene.hpp"
 
 #include <toml++/toml.h>
 

@@ -1,4 +1,4 @@
-#include "sph/scene_run.hpp"
+#include "scene/scene_run.hpp"
 
 #include <chrono>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "sph/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 #include <cerrno>
 #include <cstdio>

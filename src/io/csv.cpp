@@ -1,9 +1,9 @@
-#include "sph/csv.hpp"
+#include "io/csv.hpp"
 
 #include <cstdio>
 #include <stdexcept>
 
-#include "sph/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 namespace sph {
 

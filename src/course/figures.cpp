@@ -1,4 +1,4 @@
-#include "sph/figures.hpp"
+#include "course/figures.hpp"
 
 namespace sph {
 namespace {

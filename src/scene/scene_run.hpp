@@ -11,7 +11,7 @@
 #include "sph/leapfrog.hpp"
 #include "sph/particles.hpp"
 #include "sph/riemann.hpp"
-#include "sph/scene.hpp"
+#include "scene/scene.hpp"
 #include "sph/viscosity.hpp"
 
 namespace sph {

@@ -1,4 +1,4 @@
-#include "sph/lesson_main.hpp"
+#include "course/lesson_main.hpp"
 
 #include <exception>
 #include <iostream>
