@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "checks.hpp"
 #include "figure_check.hpp"
 #include "plot/canvas.hpp"
 #include "plot/figure.hpp"
@@ -51,7 +52,7 @@ TEST_CASE("(10) W integrates to one") {
         double integral = 0.0;
         for (int piece = -2; piece < 2; ++piece)
             integral += simpson([h](double r) { return W(r, h); }, piece * h, (piece + 1) * h, 2);
-        CHECK(integral == doctest::Approx(1.0).epsilon(1e-14));
+        CHECK_RELATIVE(integral, 1.0, 1e-14);
     }
 }
 
@@ -63,10 +64,11 @@ TEST_CASE("(10) W is non-negative, even, continuous, and zero from 2h on") {
         CHECK(W(r, h) == W(-r, h));   // exactly: W sees only |r|
         if (r >= 2.0 * h) CHECK(W(r, h) == 0.0);
     }
-    // Continuity at the branch joins q = 1 and q = 2, to round-off (1e-12 of
-    // the peak 2/(3h)). The printed (2 - q^3) would jump by 1/h at q = 2.
-    for (double q : {1.0, 2.0}) CHECK(W((q - 1e-13) * h, h) == doctest::Approx(W((q + 1e-13) * h, h)).epsilon(1e-12));
-    CHECK(W(h, h) == doctest::Approx(1.0 / (6.0 * h)).epsilon(1e-14));
+    // Continuity at the branch joins q = 1 and q = 2: across 2e-13 h the
+    // value may change by slope x step, 1e-13 / h, so 1e-12 of the peak
+    // 2/(3h) is the tolerance. The printed (2 - q^3) would jump by 1/h at q = 2.
+    for (double q : {1.0, 2.0}) CHECK_ABSOLUTE(W((q - 1e-13) * h, h), W((q + 1e-13) * h, h), 1e-12 * 2.0 / (3.0 * h));
+    CHECK_RELATIVE(W(h, h), 1.0 / (6.0 * h), 1e-14);
 }
 
 TEST_CASE("dW/dr against a centred finite difference of W") {
@@ -89,12 +91,12 @@ TEST_CASE("dW/dr against a centred finite difference of W") {
 TEST_CASE("uniform lattice sum for h/dx = 1.2, 1.5, 2") {
     // The M4 sum over a unit-density lattice is not exactly one: the bias of
     // the worksheet notes, +0.18 % at 1.2 dx, +0.41 % at 1.5, none at 2. The
-    // reference values have five decimals, hence 5e-6.
-    CHECK(lattice_sum(1.2) == doctest::Approx(1.00180).epsilon(5e-6));
-    CHECK(lattice_sum(1.5) == doctest::Approx(1.00412).epsilon(5e-6));
-    CHECK(lattice_sum(2.0) == doctest::Approx(1.00000).epsilon(5e-6));
-    // At h = 2 dx the sum is one at every offset, not only at the particles.
-    for (double offset : {0.1, 0.25, 0.5}) CHECK(lattice_sum(2.0, offset) == doctest::Approx(1.0).epsilon(1e-12));
+    // reference values have five decimals: half a unit of the last, 5e-6.
+    CHECK_ABSOLUTE(lattice_sum(1.2), 1.00180, 5e-6);
+    CHECK_ABSOLUTE(lattice_sum(1.5), 1.00412, 5e-6);
+    // At h = 2 dx the sum is one to round-off (ten terms: 1e-12), at every
+    // offset, not only at the particles.
+    for (double offset : {0.0, 0.1, 0.25, 0.5}) CHECK_RELATIVE(lattice_sum(2.0, offset), 1.0, 1e-12);
 }
 
 TEST_CASE("nice-number ticks and their labels") {

@@ -9,9 +9,12 @@
 #include <stdexcept>
 #include <utility>
 
+#include "checks.hpp"
 #include "figure_check.hpp"
 #include "sph/density.hpp"
 #include "sph/kernel.hpp"
+#include "sph/kernels.hpp"
+#include "sph/model.hpp"
 #include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
 
@@ -19,10 +22,12 @@ namespace {
 
 constexpr int N = 1000;   // the lesson's
 
+sph::Model model(double h_over_dx, sph::Boundary b) { return {.h_over_dx = h_over_dx, .boundary = b}; }
+
 sph::Particles worksheet(double h_over_dx, sph::Boundary b, int n = N) {
-    sph::Particles p = sph::make_particles(sph::worksheet_tube, n, h_over_dx, b);
+    sph::Particles p = sph::make_particles(sph::worksheet_tube, n, model(h_over_dx, b));
     sph::Pairs pairs = sph::find_pairs(p.x, p.h);
-    sph::summation_density(p, pairs);
+    sph::summation_density(p, model(h_over_dx, b), pairs);
     return p;
 }
 
@@ -31,28 +36,32 @@ sph::Particles worksheet(double h_over_dx, sph::Boundary b, int n = N) {
 TEST_SUITE("lesson02") {
 
 TEST_CASE("(3) the worksheet's particles: evenly spaced, m = rho dx, total mass 0.625") {
-    const auto p = sph::make_particles(sph::worksheet_tube, N, 2.0, sph::Boundary::fixed);
+    const auto p = sph::make_particles(sph::worksheet_tube, N, model(2.0, sph::Boundary::fixed));
     CHECK(p.real_count() == N);
     const double dx = 1.0 / N;
-    for (sph::Index i = 1; i < p.size(); ++i) CHECK(p.x[i] - p.x[i - 1] == doctest::Approx(dx).epsilon(1e-9));
-    CHECK(p.x[p.first] == doctest::Approx(-0.5 + dx / 2).epsilon(1e-12));
+    // Positions of size 0.5 carry round-off of 1e-16, so their differences
+    // are dx to about 1e-13 of dx: 1e-12.
+    for (sph::Index i = 1; i < p.size(); ++i) CHECK_RELATIVE(p.x[i] - p.x[i - 1], dx, 1e-12);
+    CHECK_RELATIVE(p.x[p.first], -0.5 + dx / 2, 1e-15);
     // Mass of the tube: 1 x 0.5 + 0.25 x 0.5, summed over 1000 terms: round-off 1e-13.
-    CHECK(p.m.segment(p.first, N).sum() == doctest::Approx(0.625).epsilon(1e-13));
-    for (sph::Index i = 0; i < p.size(); ++i) CHECK(p.m[i] == doctest::Approx(p.rho[i] * dx).epsilon(1e-15));
+    CHECK_RELATIVE(p.m.segment(p.first, N).sum(), 0.625, 1e-13);
+    // m = rho dx (eq. (3)), the boundary particles' too, to round-off of dx.
+    for (sph::Index i = 0; i < p.size(); ++i) CHECK_RELATIVE(p.m[i], p.rho[i] * dx, 1e-15);
 }
 
 TEST_CASE("uniform lattice: rho = rho0 times the lattice sum") {
     // Both sides at rho0 = 0.8: every real particle, the ends included (the
     // boundary particles complete the lattice), has rho0 times the lattice sum
     // computed here independently; ten terms of round-off, so 1e-12.
-    const sph::ShockTube uniform{-0.5, 0.5, 0.0, 1.4, {0.8, 0.0, 1.0}, {0.8, 0.0, 1.0}};
+    const sph::ShockTube uniform{-0.5, 0.5, 0.0, {0.8, 0.0, 1.0}, {0.8, 0.0, 1.0}};
     for (double h_over_dx : {1.2, 1.5, 2.0}) {
         double sum = 0.0;
         for (int j = -4; j <= 4; ++j) sum += sph::W(j, h_over_dx);
-        auto p = sph::make_particles(uniform, 200, h_over_dx, sph::Boundary::fixed);
+        const sph::Model m = model(h_over_dx, sph::Boundary::fixed);
+        auto p = sph::make_particles(uniform, 200, m);
         sph::Pairs pairs = sph::find_pairs(p.x, p.h);
-    sph::summation_density(p, pairs);
-        for (sph::Index i = p.first; i < p.last; ++i) CHECK(p.rho[i] == doctest::Approx(0.8 * sum).epsilon(1e-12));
+        sph::summation_density(p, m, pairs);
+        for (sph::Index i = p.first; i < p.last; ++i) CHECK_RELATIVE(p.rho[i], 0.8 * sum, 1e-12);
     }
 }
 
@@ -63,7 +72,7 @@ TEST_CASE("(1) the worksheet state: 1 and 0.25 away from the jump") {
     int checked = 0;
     for (sph::Index i = p.first; i < p.last; ++i) {
         if (std::abs(p.x[i]) <= 2.0 * p.h[i]) continue;
-        CHECK(p.rho[i] == doctest::Approx(p.x[i] <= 0 ? 1.0 : 0.25).epsilon(1e-12));
+        CHECK_RELATIVE(p.rho[i], p.x[i] <= 0 ? 1.0 : 0.25, 1e-12);
         ++checked;
     }
     CHECK(checked == N - 8);   // 4 particles each side of the jump are within 2h
@@ -77,8 +86,8 @@ TEST_CASE("boundary particles keep the end densities within 0.5 % of ambient") {
     // (dx/h)(2/3)(1 + 0.71875 + 0.25 + 0.03125) = 2/3 of ambient, far outside
     // the 0.5 %. This is what the lesson's figure shows.
     const auto bare = worksheet(2.0, sph::Boundary::none);
-    CHECK(bare.rho[0] == doctest::Approx(2.0 / 3.0).epsilon(1e-12));
-    CHECK(bare.rho[N - 1] == doctest::Approx(0.25 * 2.0 / 3.0).epsilon(1e-12));
+    CHECK_RELATIVE(bare.rho[0], 2.0 / 3.0, 1e-12);
+    CHECK_RELATIVE(bare.rho[N - 1], 0.25 * 2.0 / 3.0, 1e-12);
     // With h = 1.2 dx the lattice bias is +0.18 %, still within 0.5 %.
     const auto biased = worksheet(1.2, sph::Boundary::fixed);
     CHECK(std::abs(biased.rho[biased.first] - 1.0) < 0.005);
@@ -98,7 +107,7 @@ TEST_CASE("summation density conserves mass: the interpolant integrates to sum m
         for (sph::Index j = 0; j < p.size(); ++j) rho += p.m[j] * sph::W(x - p.x[j], p.h[j]);
         integral += (k == 0 || k == n ? 0.5 : 1.0) * rho * (b - a) / n;
     }
-    CHECK(integral == doctest::Approx(p.m.sum()).epsilon(1e-8));
+    CHECK_RELATIVE(integral, p.m.sum(), 1e-8);
 }
 
 TEST_CASE("the sorted sweep's band holds exactly the brute-force pairs") {
@@ -124,7 +133,7 @@ TEST_CASE("the sorted sweep's band holds exactly the brute-force pairs") {
                     widest = std::max<sph::Index>(widest, j - i);
                 }
         const auto pairs = sph::find_pairs(x, h);
-        for (const auto& [k, begin, end] : pairs.runs)
+        for (const auto& [k, begin, end] : pairs.ranges)
             for (sph::Index i = begin; i < end; ++i)
                 if (sph::interacting(x, h, i, i + k)) CHECK(band.insert({i, i + k}).second);   // each pair once
         CHECK(pairs.k_max == widest);
@@ -137,6 +146,34 @@ TEST_CASE("the neighbour search refuses particles out of order") {
     sph::Array x(3), h = sph::Array::Constant(3, 0.1);
     x << 0.0, 0.2, 0.1;
     CHECK_THROWS_WITH_AS(sph::find_pairs(x, h), doctest::Contains("out of order: x[2]"), std::runtime_error);
+}
+
+TEST_CASE("summation density: the fast sum equals the reference loop, for each kernel, one h or many") {
+    // The fast path adds the pairs offset by offset, the reference every j
+    // for each i: the same terms in another order, so the densities agree to
+    // round-off of a sum of ten positive terms, 1e-13. Equal spacing with
+    // fixed h has one h (the fast path's one-kernel-value loop); equal masses
+    // have two spacings, and so two h; lesson 06's solve gives each its own.
+    for (const sph::Kernel kernel : {sph::Kernel::m4, sph::Kernel::wendland_c2})
+        for (const sph::Layout layout : {sph::Layout::equal_spacing, sph::Layout::equal_mass})
+            for (const sph::Boundary boundary : {sph::Boundary::none, sph::Boundary::fixed})
+                for (const double h_over_dx : {1.0, 1.3, 2.0}) {
+                    const sph::Model m{.h_over_dx = h_over_dx, .boundary = boundary, .kernel = kernel};
+                    CAPTURE(h_over_dx);
+                    CAPTURE(int(kernel));
+                    CAPTURE(int(layout));
+                    CAPTURE(int(boundary));
+                    sph::Particles fast = sph::make_particles(sph::lattice(sph::regions(sph::worksheet_tube), 300, layout), m);
+                    // Some disorder, so that no two pairs are alike.
+                    for (sph::Index i = fast.first; i < fast.last; ++i)
+                        fast.x[i] += 0.1 * (fast.h[i] / h_over_dx) * std::sin(12.9898 * double(i));
+                    sph::Particles reference = fast;
+                    sph::Pairs pairs = sph::find_pairs(fast.x, fast.h);
+                    CHECK(pairs.one_h == (layout == sph::Layout::equal_spacing));
+                    sph::summation_density(fast, m, pairs);
+                    sph::summation_density_reference(reference, m);
+                    for (sph::Index i = 0; i < fast.size(); ++i) REQUIRE_RELATIVE(fast.rho[i], reference.rho[i], 1e-13);
+                }
 }
 
 TEST_CASE("figures match the committed expected figures") {

@@ -2,67 +2,94 @@
 // pressure force and energy equation of the pair loop.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "checks.hpp"
 #include "figure_check.hpp"
 #include "sph/conserved.hpp"
 #include "sph/eos.hpp"
 #include "sph/errors.hpp"
 #include "sph/forces.hpp"
 #include "sph/integrate.hpp"
+#include "sph/model.hpp"
+#include "sph/particles.hpp"
 #include "sph/riemann.hpp"
+#include "sph/viscosity.hpp"
 
 TEST_SUITE("lesson03") {
 
 TEST_CASE("exact Riemann solver: Toro's tests 1-5") {
-    // Toro's table 4.2 gives p* and u* to five or six figures: 2e-5 relative.
-    struct Case { sph::Primitive L, R; double p_star, u_star; };
+    // Toro's table 4.2 prints p* and u* with a fixed number of decimals; the
+    // exact values lie within half a unit of the last printed one.
+    struct Printed { double value, half_unit; };
+    struct Case { sph::Primitive L, R; Printed p_star, u_star; };
     const Case cases[] = {
-        {{1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 0.30313, 0.92745},
-        {{1.0, -2.0, 0.4}, {1.0, 2.0, 0.4}, 0.00189, 0.0},
-        {{1.0, 0.0, 1000.0}, {1.0, 0.0, 0.01}, 460.894, 19.5975},
-        {{1.0, 0.0, 0.01}, {1.0, 0.0, 100.0}, 46.0950, -6.19633},
-        {{5.99924, 19.5975, 460.894}, {5.99242, -6.19633, 46.0950}, 1691.64, 8.68975},
+        {{1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, {0.30313, 5e-6}, {0.92745, 5e-6}},
+        {{1.0, -2.0, 0.4}, {1.0, 2.0, 0.4}, {0.00189, 5e-6}, {0.0, 0.0}},
+        {{1.0, 0.0, 1000.0}, {1.0, 0.0, 0.01}, {460.894, 5e-4}, {19.5975, 5e-5}},
+        {{1.0, 0.0, 0.01}, {1.0, 0.0, 100.0}, {46.0950, 5e-5}, {-6.19633, 5e-6}},
+        {{5.99924, 19.5975, 460.894}, {5.99242, -6.19633, 46.0950}, {1691.64, 5e-3}, {8.68975, 5e-6}},
     };
     for (const auto& c : cases) {
         const sph::ExactRiemann r(1.4, c.L, c.R);
-        CHECK(r.p_star() == doctest::Approx(c.p_star).epsilon(2e-5 * (c.p_star < 0.01 ? 10 : 1)));
-        if (c.u_star == 0.0) CHECK(std::abs(r.u_star()) < 1e-12);   // symmetric: zero to round-off
-        else CHECK(r.u_star() == doctest::Approx(c.u_star).epsilon(2e-5));
+        // Test 5's states are tests 3 and 4's star states, themselves printed
+        // to six figures: their rounding moves the answer too. By how much is
+        // measured here: each of the six inputs moved by half its last printed
+        // unit, the changes of p* and u* added up.
+        double p_slack = 0.0, u_slack = 0.0;
+        if (&c == &cases[4]) {
+            const double half_units[] = {5e-6, 5e-5, 5e-4, 5e-6, 5e-6, 5e-5};   // rho, u, p of each side
+            for (int k = 0; k < 6; ++k) {
+                sph::Primitive L = c.L, R = c.R;
+                double* input[] = {&L.rho, &L.u, &L.p, &R.rho, &R.u, &R.p};
+                *input[k] += half_units[k];
+                const sph::ExactRiemann moved(1.4, L, R);
+                p_slack += std::abs(moved.p_star() - r.p_star());
+                u_slack += std::abs(moved.u_star() - r.u_star());
+            }
+            MESSAGE("test 5: the inputs' rounding moves p* by up to " << p_slack << " and u* by " << u_slack);
+        }
+        CHECK_ABSOLUTE(r.p_star(), c.p_star.value, c.p_star.half_unit + p_slack);
+        if (c.u_star.value == 0.0) CHECK(std::abs(r.u_star()) < 1e-12);   // symmetric: zero to round-off
+        else CHECK_ABSOLUTE(r.u_star(), c.u_star.value, c.u_star.half_unit + u_slack);
         CHECK(r.newton_iterations() < 10);
     }
-    // Test 1's star densities (Toro's table 4.3).
+    // Test 1's star densities (Toro's table 4.3, five decimals).
     const sph::ExactRiemann sod(1.4, {1.0, 0.0, 1.0}, {0.125, 0.0, 0.1});
-    CHECK(sod.rho_star_left() == doctest::Approx(0.42632).epsilon(2e-5));
-    CHECK(sod.rho_star_right() == doctest::Approx(0.26557).epsilon(2e-5));
+    CHECK_ABSOLUTE(sod.rho_star_left(), 0.42632, 5e-6);
+    CHECK_ABSOLUTE(sod.rho_star_right(), 0.26557, 5e-6);
 }
 
 TEST_CASE("exact Riemann solver: the worksheet's problem") {
-    // The worksheet notes give six figures: 2e-6 relative.
-    const auto r = sph::exact_solution(sph::worksheet_tube);
-    CHECK(r.p_star() == doctest::Approx(0.429346).epsilon(2e-6));
-    CHECK(r.u_star() == doctest::Approx(0.673103).epsilon(2e-6));
-    CHECK(r.rho_star_left() == doctest::Approx(0.546663).epsilon(2e-6));
-    CHECK(r.rho_star_right() == doctest::Approx(0.457328).epsilon(2e-6));
+    // The worksheet notes give six decimals: half a unit of the last, 5e-7.
+    const auto r = sph::exact_solution(sph::worksheet_tube, 1.4);
+    CHECK_ABSOLUTE(r.p_star(), 0.429346, 5e-7);
+    CHECK_ABSOLUTE(r.u_star(), 0.673103, 5e-7);
+    CHECK_ABSOLUTE(r.rho_star_left(), 0.546663, 5e-7);
+    CHECK_ABSOLUTE(r.rho_star_right(), 0.457328, 5e-7);
     // Wave positions at t = 0.2, to the notes' four decimals (5e-5 absolute).
     const auto w = r.waves();
-    CHECK(std::abs(0.2 * w.left_head + 0.2366) < 5e-5);
-    CHECK(std::abs(0.2 * w.left_tail + 0.0751) < 5e-5);
-    CHECK(std::abs(0.2 * w.contact - 0.1346) < 5e-5);
-    CHECK(std::abs(w.right_head - 1.4847) < 5e-5);
-    // Sampling: the states on either side of each wave, and the fan's ends.
+    CHECK_ABSOLUTE(0.2 * w.left_head, -0.2366, 5e-5);
+    CHECK_ABSOLUTE(0.2 * w.left_tail, -0.0751, 5e-5);
+    CHECK_ABSOLUTE(0.2 * w.contact, 0.1346, 5e-5);
+    CHECK_ABSOLUTE(w.right_head, 1.4847, 5e-5);
+    // Sampling: the states on either side of each wave, and the fan's ends:
+    // the star states exactly as the solver has them.
     const double t = 0.2;
     CHECK(r.sample(-0.3, t).rho == 1.0);
-    CHECK(r.sample(0.0, t).rho == doctest::Approx(0.546663).epsilon(2e-6));
-    CHECK(r.sample(0.2, t).rho == doctest::Approx(0.457328).epsilon(2e-6));
+    CHECK(r.sample(0.0, t).rho == r.rho_star_left());
+    CHECK(r.sample(0.2, t).rho == r.rho_star_right());
     CHECK(r.sample(0.35, t).rho == 0.25);
-    CHECK(r.sample(0.2, t).eps == doctest::Approx(0.429346 / (0.4 * 0.457328)).epsilon(2e-6));
+    CHECK_RELATIVE(r.sample(0.2, t).eps, r.p_star() / (0.4 * r.rho_star_right()), 1e-15);
     // The fan joins its neighbours continuously: 1e-9 inside it, u differs
-    // from the outer states by ~1e-8.
+    // from the outer states by the fan's slope times 1e-9 / t, ~1e-8.
     CHECK(std::abs(r.sample(w.left_head * t + 1e-9, t).u) < 1e-7);
-    CHECK(r.sample(w.left_tail * t - 1e-9, t).u == doctest::Approx(0.673103).epsilon(2e-6));
+    CHECK_ABSOLUTE(r.sample(w.left_tail * t - 1e-9, t).u, r.u_star(), 1e-7);
     // The interface position is a parameter: shifting it shifts the solution.
     const sph::ExactRiemann shifted(1.4, {1.0, 0.0, 1.0}, {0.25, 0.0, 0.1795}, 0.1);
     CHECK(shifted.sample(0.3, t).rho == r.sample(0.2, t).rho);
@@ -79,58 +106,63 @@ TEST_CASE("exact Riemann solver: vacuum and bad states give clear errors") {
 }
 
 TEST_CASE("(6), (5) pressure and sound speed of known states") {
-    CHECK(sph::pressure_from_density_energy(1.4, 1.0, 2.5) == doctest::Approx(1.0).epsilon(1e-15));
-    CHECK(sph::pressure_from_density_energy(1.4, 0.25, 1.795) == doctest::Approx(0.1795).epsilon(1e-15));
-    CHECK(sph::sound_speed(1.4, 1.0, 1.0) == doctest::Approx(std::sqrt(1.4)).epsilon(1e-15));
+    // Two or three roundings each: 1e-15 relative.
+    CHECK_RELATIVE(sph::pressure_from_density_energy(1.4, 1.0, 2.5), 1.0, 1e-15);
+    CHECK_RELATIVE(sph::pressure_from_density_energy(1.4, 0.25, 1.795), 0.1795, 1e-15);
+    CHECK_RELATIVE(sph::sound_speed(1.4, 1.0, 1.0), std::sqrt(1.4), 1e-15);
     // Eq. (5) in its long form, (gamma-1) eps + P/rho^2 (gamma-1) rho, is the same number.
     const double rho = 0.25, eps = 1.795, P = 0.4 * rho * eps;
-    CHECK(sph::sound_speed(1.4, rho, P) == doctest::Approx(std::sqrt(0.4 * eps + P / (rho * rho) * 0.4 * rho)).epsilon(1e-14));
+    CHECK_RELATIVE(sph::sound_speed(1.4, rho, P), std::sqrt(0.4 * eps + P / (rho * rho) * 0.4 * rho), 1e-15);
 }
 
 TEST_CASE("(8), (12) each pair's forces are equal and opposite: momentum to round-off") {
     // No boundary particles, so nothing outside the pair loop acts: sum m a is
     // a sum of +-terms that cancel, to round-off of the largest term
     // (m |a| ~ 1e-3 x 1e2): 1e-14 absolute.
-    auto p = sph::make_particles(sph::worksheet_tube, 400, 2.0, sph::Boundary::none);
-    auto pairs = sph::update_density(p, 1.4);
+    const sph::Model model{.boundary = sph::Boundary::none};
+    auto p = sph::make_particles(sph::worksheet_tube, 400, model);
+    auto pairs = sph::update_density(p, model);
     p.v = sph::Array::LinSpaced(p.size(), -0.3, 0.2).sin();   // any velocities
-    sph::compute_forces(p, pairs, p.v);
+    sph::compute_forces(p, model, pairs, p.v);
     CHECK(std::abs((p.m * p.a).sum()) < 1e-14);
     CHECK((p.m * p.a.abs()).maxCoeff() > 1e-2);   // the forces are not trivially zero
     // And over 20 symplectic Euler steps the momentum does not change.
     const double before = sph::total_momentum(p, p.v);
-    const auto run = sph::run_symplectic_euler(p, 1.4, 1e-4, 2e-3);
-    CHECK(run.stopped.empty());
-    CHECK(std::abs(sph::total_momentum(p, p.v) - before) < 1e-14);
+    const auto run = sph::run_symplectic_euler(p, model, 1e-4, 2e-3);
+    CHECK_FALSE(run.stopped);
+    CHECK(run.steps == 20);
+    CHECK(std::abs(sph::total_momentum(run.p, run.p.v) - before) < 1e-14);
 }
 
 TEST_CASE("(8) a uniform state has zero interior acceleration") {
     // Uniform lattice and state with boundary particles: every pair force is
     // cancelled by its mirror image; what is left is round-off of terms
     // m P/rho^2 dW ~ 1e-3 x 1 x 1e5 = 1e2 per pair, so 1e-10 absolute.
-    const sph::ShockTube uniform{-0.5, 0.5, 0.0, 1.4, {1.0, 0.0, 2.5}, {1.0, 0.0, 2.5}};
-    auto p = sph::make_particles(uniform, 500, 2.0, sph::Boundary::fixed);
-    auto pairs = sph::update_density(p, 1.4);
-    sph::compute_forces(p, pairs, p.v);
+    const sph::ShockTube uniform{-0.5, 0.5, 0.0, {1.0, 0.0, 2.5}, {1.0, 0.0, 2.5}};
+    const sph::Model model;
+    auto p = sph::make_particles(uniform, 500, model);
+    auto pairs = sph::update_density(p, model);
+    sph::compute_forces(p, model, pairs, p.v);
     CHECK(p.a.abs().maxCoeff() < 1e-10);
     CHECK(p.deps.abs().maxCoeff() == 0.0);   // v = 0: no work, exactly
 }
 
 TEST_CASE("without viscosity the run stops cleanly and says why") {
-    auto p = sph::make_particles(sph::worksheet_tube, 1000, 2.0, sph::Boundary::fixed);
-    sph::update_density(p, 1.4);
-    const auto run = sph::run_symplectic_euler(p, 1.4, sph::cfl_time_step(p, 0.25), 0.2);
-    CHECK_FALSE(run.stopped.empty());
-    CHECK(run.stopped.find("crossed") != std::string::npos);
+    const sph::Model model;   // lesson 03's: no viscosity
+    auto p = sph::make_particles(sph::worksheet_tube, 1000, model);
+    sph::update_density(p, model);
+    const auto run = sph::run_symplectic_euler(p, model, sph::cfl_time_step(p, model.cfl), 0.2);
+    REQUIRE(run.stopped);
+    CHECK(run.stopped->find("crossed") != std::string::npos);
     CHECK(run.t < 0.01);
-    CHECK_FALSE(sph::breakdown(p).has_value());   // p is the last good state
+    CHECK_FALSE(sph::breakdown(run.p).has_value());   // the run ends in the last good state
 }
 
 TEST_CASE("breakdown() names each kind of failure, for a particle anywhere") {
     // Every kind of bad value, put in the first, a middle and the last real
     // particle in turn (the quick whole-array test must not miss the ends),
     // must be reported with its particle; the good state must not be.
-    const auto good = sph::make_particles(sph::worksheet_tube, 200, 2.0, sph::Boundary::fixed);
+    const auto good = sph::make_particles(sph::worksheet_tube, 200, sph::Model{});
     REQUIRE_FALSE(sph::breakdown(good).has_value());
     const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
     struct Case { sph::Array sph::Particles::*field; double value; const char* says; };
@@ -152,6 +184,118 @@ TEST_CASE("breakdown() names each kind of failure, for a particle anywhere") {
     const auto why = sph::breakdown(crossed);
     REQUIRE(why.has_value());
     CHECK(why->find("crossed") != std::string::npos);
+}
+
+// Every combination of the model's switches that the force loops know:
+// the particle layout (one h, or two), how h is found, the kernel, the energy
+// equation, the viscosity, the switch and the conductivity.
+std::vector<sph::Model> every_force_model(sph::Boundary boundary) {
+    std::vector<sph::Model> models;
+    for (const auto smoothing : {sph::Smoothing::fixed, sph::Smoothing::adaptive, sph::Smoothing::grad_h})
+        for (const auto kernel : {sph::Kernel::m4, sph::Kernel::wendland_c2})
+            for (const auto energy : {sph::EnergyEquation::symmetric, sph::EnergyEquation::pdv})
+                for (const bool viscous : {false, true})
+                    for (const bool switched : {false, true})
+                        for (const double alpha_u : {0.0, 1.0}) {
+                            sph::Model m;
+                            m.boundary = boundary;
+                            m.smoothing = smoothing;
+                            m.kernel = kernel;
+                            m.h_over_dx = kernel == sph::Kernel::m4 ? 1.5 : 3.0;
+                            m.energy = energy;
+                            if (viscous) m.viscosity = sph::monaghan_viscosity;
+                            m.viscosity_switch.on = switched;
+                            m.conductivity.alpha_u = alpha_u;
+                            models.push_back(m);
+                        }
+    return models;
+}
+
+// The worksheet's particles (either layout) at t = 0 with the model's h and
+// density, moving and heated unevenly so that pairs approach and recede and
+// conduct, and each particle its own alpha_i.
+sph::Particles disturbed(const sph::Model& model, sph::Layout layout) {
+    sph::Particles p = sph::make_particles(sph::lattice(sph::regions(sph::worksheet_tube), 300, layout), model);
+    for (sph::Index i = p.first; i < p.last; ++i) {
+        p.v[i] = 0.3 * std::sin(40.0 * p.x[i]) + 0.05 * std::sin(977.0 * double(i));
+        p.eps[i] *= 1.0 + 0.2 * std::sin(31.0 * p.x[i]);
+    }
+    sph::update_density(p, model);
+    // alpha_i anywhere in the switch's range [alpha_min, alpha] (all zero
+    // without viscosity).
+    p.alpha = model.viscosity.alpha * (0.1 + 0.9 * (0.5 + 0.5 * (13.0 * p.x).sin()));
+    return p;
+}
+
+std::string describe(const sph::Model& m, sph::Layout layout) {
+    return "layout " + std::to_string(int(layout)) + ", smoothing " + std::to_string(int(m.smoothing)) + ", kernel " +
+           std::to_string(int(m.kernel)) + ", energy " + std::to_string(int(m.energy)) + ", alpha " +
+           std::to_string(m.viscosity.alpha) + ", switch " + std::to_string(m.viscosity_switch.on) + ", alpha_u " +
+           std::to_string(m.conductivity.alpha_u);
+}
+
+double largest(const sph::Array& a) { return a.abs().maxCoeff(); }
+
+TEST_CASE("(8), (12) every fast force path equals the reference loop, for every combination of the model's switches") {
+    // The fast paths add the same pair terms as the reference, offset by
+    // offset instead of pair by pair, and Pi_ij with one division instead
+    // of two: a, deps and div v agree to round-off, 1e-13 of the largest
+    // value of each (a single term is ~1e-16 of itself off; a particle sums
+    // ~10 of them, each at most ~100 times the result where forces cancel).
+    int compared = 0;
+    double worst = 0.0;   // the largest difference seen, as a fraction of its tolerance's scale
+    for (const auto layout : {sph::Layout::equal_spacing, sph::Layout::equal_mass})
+        for (const sph::Model& model : every_force_model(sph::Boundary::fixed)) {
+            CAPTURE(describe(model, layout));
+            sph::Particles fast = disturbed(model, layout), reference = fast;
+            sph::Pairs pairs = sph::find_pairs(fast.x, fast.h);
+            sph::compute_forces(fast, model, pairs, fast.v);
+            sph::compute_forces_reference(reference, model, reference.v);
+            REQUIRE(largest(reference.a) > 0.0);
+            const double da = largest(fast.a - reference.a) / largest(reference.a);
+            const double de = largest(fast.deps - reference.deps) / largest(reference.deps);
+            REQUIRE(da <= 1e-13);
+            REQUIRE(de <= 1e-13);
+            worst = std::max({worst, da, de});
+            // The divergence is what the switch needs, and the paths for
+            // lessons 06-09 give it.
+            if (model.viscosity_switch.on) {
+                const auto real = [&](const sph::Array& q) { return q.segment(fast.first, fast.real_count()); };
+                const double dd = largest(real(fast.div_v) - real(reference.div_v)) / largest(real(reference.div_v));
+                REQUIRE(dd <= 1e-13);
+                worst = std::max(worst, dd);
+            }
+            ++compared;
+        }
+    CHECK(compared == 2 * 96);
+    MESSAGE("largest difference between the fast paths and the reference: " << worst << " of the largest value");
+}
+
+TEST_CASE("(8), (12) the pair sums conserve energy: sum_i m_i (v_i a_i + deps_i/dt) = 0, for every force variant") {
+    // Without boundary particles (held fixed, they would do work that is
+    // not counted), the rate of change of the total energy is a sum over
+    // pairs of terms that cancel exactly: zero to round-off, 1e-13 of the
+    // sum of the magnitudes of the terms. Both the fast path and the
+    // reference. (A one-sided heating or a misplaced factor 1/2 breaks it
+    // by the size of the terms.)
+    double worst = 0.0;
+    for (const auto layout : {sph::Layout::equal_spacing, sph::Layout::equal_mass})
+        for (const sph::Model& model : every_force_model(sph::Boundary::none)) {
+            CAPTURE(describe(model, layout));
+            sph::Particles p = disturbed(model, layout);
+            sph::Pairs pairs = sph::find_pairs(p.x, p.h);
+            for (const bool reference : {false, true}) {
+                if (reference) sph::compute_forces_reference(p, model, p.v);
+                else sph::compute_forces(p, model, pairs, p.v);
+                const sph::Array power = p.m * (p.v * p.a + p.deps);
+                const double scale = (p.m * ((p.v * p.a).abs() + p.deps.abs())).sum();
+                REQUIRE(scale > 0.0);
+                CAPTURE(reference);
+                REQUIRE(std::abs(power.sum()) <= 1e-13 * scale);
+                worst = std::max(worst, std::abs(power.sum()) / scale);
+            }
+        }
+    MESSAGE("largest energy rate: " << worst << " of the sum of its terms' magnitudes");
 }
 
 TEST_CASE("figures match the committed expected figures") {

@@ -4,23 +4,26 @@
 
 #include <cmath>
 
+#include "checks.hpp"
 #include "figure_check.hpp"
 #include "sph/conserved.hpp"
 #include "sph/errors.hpp"
 #include "sph/integrate.hpp"
+#include "sph/model.hpp"
+#include "sph/riemann.hpp"
 #include "sph/viscosity.hpp"
 
 namespace {
 
 // Lesson 04's run: N = 1000, h = 2 dx, CFL 0.25, symplectic Euler, to t = 0.2.
 struct ViscousRun {
-    sph::Particles start, end;
+    sph::Particles start;
     sph::Run run;
     ViscousRun() {
-        start = sph::make_particles(sph::worksheet_tube, 1000, 2.0, sph::Boundary::fixed);
-        sph::update_density(start, 1.4);
-        end = start;
-        run = sph::run_symplectic_euler(end, 1.4, sph::cfl_time_step(start, 0.25), 0.2, sph::monaghan_viscosity);
+        const sph::Model model{.viscosity = sph::monaghan_viscosity};
+        start = sph::make_particles(sph::worksheet_tube, 1000, model);
+        sph::update_density(start, model);
+        run = sph::run_symplectic_euler(start, model, sph::cfl_time_step(start, model.cfl), 0.2);
     }
 };
 
@@ -48,15 +51,34 @@ TEST_CASE("Pi_ij is zero for receding pairs and positive for approaching ones") 
     // The value: mu = h v x / (x^2 + 0.01 h^2) = -0.3 x 0.002 x 0.001 / (1e-6 + 4e-8);
     // Pi = (alpha c (-mu) + beta mu^2) / rho.
     const double mu = -0.3 * h * 0.001 / (1e-6 + 0.01 * h * h);
-    CHECK(sph::Pi_ij(visc, 0.001, -0.3, h, c, rho) == doctest::Approx((-1.0 * c * mu + 2.0 * mu * mu) / rho).epsilon(1e-14));
+    CHECK_RELATIVE(sph::Pi_ij(visc, 0.001, -0.3, h, c, rho), (-1.0 * c * mu + 2.0 * mu * mu) / rho, 1e-14);
     // Off (lesson 03) is off.
     CHECK(sph::Pi_ij(sph::no_viscosity, 0.001, -0.3, h, c, rho) == 0.0);
 }
 
+TEST_CASE("Pi_ij with one division (the pair loops') is Pi_ij as written") {
+    // The same formula rearranged: a few roundings apart, 1e-14 relative.
+    // Pairs approaching and receding, near and far, slow and fast.
+    int approaching = 0;
+    for (int k = 0; k < 2000; ++k) {
+        const double x = 0.004 * std::sin(1.3 * k), v = 2.0 * std::sin(0.7 * k + 1.0), h = 0.001 + 0.002 * (k % 7) / 7.0;
+        const double c = 0.5 + (k % 5), rho = 0.2 + (k % 3);
+        const double written = sph::Pi_ij(sph::monaghan_viscosity, x, v, h, c, rho);
+        const double fast = sph::Pi_ij_one_division(sph::monaghan_viscosity, x, v, h, c, rho);
+        if (written == 0.0) {
+            CHECK(fast == 0.0);
+        } else {
+            ++approaching;
+            CHECK_RELATIVE(fast, written, 1e-14);
+        }
+    }
+    CHECK(approaching > 500);
+}
+
 TEST_CASE("with viscosity the run reaches t = 0.2") {
     const auto& r = viscous_run();
-    CHECK(r.run.stopped.empty());
-    CHECK(r.run.t == doctest::Approx(0.2).epsilon(1e-12));
+    CHECK_FALSE(r.run.stopped);
+    CHECK_RELATIVE(r.run.t, 0.2, 1e-12);   // steps x dt, with dt = 0.2 / steps
 }
 
 TEST_CASE("total energy is conserved within 1.5e-3") {
@@ -67,7 +89,7 @@ TEST_CASE("total energy is conserved within 1.5e-3") {
     // wrong sign in (12) would change E by ~10 %).
     const auto& r = viscous_run();
     const double E0 = sph::total_energy(r.start, r.start.v);
-    const double E = sph::total_energy(r.end, r.end.v);
+    const double E = sph::total_energy(r.run.p, r.run.p.v);
     CHECK(std::abs(E - E0) / E0 < 1.5e-3);
 }
 
@@ -78,20 +100,21 @@ TEST_CASE("the shocked gas is smooth: density noise below 0.2 % of rho*R") {
     // below rho*R; without viscosity the run does not get here at all. The
     // bounds are 0.2 % for the noise and 0.5 % for the mean.
     const auto& r = viscous_run();
-    const auto exact = sph::exact_solution(sph::worksheet_tube);
+    const auto exact = sph::exact_solution(sph::worksheet_tube, 1.4);
+    const sph::Particles& end = r.run.p;
     double sum = 0.0;
     int n = 0;
-    for (sph::Index i = r.end.first; i < r.end.last; ++i)
-        if (r.end.x[i] >= 0.16 && r.end.x[i] <= 0.28) { sum += r.end.rho[i]; ++n; }
+    for (sph::Index i = end.first; i < end.last; ++i)
+        if (end.x[i] >= 0.16 && end.x[i] <= 0.28) { sum += end.rho[i]; ++n; }
     REQUIRE(n > 100);
     const double mean = sum / n;
     double worst = 0.0;
-    for (sph::Index i = r.end.first; i < r.end.last; ++i)
-        if (r.end.x[i] >= 0.16 && r.end.x[i] <= 0.28) worst = std::max(worst, std::abs(r.end.rho[i] - mean));
+    for (sph::Index i = end.first; i < end.last; ++i)
+        if (end.x[i] >= 0.16 && end.x[i] <= 0.28) worst = std::max(worst, std::abs(end.rho[i] - mean));
     MESSAGE("post-shock plateau: mean " << mean << " (exact " << exact.rho_star_right() << "), largest deviation "
                                         << worst / exact.rho_star_right() << " of rho*R");
     CHECK(worst / exact.rho_star_right() < 0.002);
-    CHECK(mean == doctest::Approx(exact.rho_star_right()).epsilon(0.005));
+    CHECK_RELATIVE(mean, exact.rho_star_right(), 0.005);
 }
 
 TEST_CASE("figures match the committed expected figures") {

@@ -6,11 +6,14 @@
 #include <optional>
 #include <vector>
 
+#include "checks.hpp"
+#include "course/worksheet_runs.hpp"
 #include "figure_check.hpp"
 #include "sph/conserved.hpp"
 #include "sph/errors.hpp"
 #include "sph/integrate.hpp"
 #include "sph/leapfrog.hpp"
+#include "sph/riemann.hpp"
 
 namespace {
 
@@ -30,14 +33,13 @@ struct WorksheetRun {
     std::vector<Snapshot> snapshots;
     std::optional<std::string> stopped;
     WorksheetRun() {
-        const auto& tube = sph::worksheet_tube;
-        sph::Particles p = sph::make_particles(tube, 1000, 2.0, sph::Boundary::fixed);
-        sph::Pairs pairs = sph::update_density(p, tube.gamma);
+        const sph::Model model = sph::worksheet_model();
+        sph::Particles p = sph::make_particles(sph::worksheet_tube, 1000, model);
+        sph::Pairs pairs = sph::update_density(p, model);
         start = p;
         sph::LeapFrog clock;
-        clock.cfl = 0.25;
         for (double t : figure_times) {
-            stopped = sph::advance_to(p, pairs, clock, t, tube.gamma, sph::monaghan_viscosity);
+            stopped = sph::advance_to(p, model, pairs, clock, t);
             if (stopped) return;
             snapshots.push_back({p, sph::velocity_at_time(p, clock), clock.t, clock.steps});
         }
@@ -50,7 +52,7 @@ const WorksheetRun& worksheet_run() {
 }
 
 const sph::ExactRiemann& exact() {
-    static const auto e = sph::exact_solution(sph::worksheet_tube);
+    static const auto e = sph::exact_solution(sph::worksheet_tube, 1.4);
     return e;
 }
 

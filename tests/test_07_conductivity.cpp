@@ -5,17 +5,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include "course/worksheet_runs.hpp"
 #include "figure_check.hpp"
+#include "sph/conductivity.hpp"
 #include "sph/errors.hpp"
 #include "sph/forces.hpp"
 #include "sph/integrate.hpp"
-#include "scene/scene.hpp"
-#include "scene/scene_run.hpp"
+#include "sph/riemann.hpp"
 
 namespace {
 
-double blip(const sph::SceneRun& r) {
-    return sph::contact_pressure_blip(r.p, sph::exact_solution(sph::worksheet_tube), r.t);
+double blip(const sph::Run& r) {
+    return sph::contact_pressure_blip(r.p, sph::exact_solution(sph::worksheet_tube, 1.4), r.t);
 }
 
 }  // namespace
@@ -28,11 +29,13 @@ TEST_CASE("heat flows from the hot side to the cold one, and the total is kept")
     sph::ShockTube tube = sph::worksheet_tube;
     tube.left = {0.5, 0.0, 1.0};
     tube.right = {0.5, 0.0, 2.0};
-    sph::Particles p = sph::make_particles(tube, 200, 2.0, sph::Boundary::fixed);
-    sph::Pairs pairs = sph::update_density(p, 1.4);
-    sph::compute_forces(p, pairs, p.v, sph::no_viscosity, sph::EnergyEquation::pdv);
+    sph::Model model{.energy = sph::EnergyEquation::pdv};
+    sph::Particles p = sph::make_particles(tube, 200, model);
+    sph::Pairs pairs = sph::update_density(p, model);
+    sph::compute_forces(p, model, pairs, p.v);
     const sph::Array plain = p.deps;
-    sph::compute_forces(p, pairs, p.v, sph::no_viscosity, sph::EnergyEquation::pdv, sph::price_conductivity);
+    model.conductivity = sph::price_conductivity;
+    sph::compute_forces(p, model, pairs, p.v);
     const sph::Array heat = p.deps - plain;
     double total = 0.0, scale = 0.0;
     for (sph::Index i = p.first; i < p.last; ++i) {
@@ -50,14 +53,10 @@ TEST_CASE("heat flows from the hot side to the cold one, and the total is kept")
 TEST_CASE("the pressure blip at the contact: measured 4.8 % without, 0.5 % with (N = 1000)") {
     // Bounds: without, over 3 % (the effect is there to remove); with, under
     // the 2 %, and at least five times smaller.
-    sph::SceneOverrides o;
-    o.n = 1000;
-    o.set = sph::grad_h_options;
-    const sph::SceneRun before = sph::run_scene(sph::load_scene("worksheet", o));
-    o.set.push_back("physics.conductivity=1");
-    const sph::SceneRun after = sph::run_scene(sph::load_scene("worksheet", o));
-    REQUIRE_FALSE(before.stopped);
-    REQUIRE_FALSE(after.stopped);
+    sph::Model conducting = sph::grad_h_model();
+    conducting.conductivity = sph::price_conductivity;
+    const sph::Run before = sph::run_worksheet_tube(sph::grad_h_model(), 1000, sph::Layout::equal_mass);
+    const sph::Run after = sph::run_worksheet_tube(conducting, 1000, sph::Layout::equal_mass);
     CHECK(blip(before) > 0.03);
     CHECK(blip(after) < 0.02);
     CHECK(blip(after) < 0.2 * blip(before));

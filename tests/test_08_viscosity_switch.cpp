@@ -4,20 +4,19 @@
 
 #include <cmath>
 
+#include "checks.hpp"
+#include "course/worksheet_runs.hpp"
 #include "figure_check.hpp"
 #include "sph/errors.hpp"
-#include "scene/scene.hpp"
-#include "scene/scene_run.hpp"
+#include "sph/riemann.hpp"
 #include "sph/viscosity_switch.hpp"
 
 namespace {
 
-sph::SceneRun run(bool switched) {
-    sph::SceneOverrides o;
-    o.n = 1000;
-    o.set = sph::grad_h_options;
-    if (switched) o.set.push_back("physics.viscosity_switch=true");
-    return sph::run_scene(sph::load_scene("worksheet", o));
+sph::Run run(bool switched) {
+    sph::Model model = sph::grad_h_model();
+    model.viscosity_switch.on = switched;
+    return sph::run_worksheet_tube(model, 1000, sph::Layout::equal_mass);
 }
 
 }  // namespace
@@ -25,34 +24,37 @@ sph::SceneRun run(bool switched) {
 TEST_SUITE("lesson08") {
 
 TEST_CASE("the implicit step: alpha relaxes to alpha_min at rest and rises under compression, within its range") {
-    sph::Particles p = sph::make_particles(sph::worksheet_tube, 100, 2.0, sph::Boundary::fixed);
+    sph::Model model = sph::worksheet_model();
+    model.viscosity_switch.on = true;   // alpha in [0.1, 1]
+    sph::Particles p = sph::make_particles(sph::worksheet_tube, 100, model);
     p.c_s.setConstant(1.0);
-    sph::start_viscosity_switch(p, sph::switched_viscosity);
+    sph::start_viscosity_switch(p, model);
     CHECK(p.alpha[p.first] == 1.0);
     // At rest: after many decay times alpha is alpha_min; any dt stays in range.
     for (double dt : {1e-4, 1.0, 1e6}) {
         sph::Particles q = p;
         q.div_v.setZero();
-        for (int k = 0; k < 50; ++k) sph::update_viscosity_switch(q, sph::switched_viscosity, dt);
+        for (int k = 0; k < 50; ++k) sph::update_viscosity_switch(q, model, dt);
         for (sph::Index i = q.first; i < q.last; ++i) {
             REQUIRE(q.alpha[i] >= 0.1 - 1e-15);
             REQUIRE(q.alpha[i] <= 1.0);
         }
-        if (dt >= 1.0) CHECK(q.alpha[q.first] == doctest::Approx(0.1));
+        // With dt = 1 each step leaves (alpha - 0.1) / 6 of the excess (tau =
+        // h / (sigma c) = 0.2): after 50 steps it is alpha_min to round-off.
+        if (dt >= 1.0) CHECK_RELATIVE(q.alpha[q.first], 0.1, 1e-14);
     }
     // Compressed hard (div v = -1e6 / s): back up towards alpha_max.
     sph::Particles q = p;
     q.alpha.setConstant(0.1);
     q.div_v.setConstant(-1e6);
-    sph::update_viscosity_switch(q, sph::switched_viscosity, 1e-5);
+    sph::update_viscosity_switch(q, model, 1e-5);
     CHECK(q.alpha[q.first] > 0.9);
     CHECK(q.alpha[q.first] <= 1.0);
 }
 
 TEST_CASE("in the run, alpha_i is high at the shock and alpha_min on the plateaus, and the error falls") {
-    const auto exact = sph::exact_solution(sph::worksheet_tube);
-    const sph::SceneRun plain = run(false), with = run(true);
-    REQUIRE_FALSE(with.stopped);
+    const auto exact = sph::exact_solution(sph::worksheet_tube, 1.4);
+    const sph::Run plain = run(false), with = run(true);
     const double shock = exact.waves().right_head * with.t;
     double at_shock = 0.0, plateau = 0.0;
     for (sph::Index i = with.p.first; i < with.p.last; ++i) {

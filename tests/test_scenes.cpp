@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "checks.hpp"
+#include "course/worksheet_runs.hpp"
 #include "sph/conserved.hpp"
+#include "sph/errors.hpp"
 #include "sph/integrate.hpp"
 #include "sph/leapfrog.hpp"
 #include "sph/parallel.hpp"
@@ -20,7 +23,7 @@ constexpr int small_n = 200;
 
 struct Outcome {
     sph::Scene scene;
-    sph::SceneRun run;
+    sph::Run run;
     double L1 = NAN;
 };
 
@@ -73,7 +76,7 @@ TEST_CASE("blast_waves: reflecting walls keep the mass and stop the gas at the w
     check_contract(o);
     CHECK_FALSE(sph::exact_solution(o.scene).has_value());   // three states: no exact solution
     // Mass: 200 particles of the initial masses, exactly.
-    CHECK(o.run.p.m.segment(o.run.p.first, small_n).sum() == doctest::Approx(1.0).epsilon(1e-12));
+    CHECK_RELATIVE(o.run.p.m.segment(o.run.p.first, small_n).sum(), 1.0, 1e-12);
     // Every particle is still between the walls.
     CHECK(o.run.p.x.segment(o.run.p.first, small_n).minCoeff() > 0.0);
     CHECK(o.run.p.x.segment(o.run.p.first, small_n).maxCoeff() < 1.0);
@@ -83,13 +86,13 @@ TEST_CASE("the time-step floor stops a run instead of letting it crawl") {
     // A floor above the step the worksheet needs: the first step is refused,
     // with the time, the step and the floor in the diagnosis, and the state
     // is the one it started from.
-    auto p = sph::make_particles(sph::worksheet_tube, 200, 2.0, sph::Boundary::fixed);
-    sph::Pairs pairs;
-    sph::update_density(p, 1.4, pairs);
+    sph::Model model = sph::worksheet_model();
+    model.dt_min = 0.01;   // the CFL step here is about 0.002
+    auto p = sph::make_particles(sph::worksheet_tube, 200, model);
+    sph::Pairs pairs = sph::update_density(p, model);
     const sph::Array x0 = p.x;
     sph::LeapFrog clock;
-    clock.dt_min = 0.01;   // the CFL step here is about 0.002
-    const auto why = sph::advance_to(p, pairs, clock, 0.2, 1.4, sph::monaghan_viscosity);
+    const auto why = sph::advance_to(p, model, pairs, clock, 0.2);
     REQUIRE(why.has_value());
     CHECK(why->find("time step fell") != std::string::npos);
     CHECK(clock.steps == 0);
@@ -111,9 +114,10 @@ TEST_CASE("OpenMP threads do not change the results, to the last bit") {
         o.t_end = 0.005;
         o.set = set;
         CAPTURE(std::string(scene));
-        const auto sc = sph::load_scene(scene, o);
-        const auto one = sph::run_scene(sc, {}, {}, 1);
-        const auto two = sph::run_scene(sc, {}, {}, 2);
+        auto sc = sph::load_scene(scene, o);
+        const auto one = sph::run_scene(sc);
+        sc.model.threads = 2;
+        const auto two = sph::run_scene(sc);
         REQUIRE_FALSE(one.stopped.has_value());
         CHECK(one.steps == two.steps);
         CHECK((one.p.x == two.p.x).all());
@@ -129,23 +133,54 @@ TEST_CASE("every preset in scenes/ is covered here") {
     for (const auto& [name, description] : presets) CHECK_FALSE(description.empty());
 }
 
-TEST_CASE("the worksheet preset is lesson 05's run") {
-    // Same particles, same steps, same error: the scene file reproduces the lesson.
+// Every field of two models, for the checks that a preset file says what
+// the lessons' C++ does.
+void check_same_model(const sph::Model& a, const sph::Model& b) {
+    CHECK(a.h_over_dx == b.h_over_dx);
+    CHECK(a.boundary == b.boundary);
+    CHECK(a.gamma == b.gamma);
+    CHECK(a.viscosity.alpha == b.viscosity.alpha);
+    CHECK(a.viscosity.beta == b.viscosity.beta);
+    CHECK(a.viscosity.eta2_over_h2 == b.viscosity.eta2_over_h2);
+    CHECK(a.time_step == b.time_step);
+    CHECK(a.cfl == b.cfl);
+    CHECK(a.energy == b.energy);
+    CHECK(a.smoothing == b.smoothing);
+    CHECK(a.conductivity.alpha_u == b.conductivity.alpha_u);
+    CHECK(a.viscosity_switch.on == b.viscosity_switch.on);
+    CHECK(a.viscosity_switch.alpha_min == b.viscosity_switch.alpha_min);
+    CHECK(a.viscosity_switch.sigma == b.viscosity_switch.sigma);
+    CHECK(a.kernel == b.kernel);
+    CHECK(a.max_steps == b.max_steps);
+    CHECK(a.threads == b.threads);
+}
+
+TEST_CASE("the worksheet preset is lesson 05's model and run") {
+    // The scene file says field by field what lesson 05's C++ says, and gives
+    // the same particles, steps and error: 475 steps and the L1 error the
+    // book quotes to four figures, 6.768e-3 (half a unit of the last: 5e-7).
     sph::Scene sc = sph::load_scene("worksheet");
+    sph::Model lesson05 = sph::worksheet_model();
+    lesson05.dt_min = sc.model.dt_min;   // the scenes' guard against a stalled run, which lesson 05 does without
+    check_same_model(sc.model, lesson05);
+    CHECK(sc.layout == sph::Layout::equal_spacing);
+    CHECK(sc.outputs == sph::worksheet_times);
     const auto run = sph::run_scene(sc);
     CHECK(run.steps == 475);
     const auto exact = sph::exact_solution(sc);
     REQUIRE(exact.has_value());
-    CHECK(sph::l1_density_error(run.p, *exact, run.t, -0.4, 0.4) == doctest::Approx(6.768e-3).epsilon(1e-3));
+    CHECK_ABSOLUTE(sph::l1_density_error(run.p, *exact, run.t, -0.4, 0.4), 6.768e-3, 5e-7);
 }
 
 TEST_CASE("domain = \"auto\" holds just the gas the waves reach") {
     // Sod at t = 0.2: the rarefaction's head reaches x0 - 1.183 t, the shock
     // x0 + 1.752 t; plus 10 % of the span each side.
+    // The speeds are Toro's to four decimals (5e-5), so the ends are within
+    // 1.2 x 0.2 x 5e-5 = 1.2e-5 of these.
     const auto sc = sph::load_scene("sod");
     const double span = (1.1832 + 1.7522) * 0.2;
-    CHECK(sc.x_min == doctest::Approx(-1.1832 * 0.2 - 0.1 * span).epsilon(1e-3));
-    CHECK(sc.x_max == doctest::Approx(1.7522 * 0.2 + 0.1 * span).epsilon(1e-3));
+    CHECK_ABSOLUTE(sc.x_min, -1.1832 * 0.2 - 0.1 * span, 1.2e-5);
+    CHECK_ABSOLUTE(sc.x_max, 1.7522 * 0.2 + 0.1 * span, 1.2e-5);
     // Colliding flows: the gas streams in at speed 1, so the domain reaches
     // back to where the gas that the shocks meet by t_end started.
     const auto cf = sph::load_scene("colliding_flows");
@@ -161,7 +196,7 @@ TEST_CASE("periodic ends: a uniform flow goes round and comes back") {
     sc.x_min = 0.0;
     sc.x_max = 1.0;
     sc.x0 = 0.5;
-    sc.boundary = sph::Walls::periodic;
+    sc.model.boundary = sph::Boundary::periodic;
     sc.n = 64;
     sc.t_end = 1.0;
     sc.outputs = {1.0};
@@ -170,7 +205,7 @@ TEST_CASE("periodic ends: a uniform flow goes round and comes back") {
     REQUIRE_FALSE(run.stopped.has_value());
     for (sph::Index k = 0; k < 64; ++k) {
         CHECK(std::abs(run.p.x[run.p.first + k] - start.x[start.first + k]) < 1e-9);
-        CHECK(run.p.rho[run.p.first + k] == doctest::Approx(1.0).epsilon(1e-9));
+        CHECK_RELATIVE(run.p.rho[run.p.first + k], 1.0, 1e-9);
     }
 }
 

@@ -14,6 +14,7 @@
 #include "sph/density.hpp"
 #include "course/lesson_main.hpp"
 #include "sph/neighbours.hpp"
+#include "sph/model.hpp"
 #include "sph/particles.hpp"
 
 constexpr int N = 1000;              // particles on [-0.5, 0.5]
@@ -26,12 +27,15 @@ std::vector<double> values(const sph::Array& a, sph::Index begin, sph::Index end
 int main(int argc, char** argv) {
     return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
         const auto& tube = sph::worksheet_tube;
-        sph::Particles bare = sph::make_particles(tube, N, h_over_dx, sph::Boundary::none);
-        sph::Particles held = sph::make_particles(tube, N, h_over_dx, sph::Boundary::fixed);
-        for (sph::Particles* p : {&bare, &held}) {
-            sph::Pairs pairs = sph::find_pairs(p->x, p->h);   // neighbours within 2h
-            sph::summation_density(*p, pairs);
-        }
+        // The same particles without and with boundary particles at the ends.
+        const sph::Model bare_ends{.h_over_dx = h_over_dx, .boundary = sph::Boundary::none};
+        const sph::Model held_ends{.h_over_dx = h_over_dx, .boundary = sph::Boundary::fixed};
+        sph::Particles bare = sph::make_particles(tube, N, bare_ends);
+        sph::Particles held = sph::make_particles(tube, N, held_ends);
+        sph::Pairs pairs = sph::find_pairs(bare.x, bare.h);   // neighbours within 2h
+        sph::summation_density(bare, bare_ends, pairs);
+        pairs = sph::find_pairs(held.x, held.h);
+        sph::summation_density(held, held_ends, pairs);
 
         const std::string params = "N=" + std::to_string(N) + " h/dx=2 boundary=fixed t=0";
         const std::vector<double> x = values(held.x, held.first, held.last);

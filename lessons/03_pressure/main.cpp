@@ -13,24 +13,29 @@
 #include "course/figures.hpp"
 #include "sph/integrate.hpp"
 #include "course/lesson_main.hpp"
+#include "sph/model.hpp"
 #include "sph/particles.hpp"
+#include "sph/riemann.hpp"
 
 constexpr int N = 1000;
-constexpr double h_over_dx = 2.0;
-constexpr double cfl = 0.25;      // dt = CFL h / max c_s at t = 0, then fixed
 constexpr double t_end = 0.2;
+// The model: h = 2 dx, fixed boundary particles, the ideal gas with
+// gamma = 1.4, no viscosity yet (lesson 04), and dt = CFL h / max c_s at
+// t = 0, then fixed.
+constexpr sph::Model model{.h_over_dx = 2.0, .boundary = sph::Boundary::fixed, .gamma = 1.4, .cfl = 0.25};
 
 int main(int argc, char** argv) {
     return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
         const auto& tube = sph::worksheet_tube;
-        sph::Particles p = sph::make_particles(tube, N, h_over_dx, sph::Boundary::fixed);
-        sph::update_density(p, tube.gamma);                                   // rho, (6), (5)
-        const sph::Run run = sph::run_symplectic_euler(p, tube.gamma, sph::cfl_time_step(p, cfl), t_end);
+        sph::Particles start = sph::make_particles(tube, N, model);
+        sph::update_density(start, model);                                    // rho, (6), (5)
+        const sph::Run run = sph::run_symplectic_euler(start, model, sph::cfl_time_step(start, model.cfl), t_end);
+        const sph::Particles& p = run.p;
 
         // If it stopped early, look closely at the interface, where it failed.
-        const bool whole = run.stopped.empty();
+        const bool whole = !run.stopped;
         const double x_lo = whole ? -0.5 : -0.03, x_hi = whole ? 0.5 : 0.03;
-        const auto exact = sph::exact_solution(tube);
+        const auto exact = sph::exact_solution(tube, model.gamma);
         char title[96];
         std::snprintf(title, sizeof title, "No viscosity: density at t = %.4f%s", run.t, whole ? "" : " (last good)");
         plot::Figure fig(1400, 620, 2);
@@ -44,6 +49,6 @@ int main(int argc, char** argv) {
         if (!whole) rho.series.back().size = v.series.back().size = 7.0f;   // few particles in view: larger markers
         plot::save_png(fig, figures / "lesson03_no_viscosity.png");
         std::printf("lesson03: N = %d, %ld steps, t = %.4f, L1(rho) on [-0.4, 0.4] = %.4g%s%s\n", N, run.steps, run.t,
-                    sph::l1_density_error(p, exact, run.t, -0.4, 0.4), whole ? "" : "; ", run.stopped.c_str());
+                    sph::l1_density_error(p, exact, run.t, -0.4, 0.4), whole ? "" : "; ", run.stopped.value_or("").c_str());
     });
 }

@@ -13,32 +13,35 @@
 #include "course/figures.hpp"
 #include "sph/integrate.hpp"
 #include "course/lesson_main.hpp"
+#include "sph/model.hpp"
 #include "sph/particles.hpp"
-#include "sph/viscosity.hpp"
+#include "sph/riemann.hpp"
 
 constexpr int N = 1000;
-constexpr double h_over_dx = 2.0;
-constexpr double cfl = 0.25;
 constexpr double t_end = 0.2;
-constexpr sph::Viscosity viscosity = sph::monaghan_viscosity;   // alpha = 1, beta = 2
+// This lesson's viscosity, Monaghan's with alpha = 1, beta = 2, eta^2 = 0.01 h^2.
+constexpr sph::Viscosity viscosity{.alpha = 1.0, .beta = 2.0, .eta2_over_h2 = 0.01};
+// Lesson 03's model, and the same with the viscosity.
+constexpr sph::Model unviscous{.h_over_dx = 2.0, .boundary = sph::Boundary::fixed, .gamma = 1.4, .cfl = 0.25};
+constexpr sph::Model viscous{.h_over_dx = 2.0, .boundary = sph::Boundary::fixed, .gamma = 1.4, .viscosity = viscosity,
+                             .cfl = 0.25};
 
 int main(int argc, char** argv) {
     return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
         const auto& tube = sph::worksheet_tube;
-        const auto exact = sph::exact_solution(tube);
-        sph::Particles start = sph::make_particles(tube, N, h_over_dx, sph::Boundary::fixed);
-        sph::update_density(start, tube.gamma);
-        const double dt = sph::cfl_time_step(start, cfl);
+        const auto exact = sph::exact_solution(tube, viscous.gamma);
+        sph::Particles start = sph::make_particles(tube, N, viscous);
+        sph::update_density(start, viscous);
+        const double dt = sph::cfl_time_step(start, viscous.cfl);
         const double E0 = sph::total_energy(start, start.v);
 
         // Without viscosity: as far as it gets.
-        sph::Particles bare = start;
-        const sph::Run broke = sph::run_symplectic_euler(bare, tube.gamma, dt, t_end);
+        const sph::Run broke = sph::run_symplectic_euler(start, unviscous, dt, t_end);
+        const sph::Particles& bare = broke.p;
         // With viscosity, to the same moment, then to the end.
-        sph::Particles early = start;
-        sph::run_symplectic_euler(early, tube.gamma, dt, broke.t, viscosity);
-        sph::Particles p = start;
-        const sph::Run run = sph::run_symplectic_euler(p, tube.gamma, dt, t_end, viscosity);
+        const sph::Particles early = sph::run_symplectic_euler(start, viscous, dt, broke.t).p;
+        const sph::Run run = sph::run_symplectic_euler(start, viscous, dt, t_end);
+        const sph::Particles& p = run.p;
 
         plot::Figure fig(1400, 1160, 2);
         fig.metadata = {{"Lesson", "04"},
@@ -68,7 +71,7 @@ int main(int argc, char** argv) {
 
         std::printf("lesson04: N = %d, %ld steps to t = %.4f with viscosity%s%s; L1(rho) on [-0.4, 0.4] = %.4g; "
                     "energy drift %.2e of E0\n",
-                    N, run.steps, run.t, run.stopped.empty() ? "" : ", ", run.stopped.c_str(),
+                    N, run.steps, run.t, run.stopped ? ", " : "", run.stopped.value_or("").c_str(),
                     sph::l1_density_error(p, exact, run.t, -0.4, 0.4), (sph::total_energy(p, p.v) - E0) / E0);
     });
 }

@@ -17,23 +17,27 @@
 #include "sph/integrate.hpp"
 #include "sph/leapfrog.hpp"
 #include "course/lesson_main.hpp"
+#include "sph/model.hpp"
 #include "sph/particles.hpp"
-#include "sph/viscosity.hpp"
+#include "sph/riemann.hpp"
 
 constexpr int N = 1000;
-constexpr double h_over_dx = 2.0;
-constexpr double cfl = 0.25;
-constexpr sph::Viscosity viscosity = sph::monaghan_viscosity;
 constexpr double figure_times[] = {0.025, 0.063, 0.127, 0.2};   // Figures 2, 3, 4, 5
+// Lesson 04's model, now stepped by eq. (4) with CFL 0.25.
+constexpr sph::Model model{.h_over_dx = 2.0,
+                           .boundary = sph::Boundary::fixed,
+                           .gamma = 1.4,
+                           .viscosity = {.alpha = 1.0, .beta = 2.0, .eta2_over_h2 = 0.01},
+                           .time_step = sph::TimeStep::sound,
+                           .cfl = 0.25};
 
 int main(int argc, char** argv) {
     return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
         const auto& tube = sph::worksheet_tube;
-        const auto exact = sph::exact_solution(tube);
-        sph::Particles p = sph::make_particles(tube, N, h_over_dx, sph::Boundary::fixed);
-        sph::Pairs pairs = sph::update_density(p, tube.gamma);
+        const auto exact = sph::exact_solution(tube, model.gamma);
+        sph::Particles p = sph::make_particles(tube, N, model);
+        sph::Pairs pairs = sph::update_density(p, model);
         sph::LeapFrog clock;
-        clock.cfl = cfl;
         const double E0 = sph::total_energy(p, p.v);
         const std::string params = "N=1000 h/dx=2 CFL=0.25 leap-frog, alpha=1 beta=2 eta2=0.01h2, fixed boundary";
         double seconds = 0.0;
@@ -41,7 +45,7 @@ int main(int argc, char** argv) {
         for (int k = 0; k < 4; ++k) {
             const double t_out = figure_times[k];
             const auto started = std::chrono::steady_clock::now();
-            const auto stopped = sph::advance_to(p, pairs, clock, t_out, tube.gamma, viscosity);
+            const auto stopped = sph::advance_to(p, model, pairs, clock, t_out);
             seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
             if (stopped) throw std::runtime_error(*stopped);
             const sph::Array v = sph::velocity_at_time(p, clock);
@@ -79,8 +83,8 @@ int main(int argc, char** argv) {
         // right, so the tube's momentum grows as (P_L - P_R) t; the stored
         // velocities v^{n+1/2} add up to exactly that (with v^{-1/2} = v^0
         // they sum the impulses dt a^k up to the present time).
-        const double P_L = (tube.gamma - 1) * tube.left.rho * tube.left.eps;
-        const double P_R = (tube.gamma - 1) * tube.right.rho * tube.right.eps;
+        const double P_L = (model.gamma - 1) * tube.left.rho * tube.left.eps;
+        const double P_R = (model.gamma - 1) * tube.right.rho * tube.right.eps;
         std::printf("lesson05: N = %d, %ld steps to t = %g in %.3f s; momentum - (P_L - P_R) t = %.1e, "
                     "energy drift %.2e of E0\n", N, clock.steps, clock.t, seconds,
                     sph::total_momentum(p, p.v) - (P_L - P_R) * clock.t, (sph::total_energy(p, v) - E0) / E0);

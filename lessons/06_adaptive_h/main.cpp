@@ -13,23 +13,26 @@
 #include <string>
 #include <vector>
 
-#include "plot/figure.hpp"
-#include "sph/errors.hpp"
 #include "course/figures.hpp"
 #include "course/lesson_main.hpp"
-#include "scene/scene.hpp"
-#include "scene/scene_run.hpp"
-
-// The worksheet scene at N particles with the scene overrides set (none:
-// lesson 05's run; sph::grad_h_options: this lesson's, and why each).
-sph::SceneRun run(const std::vector<std::string>& set, int N) {
-    return sph::run_scene_or_throw(sph::load_scene("worksheet", {.n = N, .set = set}));
-}
+#include "course/worksheet_runs.hpp"
+#include "plot/figure.hpp"
+#include "sph/errors.hpp"
+#include "sph/model.hpp"
+#include "sph/riemann.hpp"
 
 int main(int argc, char** argv) {
     return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
-        const auto exact = sph::exact_solution(sph::worksheet_tube);
-        const sph::SceneRun fixed = run({}, 1000), adaptive = run(sph::grad_h_options, 1000);
+        // Lesson 05's model, and this lesson's (src/course/worksheet_runs.hpp):
+        // smoothing = grad_h, h = 1 x m/rho, the P dV energy and the signal
+        // step, on equal-mass particles.
+        const sph::Model worksheet = sph::worksheet_model(), grad_h = sph::grad_h_model();
+        auto run = [&](bool follows_density, int N) {
+            return follows_density ? sph::run_worksheet_tube(grad_h, N, sph::Layout::equal_mass)
+                                   : sph::run_worksheet_tube(worksheet, N, sph::Layout::equal_spacing);
+        };
+        const auto exact = sph::exact_solution(sph::worksheet_tube, worksheet.gamma);
+        const sph::Run fixed = run(false, 1000), adaptive = run(true, 1000);
 
         plot::Figure fig(1400, 1160, 2);
         fig.metadata = {{"Lesson", "06"}, {"Parameters", "worksheet tube, t=0.2; grad-h: equal mass, h=m/rho, Newton-Raphson"}};
@@ -47,7 +50,7 @@ int main(int argc, char** argv) {
         conv.x.log = conv.y.log = true;
         std::vector<double> Ns, e_fixed, e_adaptive;
         for (int N : {250, 500, 1000, 2000}) {
-            const auto f = run({}, N), g = run(sph::grad_h_options, N);
+            const auto f = run(false, N), g = run(true, N);
             Ns.push_back(N);
             e_fixed.push_back(sph::l1_density_error(f.p, exact, f.t, -0.4, 0.4));
             e_adaptive.push_back(sph::l1_density_error(g.p, exact, g.t, -0.4, 0.4));

@@ -11,23 +11,24 @@
 #include <string>
 #include <vector>
 
-#include "plot/figure.hpp"
-#include "sph/errors.hpp"
 #include "course/figures.hpp"
 #include "course/lesson_main.hpp"
-#include "scene/scene.hpp"
-#include "scene/scene_run.hpp"
-
-sph::SceneRun run(const std::vector<std::string>& set, int N) {
-    return sph::run_scene_or_throw(sph::load_scene("worksheet", {.n = N, .set = set}));
-}
+#include "course/worksheet_runs.hpp"
+#include "plot/figure.hpp"
+#include "sph/errors.hpp"
+#include "sph/model.hpp"
+#include "sph/riemann.hpp"
 
 int main(int argc, char** argv) {
     return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
-        const auto exact = sph::exact_solution(sph::worksheet_tube);
-        auto with_conductivity = sph::grad_h_options;   // lesson 06's run, and conductivity
-        with_conductivity.push_back("physics.conductivity=1");
-        const sph::SceneRun before = run(sph::grad_h_options, 1000), after = run(with_conductivity, 1000);
+        // Lesson 06's model (src/course/worksheet_runs.hpp), and the same with
+        // Price's conductivity.
+        const sph::Model plain = sph::grad_h_model();
+        sph::Model conducting = plain;
+        conducting.conductivity.alpha_u = 1.0;   // Price's value
+        const auto exact = sph::exact_solution(sph::worksheet_tube, plain.gamma);
+        const sph::Run before = sph::run_worksheet_tube(plain, 1000, sph::Layout::equal_mass);
+        const sph::Run after = sph::run_worksheet_tube(conducting, 1000, sph::Layout::equal_mass);
 
         plot::Figure fig(1400, 640, 2);
         fig.metadata = {{"Lesson", "07"}, {"Parameters", "lesson 06's run, N=1000, t=0.2; conductivity alpha_u=1"}};

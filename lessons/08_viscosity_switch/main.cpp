@@ -12,12 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "plot/figure.hpp"
-#include "sph/errors.hpp"
 #include "course/figures.hpp"
 #include "course/lesson_main.hpp"
-#include "scene/scene.hpp"
-#include "scene/scene_run.hpp"
+#include "course/worksheet_runs.hpp"
+#include "plot/figure.hpp"
+#include "sph/errors.hpp"
+#include "sph/model.hpp"
+#include "sph/riemann.hpp"
 
 std::vector<double> real(const sph::Particles& p, const sph::Array& a) {
     return {a.data() + p.first, a.data() + p.last};
@@ -25,13 +26,17 @@ std::vector<double> real(const sph::Particles& p, const sph::Array& a) {
 
 int main(int argc, char** argv) {
     return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
-        const auto exact = sph::exact_solution(sph::worksheet_tube);
-        auto switched = sph::grad_h_options;   // lesson 06's run, and the switch
-        switched.push_back("physics.viscosity_switch=true");
-        const sph::SceneRun plain = sph::run_scene_or_throw(sph::load_scene("worksheet", {.n = 1000, .set = sph::grad_h_options}));
-        std::vector<sph::SceneRun> snapshots;   // at each output time
-        const sph::SceneRun with = sph::run_scene_or_throw(sph::load_scene("worksheet", {.n = 1000, .set = switched}),
-                                                           [&](const sph::SceneRun& r) { snapshots.push_back(r); });
+        // Lesson 06's model (src/course/worksheet_runs.hpp), and the same
+        // with the switch: each particle's alpha_i between alpha_min and the
+        // viscosity's alpha = 1, decaying over h / (sigma c_s).
+        const sph::Model plain_model = sph::grad_h_model();
+        sph::Model switched = plain_model;
+        switched.viscosity_switch = {.on = true, .alpha_min = 0.1, .sigma = 0.1};
+        const auto exact = sph::exact_solution(sph::worksheet_tube, plain_model.gamma);
+        const sph::Run plain = sph::run_worksheet_tube(plain_model, 1000, sph::Layout::equal_mass);
+        std::vector<sph::Run> snapshots;   // at each output time
+        const sph::Run with = sph::run_worksheet_tube(switched, 1000, sph::Layout::equal_mass,
+                                                      [&](const sph::Run& r) { snapshots.push_back(r); });
 
         plot::Figure fig(1400, 1160, 1);
         fig.metadata = {{"Lesson", "08"}, {"Parameters", "lesson 06's run, N=1000; switch alpha in [0.1, 1], sigma=0.1"}};

@@ -13,20 +13,22 @@
 #include <string>
 #include <vector>
 
+#include "course/figures.hpp"
+#include "course/lesson_main.hpp"
+#include "course/worksheet_runs.hpp"
 #include "plot/figure.hpp"
 #include "sph/errors.hpp"
-#include "course/figures.hpp"
 #include "sph/kernels.hpp"
-#include "course/lesson_main.hpp"
-#include "scene/scene.hpp"
-#include "scene/scene_run.hpp"
+#include "sph/model.hpp"
+#include "sph/riemann.hpp"
 
-// Lesson 06's run with the given kernel and h / (m/rho).
-sph::SceneRun run(const std::string& kernel, double h_over_dx, int N) {
-    auto set = sph::grad_h_options;
-    set.push_back("physics.kernel=\"" + kernel + "\"");
-    set.push_back("physics.h_over_dx=" + std::to_string(h_over_dx));   // in place of lesson 06's 1
-    return sph::run_scene_or_throw(sph::load_scene("worksheet", {.n = N, .set = set}));
+// Lesson 06's run (src/course/worksheet_runs.hpp) with the given kernel and
+// h / (m/rho).
+sph::Run run(sph::Kernel kernel, double h_over_dx, int N) {
+    sph::Model model = sph::grad_h_model();
+    model.kernel = kernel;
+    model.h_over_dx = h_over_dx;   // in place of lesson 06's 1
+    return sph::run_worksheet_tube(model, N, sph::Layout::equal_mass);
 }
 
 int main(int argc, char** argv) {
@@ -37,8 +39,8 @@ int main(int argc, char** argv) {
         std::vector<double> q, m4, wc2;
         for (int s = 0; s <= 240; ++s) {
             q.push_back(s / 100.0);
-            m4.push_back(sph::W_inv(q.back(), 1.0));
-            wc2.push_back(sph::W_wendland_inv(q.back(), 1.0));
+            m4.push_back(sph::M4::W(q.back(), 1.0));
+            wc2.push_back(sph::WendlandC2::W(q.back(), 1.0));
         }
         k.add(plot::line("M4, eq. (10)", q, m4, plot::vermilion, 2.5f));
         k.add(plot::line("Wendland C2", q, wc2, plot::blue, 2.5f));
@@ -50,8 +52,8 @@ int main(int argc, char** argv) {
         for (int s = 0; s <= 40; ++s) {
             const double h = 1.0 + s * 0.1;
             hs.push_back(h);
-            b_wc2.push_back(std::abs(sph::lattice_sum<sph::WendlandC2Kernel>(h) - 1.0));
-            const double bm = std::abs(sph::lattice_sum<sph::M4Kernel>(h) - 1.0);
+            b_wc2.push_back(std::abs(sph::lattice_sum<sph::WendlandC2>(h) - 1.0));
+            const double bm = std::abs(sph::lattice_sum<sph::M4>(h) - 1.0);
             if (bm > 1e-9) {   // zero (to round-off) at h/dx = 1, 2, 3 ...: off a log axis
                 hs_m4.push_back(h);
                 b_m4.push_back(bm);
@@ -61,8 +63,8 @@ int main(int argc, char** argv) {
         bias.add(plot::line("Wendland C2", hs, b_wc2, plot::blue, 2.5f));
         bias.legend = plot::Corner::top_right;
 
-        const auto exact = sph::exact_solution(sph::worksheet_tube);
-        const sph::SceneRun a = run("m4", 1.0, 1000), b = run("wendland_c2", 3.0, 1000);
+        const auto exact = sph::exact_solution(sph::worksheet_tube, sph::grad_h_model().gamma);
+        const sph::Run a = run(sph::Kernel::m4, 1.0, 1000), b = run(sph::Kernel::wendland_c2, 3.0, 1000);
         auto& pa = sph::add_solution_panel(fig, "M4, h = m/ρ, N = 1000", sph::Quantity::rho, a.p, a.v, exact, a.t, -0.5, 0.5);
         auto& pb = sph::add_solution_panel(fig, "Wendland C2, h = 3 m/ρ, N = 1000", sph::Quantity::rho, b.p, b.v, exact, b.t,
                                            -0.5, 0.5);
@@ -72,8 +74,8 @@ int main(int argc, char** argv) {
         }
         plot::save_png(fig, figures / "lesson09_wendland.png");
         std::printf("lesson09: lattice bias at h/dx = 2: M4 %.1e, Wendland %.2e; at 3: %.1e, %.2e\n",
-                    sph::lattice_sum<sph::M4Kernel>(2.0) - 1, sph::lattice_sum<sph::WendlandC2Kernel>(2.0) - 1,
-                    sph::lattice_sum<sph::M4Kernel>(3.0) - 1, sph::lattice_sum<sph::WendlandC2Kernel>(3.0) - 1);
+                    sph::lattice_sum<sph::M4>(2.0) - 1, sph::lattice_sum<sph::WendlandC2>(2.0) - 1,
+                    sph::lattice_sum<sph::M4>(3.0) - 1, sph::lattice_sum<sph::WendlandC2>(3.0) - 1);
         std::printf("lesson09: N = 1000, t = 0.2: L1(rho) M4 h = m/rho %.3e (%ld steps), Wendland h = 3 m/rho %.3e (%ld steps)\n",
                     sph::l1_density_error(a.p, exact, a.t, -0.4, 0.4), a.steps,
                     sph::l1_density_error(b.p, exact, b.t, -0.4, 0.4), b.steps);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -19,38 +20,58 @@
 #include "io/atomic_file.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_run.hpp"
+#include "sph/errors.hpp"
 
 namespace sph_cli {
 namespace {
 
 struct Variant {
     std::string name;
-    std::vector<std::string> set;   // scene overrides on top of the preset
+    std::function<void(sph::Scene&)> change;   // what it changes in the preset's scene
     plot::Rgb colour;
     std::string preset = "worksheet";
-    int N_max = 64000;              // the full run's largest N (the slow variants stop earlier)
+    int N_max = 64000;                         // the full run's largest N (the slow variants stop earlier)
 };
 
-// Lessons 06-09's options, each on its own on top of what they share
-// (sph::equal_mass_options).
-std::vector<std::string> with(std::initializer_list<std::string> more) {
-    std::vector<std::string> set = sph::equal_mass_options;
-    set.insert(set.end(), more);
-    return set;
+// What lessons 06-09's variants share, on top of the worksheet scene:
+// equal-mass particles and h = 1 x m/rho (lesson 06 says why), with the
+// signal-speed step and the P dV energy; then the smoothing of each.
+void lesson06_setting(sph::Scene& sc, sph::Smoothing smoothing) {
+    sc.layout = sph::Layout::equal_mass;
+    sc.model.h_over_dx = 1.0;
+    sc.model.time_step = sph::TimeStep::signal;
+    sc.model.energy = sph::EnergyEquation::pdv;
+    sc.model.smoothing = smoothing;
 }
 
 const std::vector<Variant> variants = {
-    {"fixed h = 2 dx (the worksheet's)", {}, plot::vermilion},
-    {"adaptive h = 2 m/ρ (no grad-h terms)", {"physics.smoothing=adaptive"}, plot::blue},
-    {"adaptive h, lagged (one sum a step)", {"physics.smoothing=lagged"}, plot::green},
-    {"grad-h, Newton-Raphson, h = m/ρ, equal mass", with({"physics.smoothing=\"grad_h\""}), plot::orange, "worksheet", 16000},
-    {"adaptive h = m/ρ + conductivity", with({"physics.smoothing=\"adaptive\"", "physics.conductivity=1"}),
+    {"fixed h = 2 dx (the worksheet's)", [](sph::Scene&) {}, plot::vermilion},
+    {"adaptive h = 2 m/ρ (no grad-h terms)", [](sph::Scene& sc) { sc.model.smoothing = sph::Smoothing::adaptive; },
+     plot::blue},
+    {"adaptive h, lagged (one sum a step)", [](sph::Scene& sc) { sc.model.smoothing = sph::Smoothing::lagged; },
+     plot::green},
+    {"grad-h, Newton-Raphson, h = m/ρ, equal mass",
+     [](sph::Scene& sc) { lesson06_setting(sc, sph::Smoothing::grad_h); }, plot::orange, "worksheet", 16000},
+    {"adaptive h = m/ρ + conductivity",
+     [](sph::Scene& sc) {
+         lesson06_setting(sc, sph::Smoothing::adaptive);
+         sc.model.conductivity.alpha_u = 1.0;
+     },
      plot::sky, "worksheet", 16000},
-    {"adaptive h = m/ρ + viscosity switch", with({"physics.smoothing=\"adaptive\"", "physics.viscosity_switch=true"}),
+    {"adaptive h = m/ρ + viscosity switch",
+     [](sph::Scene& sc) {
+         lesson06_setting(sc, sph::Smoothing::adaptive);
+         sc.model.viscosity_switch.on = true;
+     },
      plot::purple, "worksheet", 16000},
-    {"Wendland C2, h = 3 m/ρ", with({"physics.smoothing=\"adaptive\"", "physics.kernel=\"wendland_c2\"",
-                                                "physics.h_over_dx=3"}), plot::Rgb{140, 86, 75}, "worksheet", 16000},
-    {"worksheet_accurate (preset)", {}, plot::black, "worksheet_accurate", 16000},
+    {"Wendland C2, h = 3 m/ρ",
+     [](sph::Scene& sc) {
+         lesson06_setting(sc, sph::Smoothing::adaptive);
+         sc.model.kernel = sph::Kernel::wendland_c2;
+         sc.model.h_over_dx = 3.0;
+     },
+     plot::Rgb{140, 86, 75}, "worksheet", 16000},
+    {"worksheet_accurate (preset)", [](sph::Scene&) {}, plot::black, "worksheet_accurate", 16000},
 };
 
 struct Row {
@@ -74,13 +95,11 @@ long peak_rss_kib() {
 // Runs one variant at one N often enough for a stable median: at least three
 // times, and until two seconds have been spent (at most fifteen times).
 Row measure(const Variant& v, int N) {
-    sph::SceneOverrides o;
-    o.n = N;
-    o.set = v.set;
-    const sph::Scene sc = sph::load_scene(v.preset, o);
+    sph::Scene sc = sph::load_scene(v.preset, {.n = N});
+    v.change(sc);
     const auto exact = sph::exact_solution(sc);
     std::vector<double> times;
-    sph::SceneRun run;
+    sph::Run run;
     double total = 0;
     while (times.size() < 3 || (total < 2.0 && times.size() < 15)) {
         run = sph::run_scene(sc);
@@ -171,15 +190,13 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
     const long rss_after = peak_rss_kib();
 
     // Throughput where the target is set: N = 1e5, h = 2 dx, 474 steps (t = 0.002).
-    sph::SceneOverrides o;
-    o.n = 100000;
-    o.t_end = 0.002;
-    const sph::Scene big = sph::load_scene("worksheet", o);
+    sph::Scene big = sph::load_scene("worksheet", {.n = 100000, .t_end = 0.002});
     std::ostringstream summary;
     for (int threads : {1, 2}) {
+        big.model.threads = threads;
         std::vector<double> per_step;
         for (int k = 0; k < 3; ++k) {
-            const auto run = sph::run_scene(big, {}, {}, threads);
+            const auto run = sph::run_scene(big);
             per_step.push_back(1e9 * run.seconds / (double(run.steps) * 100000));
         }
         std::sort(per_step.begin(), per_step.end());

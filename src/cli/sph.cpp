@@ -24,6 +24,7 @@
 #include "course/figures.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_run.hpp"
+#include "sph/errors.hpp"
 
 namespace fs = std::filesystem;
 
@@ -139,16 +140,16 @@ private:
     int rows_ = 0;
 };
 
-void four_panels(const sph::Scene& sc, const sph::SceneRun& run, const sph::ExactRiemann* exact, const fs::path& png,
+void four_panels(const sph::Scene& sc, const sph::Run& run, const sph::ExactRiemann* exact, const fs::path& png,
                  const std::string& note) {
     plot::Figure fig(1400, 1100, 2);
     char title[200];
     std::snprintf(title, sizeof title, "%s at t = %.4g%s", sc.name.c_str(), run.t, note.c_str());
     fig.title = title;
     fig.metadata = {{"Scene", sc.name}, {"Source", sc.source},
-                    {"Parameters", "n=" + std::to_string(sc.n) + " alpha=" + std::to_string(sc.physics.alpha) +
-                                       " beta=" + std::to_string(sc.physics.beta) + " cfl=" + std::to_string(sc.physics.cfl) +
-                                       " h/dx=" + std::to_string(sc.physics.h_over_dx)}};
+                    {"Parameters", "n=" + std::to_string(sc.n) + " alpha=" + std::to_string(sc.model.viscosity.alpha) +
+                                       " beta=" + std::to_string(sc.model.viscosity.beta) + " cfl=" +
+                                       std::to_string(sc.model.cfl) + " h/dx=" + std::to_string(sc.model.h_over_dx)}};
     const sph::Quantity qs[] = {sph::Quantity::rho, sph::Quantity::v, sph::Quantity::P, sph::Quantity::eps};
     const char* names[] = {"Density", "Velocity", "Pressure", "Specific internal energy"};
     // The gas's extent now (with fixed boundaries the ends move with the gas).
@@ -188,7 +189,8 @@ int exit_status_of(Command command) {
 
 int run_command(const std::string& scene_name, const sph::SceneOverrides& overrides, const std::string& out_dir,
                 const std::string& csv, const std::string& png, bool quiet, int threads) {
-    const sph::Scene sc = sph::load_scene(scene_name, overrides);
+    sph::Scene sc = sph::load_scene(scene_name, overrides);
+    sc.model.threads = threads;
     if (!csv.empty()) check_writable_file("--csv", csv);
     if (!png.empty()) check_writable_file("--png", png);
     if (!out_dir.empty()) check_writable_dir("--out", out_dir);
@@ -200,7 +202,7 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
     SpaceTime spacetime(sc);
     const bool recording = !out_dir.empty();
     const std::string stem = (fs::path(out_dir) / sc.name).string();
-    auto at_output = [&](const sph::SceneRun& r) {
+    auto at_output = [&](const sph::Run& r) {
         if (out_dir.empty()) return;
         sph::write_snapshot_csv(stem + "_" + time_tag(r.t) + ".csv", r.p, r.v, ex, r.t);
         four_panels(sc, r, ex, stem + "_" + time_tag(r.t) + ".png", "");
@@ -210,7 +212,7 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
         if (recording) spacetime.record(p, t);
     };
     if (recording) spacetime.record(sph::make_particles(sc), 0.0);
-    sph::SceneRun run = sph::run_scene(sc, at_output, after_step, threads);
+    const sph::Run run = sph::run_scene(sc, at_output, after_step);
     progress.finish();
 
     const std::string note = run.stopped ? " (last good state)" : "";
@@ -232,7 +234,7 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
     char line[400];
     int k = std::snprintf(line, sizeof line, "sph: %s: %ld particles modelled (%ld real + %ld %s), %ld steps, %.3f s",
                           sc.name.c_str(), long(run.p.size()), long(run.p.real_count()), boundary,
-                          sc.boundary == sph::Walls::fixed ? "boundary" : "ghost", run.steps, run.seconds);
+                          sc.model.boundary == sph::Boundary::fixed ? "boundary" : "ghost", run.steps, run.seconds);
     if (ex) {
         const auto [lo, hi] = sph::error_window(sc, run.t);
         k += std::snprintf(line + k, sizeof line - k, ", L1(rho) = %.4g on [%.4g, %.4g], %.4g over the tube",

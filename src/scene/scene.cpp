@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
@@ -18,7 +19,8 @@ const std::vector<std::string> top_keys = {"name", "description", "gamma", "t_en
                                            "layout", "left", "middle", "right", "outputs", "boundary", "physics"};
 const std::vector<std::string> state_keys = {"rho", "v", "P", "eps"};
 const std::vector<std::string> physics_keys = {"alpha", "beta", "cfl", "h_over_dx", "timestep", "energy", "smoothing",
-                                               "max_steps", "conductivity", "viscosity_switch", "alpha_min", "kernel"};
+                                               "max_steps", "conductivity", "viscosity_switch", "alpha_min", "sigma",
+                                               "kernel"};
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
     std::vector<std::size_t> row(b.size() + 1);
@@ -208,7 +210,180 @@ bool looks_like_path(const std::string& s) {
     return s.find('/') != std::string::npos || (s.size() > 5 && s.substr(s.size() - 5) == ".toml");
 }
 
+// --- Parsing: the file, every key known, and the --set overrides on top.
+
+Source parse(const std::filesystem::path& path, const std::vector<std::string>& set) {
+    const std::string file = path.string();
+    if (!std::filesystem::is_regular_file(path)) throw SceneError(file + ": no such scene file");
+    toml::table table;
+    try {
+        table = toml::parse_file(file);
+    } catch (const toml::parse_error& e) {
+        throw SceneError(file + ":" + std::to_string(e.source().begin.line) + ": malformed TOML: " +
+                         std::string(e.description()));
+    }
+    Source s(file, std::move(table));
+    s.check_file_keys();
+    for (const auto& assignment : set) s.add_override(assignment);
+    return s;
+}
+
+// --- Validation: each key read with its type and range checked.
+
+double read_t_end(const Source& s, const SceneOverrides& overrides) {
+    const double t_end = overrides.t_end ? *overrides.t_end : number(s, "t_end");
+    if (!(t_end > 0.0) || !std::isfinite(t_end))
+        throw SceneError((overrides.t_end ? std::string("--t-end") : s.where("t_end") + ": t_end") +
+                         ": must be a finite number > 0, got " + std::to_string(t_end));
+    return t_end;
+}
+
+int read_n(const Source& s, const SceneOverrides& overrides) {
+    int n = 0;
+    if (overrides.n) {
+        n = *overrides.n;
+    } else {
+        const toml::node* node = s.get("n");
+        if (!node) s.fail("n", "missing: expected an integer number of particles");
+        if (!node->is_integer()) s.fail("n", "expected an integer");
+        const auto v = node->value<std::int64_t>().value();
+        n = int(std::clamp<std::int64_t>(v, -1, std::int64_t(max_particles) + 1));
+    }
+    if (n < 16 || n > max_particles)
+        throw SceneError((overrides.n ? std::string("--n") : s.where("n") + ": n") + ": must be in [16, " +
+                         std::to_string(max_particles) + "], got " + std::to_string(n));
+    return n;
+}
+
+// The states, the interfaces, the domain (or "auto") and the layout.
+// Returns whether the domain is to be sized from the waves.
+bool read_tube(const Source& s, double gamma, Scene& sc) {
+    sc.left = state(s, "left", gamma);
+    sc.right = state(s, "right", gamma);
+    if (s.get("middle")) sc.middle = state(s, "middle", gamma);
+    sc.x0 = number(s, "x0");
+    if (s.get("x1")) sc.x1 = number(s, "x1");
+    if (sc.middle.has_value() != sc.x1.has_value())
+        s.fail(sc.middle ? "middle" : "x1", "a middle state needs both 'middle' and its right edge 'x1'");
+
+    bool auto_domain = false;
+    const toml::node* domain = s.get("domain");
+    if (!domain) s.fail("domain", "missing: expected [x_min, x_max] or \"auto\"");
+    if (domain->is_string()) {
+        if (text(s, "domain") != "auto") s.fail("domain", "expected [x_min, x_max] or \"auto\"");
+        auto_domain = true;
+    } else if (const toml::array* a = domain->as_array(); a && a->size() == 2 && (*a)[0].is_number() && (*a)[1].is_number()) {
+        sc.x_min = (*a)[0].value<double>().value();
+        sc.x_max = (*a)[1].value<double>().value();
+        if (!std::isfinite(sc.x_min) || !std::isfinite(sc.x_max)) s.fail("domain", "expected finite numbers");
+        if (!(sc.x_min < sc.x_max)) s.fail("domain", "x_min must be < x_max");
+    } else {
+        s.fail("domain", "expected [x_min, x_max] (two numbers) or \"auto\"");
+    }
+    sc.layout = choice<Layout>(s, "layout", {{"equal_spacing", Layout::equal_spacing}, {"equal_mass", Layout::equal_mass}},
+                               Layout::equal_spacing);
+    return auto_domain;
+}
+
+// The boundary and the [physics] table, on top of scene_default_model().
+Model read_model(const Source& s, double gamma) {
+    Model m = scene_default_model();
+    m.gamma = gamma;
+    m.boundary = choice<Boundary>(
+        s, "boundary", {{"fixed", Boundary::fixed}, {"reflecting", Boundary::reflecting}, {"periodic", Boundary::periodic}},
+        Boundary::fixed);
+    if (const toml::node* p = s.get("physics"); p && !p->is_table()) s.fail("physics", "expected a table");
+    m.viscosity.alpha = number(s, "physics.alpha", m.viscosity.alpha);
+    m.viscosity.beta = number(s, "physics.beta", m.viscosity.beta);
+    if (m.viscosity.alpha < 0.0) s.fail("physics.alpha", "must be >= 0");
+    if (m.viscosity.beta < 0.0) s.fail("physics.beta", "must be >= 0");
+    m.cfl = number(s, "physics.cfl", m.cfl);
+    if (!(m.cfl > 0.0 && m.cfl <= 1.0)) s.fail("physics.cfl", "must be in (0, 1], got " + std::to_string(m.cfl));
+    m.h_over_dx = number(s, "physics.h_over_dx", m.h_over_dx);
+    if (!(m.h_over_dx >= 0.5 && m.h_over_dx <= 10.0))
+        s.fail("physics.h_over_dx", "must be in [0.5, 10], got " + std::to_string(m.h_over_dx));
+    m.time_step = choice<TimeStep>(s, "physics.timestep", {{"sound", TimeStep::sound}, {"signal", TimeStep::signal}},
+                                   m.time_step);
+    m.energy = choice<EnergyEquation>(s, "physics.energy",
+                                      {{"pdv", EnergyEquation::pdv}, {"symmetric", EnergyEquation::symmetric}}, m.energy);
+    if (const toml::node* n = s.get("physics.max_steps")) {
+        if (!n->is_integer()) s.fail("physics.max_steps", "expected an integer");
+        m.max_steps = long(n->value<std::int64_t>().value());
+        if (m.max_steps < 1) s.fail("physics.max_steps", "must be >= 1");
+    }
+    m.smoothing = choice<Smoothing>(s, "physics.smoothing",
+                                    {{"adaptive", Smoothing::adaptive}, {"lagged", Smoothing::lagged},
+                                     {"fixed", Smoothing::fixed}, {"grad_h", Smoothing::grad_h}},
+                                    m.smoothing);
+    m.conductivity.alpha_u = number(s, "physics.conductivity", m.conductivity.alpha_u);
+    if (!(m.conductivity.alpha_u >= 0.0 && m.conductivity.alpha_u <= 10.0))
+        s.fail("physics.conductivity", "must be in [0, 10], got " + std::to_string(m.conductivity.alpha_u));
+    if (const toml::node* b = s.get("physics.viscosity_switch")) {
+        if (!b->is_boolean()) s.fail("physics.viscosity_switch", "expected true or false");
+        m.viscosity_switch.on = b->value<bool>().value();
+    }
+    m.viscosity_switch.alpha_min = number(s, "physics.alpha_min", m.viscosity_switch.alpha_min);
+    if (m.viscosity_switch.on && !(m.viscosity_switch.alpha_min >= 0.0 && m.viscosity_switch.alpha_min <= m.viscosity.alpha))
+        s.fail("physics.alpha_min", "must be in [0, physics.alpha = " + std::to_string(m.viscosity.alpha) + "], got " +
+                                        std::to_string(m.viscosity_switch.alpha_min));
+    m.viscosity_switch.sigma = number(s, "physics.sigma", m.viscosity_switch.sigma);
+    if (!(m.viscosity_switch.sigma > 0.0 && m.viscosity_switch.sigma <= 10.0))
+        s.fail("physics.sigma", "must be in (0, 10], got " + std::to_string(m.viscosity_switch.sigma));
+    m.kernel = choice<Kernel>(s, "physics.kernel", {{"m4", Kernel::m4}, {"wendland_c2", Kernel::wendland_c2}}, m.kernel);
+    return m;
+}
+
+// --- The "auto" domain: just the gas that the exact solution's outermost
+// waves reach by t_end, plus 10 % of the span on each side.
+
+void size_domain_from_waves(const Source& s, Scene& sc) {
+    if (sc.middle) s.fail("domain", "\"auto\" needs a two-state tube (no middle state)");
+    try {
+        const ExactRiemann exact = exact_solution(sc.tube(), sc.model.gamma);
+        const auto w = exact.waves();
+        // The gas that a wave has reached by t_end started within
+        // (S_L - v_L) t_end left of x0 (and (S_R - v_R) t_end right of it):
+        // the waves run at S through gas moving at v.
+        const double lo = sc.x0 + std::min(0.0, w.left_head - sc.left.v) * sc.t_end;
+        const double hi = sc.x0 + std::max(0.0, w.right_head - sc.right.v) * sc.t_end;
+        const double margin = 0.1 * std::max(hi - lo, 1e-12);
+        sc.x_min = lo - margin;
+        sc.x_max = hi + margin;
+    } catch (const std::domain_error& e) {
+        s.fail("domain", std::string("\"auto\" needs an exact solution: ") + e.what());
+    }
+}
+
+// Outputs: ascending times in (0, t_end]; t_end is always the last.
+void read_outputs(const Source& s, const SceneOverrides& overrides, Scene& sc) {
+    if (const toml::node* o = s.get("outputs")) {
+        const toml::array* a = o->as_array();
+        if (!a) s.fail("outputs", "expected an array of times, e.g. [0.1, 0.2]");
+        for (const auto& node : *a) {
+            if (!node.is_number()) s.fail("outputs", "expected numbers");
+            const double t = node.value<double>().value();
+            if (!std::isfinite(t)) s.fail("outputs", "expected finite numbers");
+            if (overrides.t_end && t > sc.t_end) continue;   // cut short by --t-end
+            if (!(t > 0.0 && t <= sc.t_end))
+                s.fail("outputs", std::to_string(t) + " is outside (0, t_end = " + std::to_string(sc.t_end) + "]");
+            sc.outputs.push_back(t);
+        }
+    }
+    std::sort(sc.outputs.begin(), sc.outputs.end());
+    sc.outputs.erase(std::unique(sc.outputs.begin(), sc.outputs.end()), sc.outputs.end());
+    if (sc.outputs.empty() || sc.outputs.back() != sc.t_end) sc.outputs.push_back(sc.t_end);
+}
+
 }  // namespace
+
+Model scene_default_model() {
+    Model m;
+    m.viscosity = {.alpha = 1.0, .beta = 2.0};
+    m.time_step = TimeStep::signal;
+    m.energy = EnergyEquation::pdv;
+    m.smoothing = Smoothing::adaptive;
+    return m;
+}
 
 std::vector<std::pair<std::string, std::string>> list_presets() {
     std::vector<std::pair<std::string, std::string>> out;
@@ -230,7 +405,8 @@ std::vector<std::pair<std::string, std::string>> list_presets() {
 
 Scene load_scene(const std::string& name_or_path, const SceneOverrides& overrides) {
     std::filesystem::path path = name_or_path;
-    if (!looks_like_path(name_or_path)) {
+    const bool preset = !looks_like_path(name_or_path);
+    if (preset) {
         path = preset_path(name_or_path);
         if (!std::filesystem::exists(path)) {
             std::vector<std::string> names;
@@ -241,148 +417,24 @@ Scene load_scene(const std::string& name_or_path, const SceneOverrides& override
                              "; or give the path of a .toml file");
         }
     }
-    const std::string file = path.string();
-    if (!std::filesystem::is_regular_file(path)) throw SceneError(file + ": no such scene file");
-    toml::table table;
-    try {
-        table = toml::parse_file(file);
-    } catch (const toml::parse_error& e) {
-        throw SceneError(file + ":" + std::to_string(e.source().begin.line) + ": malformed TOML: " +
-                         std::string(e.description()));
-    }
-    Source s(file, std::move(table));
-    s.check_file_keys();
-    for (const auto& assignment : overrides.set) s.add_override(assignment);
+    const Source s = parse(path, overrides.set);
 
     Scene sc;
-    sc.source = file;
+    sc.source = preset ? "scenes/" + name_or_path + ".toml" : path.filename().string();
     sc.name = text(s, "name");
     sc.description = text(s, "description", std::string());
-    sc.gamma = number(s, "gamma");
-    if (!(sc.gamma > 1.0)) s.fail("gamma", "must be > 1, got " + std::to_string(sc.gamma));
-    sc.t_end = overrides.t_end ? *overrides.t_end : number(s, "t_end");
-    if (!(sc.t_end > 0.0) || !std::isfinite(sc.t_end))
-        throw SceneError((overrides.t_end ? std::string("--t-end") : s.where("t_end") + ": t_end") +
-                         ": must be a finite number > 0, got " + std::to_string(sc.t_end));
-
-    // n: particles over the domain.
-    if (overrides.n) {
-        sc.n = *overrides.n;
-    } else {
-        const toml::node* n = s.get("n");
-        if (!n) s.fail("n", "missing: expected an integer number of particles");
-        if (!n->is_integer()) s.fail("n", "expected an integer");
-        const auto v = n->value<std::int64_t>().value();
-        sc.n = int(std::clamp<std::int64_t>(v, -1, std::int64_t(max_particles) + 1));
-    }
-    if (sc.n < 16 || sc.n > max_particles)
-        throw SceneError((overrides.n ? std::string("--n") : s.where("n") + ": n") + ": must be in [16, " +
-                         std::to_string(max_particles) + "], got " + std::to_string(sc.n));
-
-    sc.left = state(s, "left", sc.gamma);
-    sc.right = state(s, "right", sc.gamma);
-    if (s.get("middle")) sc.middle = state(s, "middle", sc.gamma);
-    sc.x0 = number(s, "x0");
-    if (s.get("x1")) sc.x1 = number(s, "x1");
-    if (sc.middle.has_value() != sc.x1.has_value())
-        s.fail(sc.middle ? "middle" : "x1", "a middle state needs both 'middle' and its right edge 'x1'");
-
-    const toml::node* domain = s.get("domain");
-    if (!domain) s.fail("domain", "missing: expected [x_min, x_max] or \"auto\"");
-    if (domain->is_string()) {
-        if (text(s, "domain") != "auto") s.fail("domain", "expected [x_min, x_max] or \"auto\"");
-        sc.auto_domain = true;
-    } else if (const toml::array* a = domain->as_array(); a && a->size() == 2 && (*a)[0].is_number() && (*a)[1].is_number()) {
-        sc.x_min = (*a)[0].value<double>().value();
-        sc.x_max = (*a)[1].value<double>().value();
-        if (!std::isfinite(sc.x_min) || !std::isfinite(sc.x_max)) s.fail("domain", "expected finite numbers");
-        if (!(sc.x_min < sc.x_max)) s.fail("domain", "x_min must be < x_max");
-    } else {
-        s.fail("domain", "expected [x_min, x_max] (two numbers) or \"auto\"");
-    }
-
-    sc.layout = choice<Layout>(s, "layout", {{"equal_spacing", Layout::equal_spacing}, {"equal_mass", Layout::equal_mass}},
-                               Layout::equal_spacing);
-    sc.boundary = choice<Walls>(s, "boundary",
-                                {{"fixed", Walls::fixed}, {"reflecting", Walls::reflecting}, {"periodic", Walls::periodic}},
-                                Walls::fixed);
-    if (const toml::node* p = s.get("physics"); p && !p->is_table()) s.fail("physics", "expected a table");
-    Physics& ph = sc.physics;
-    ph.alpha = number(s, "physics.alpha", ph.alpha);
-    ph.beta = number(s, "physics.beta", ph.beta);
-    if (ph.alpha < 0.0) s.fail("physics.alpha", "must be >= 0");
-    if (ph.beta < 0.0) s.fail("physics.beta", "must be >= 0");
-    ph.cfl = number(s, "physics.cfl", ph.cfl);
-    if (!(ph.cfl > 0.0 && ph.cfl <= 1.0)) s.fail("physics.cfl", "must be in (0, 1], got " + std::to_string(ph.cfl));
-    ph.h_over_dx = number(s, "physics.h_over_dx", ph.h_over_dx);
-    if (!(ph.h_over_dx >= 0.5 && ph.h_over_dx <= 10.0))
-        s.fail("physics.h_over_dx", "must be in [0.5, 10], got " + std::to_string(ph.h_over_dx));
-    ph.timestep = choice<TimeStep>(s, "physics.timestep", {{"sound", TimeStep::sound}, {"signal", TimeStep::signal}},
-                                   TimeStep::signal);
-    ph.pdv_energy = choice<bool>(s, "physics.energy", {{"pdv", true}, {"symmetric", false}}, true);
-    if (const toml::node* m = s.get("physics.max_steps")) {
-        if (!m->is_integer()) s.fail("physics.max_steps", "expected an integer");
-        ph.max_steps = long(m->value<std::int64_t>().value());
-        if (ph.max_steps < 1) s.fail("physics.max_steps", "must be >= 1");
-    }
-    ph.smoothing = choice<Smoothing>(s, "physics.smoothing",
-                                     {{"adaptive", Smoothing::adaptive}, {"lagged", Smoothing::lagged},
-                                      {"fixed", Smoothing::fixed}, {"grad_h", Smoothing::grad_h}},
-                                     Smoothing::adaptive);
-    ph.conductivity = number(s, "physics.conductivity", ph.conductivity);
-    if (!(ph.conductivity >= 0.0 && ph.conductivity <= 10.0))
-        s.fail("physics.conductivity", "must be in [0, 10], got " + std::to_string(ph.conductivity));
-    if (const toml::node* b = s.get("physics.viscosity_switch")) {
-        if (!b->is_boolean()) s.fail("physics.viscosity_switch", "expected true or false");
-        ph.viscosity_switch = b->value<bool>().value();
-    }
-    ph.alpha_min = number(s, "physics.alpha_min", ph.alpha_min);
-    if (ph.viscosity_switch && !(ph.alpha_min >= 0.0 && ph.alpha_min <= ph.alpha))
-        s.fail("physics.alpha_min", "must be in [0, physics.alpha = " + std::to_string(ph.alpha) + "], got " +
-                                        std::to_string(ph.alpha_min));
-    ph.kernel = choice<Kernel>(s, "physics.kernel", {{"m4", Kernel::m4}, {"wendland_c2", Kernel::wendland_c2}}, Kernel::m4);
-
-    // The domain from the waves: just the gas that the exact solution's
-    // outermost waves reach by t_end, plus 10 % of the span on each side.
-    if (sc.auto_domain) {
-        if (sc.middle) s.fail("domain", "\"auto\" needs a two-state tube (no middle state)");
-        try {
-            const double P_L = (sc.gamma - 1) * sc.left.rho * sc.left.eps, P_R = (sc.gamma - 1) * sc.right.rho * sc.right.eps;
-            const ExactRiemann exact(sc.gamma, {sc.left.rho, sc.left.v, P_L}, {sc.right.rho, sc.right.v, P_R}, sc.x0);
-            const auto w = exact.waves();
-            // The gas that a wave has reached by t_end started within
-            // (S_L - v_L) t_end left of x0 (and (S_R - v_R) t_end right of it):
-            // the waves run at S through gas moving at v.
-            const double lo = sc.x0 + std::min(0.0, w.left_head - sc.left.v) * sc.t_end;
-            const double hi = sc.x0 + std::max(0.0, w.right_head - sc.right.v) * sc.t_end;
-            const double margin = 0.1 * std::max(hi - lo, 1e-12);
-            sc.x_min = lo - margin;
-            sc.x_max = hi + margin;
-        } catch (const std::domain_error& e) {
-            s.fail("domain", std::string("\"auto\" needs an exact solution: ") + e.what());
-        }
-    }
+    const double gamma = number(s, "gamma");
+    if (!(gamma > 1.0)) s.fail("gamma", "must be > 1, got " + std::to_string(gamma));
+    sc.t_end = read_t_end(s, overrides);
+    sc.n = read_n(s, overrides);
+    const bool auto_domain = read_tube(s, gamma, sc);
+    sc.model = read_model(s, gamma);
+    sc.model.dt_min = 1e-12 * sc.t_end;   // a step this short means the run has stalled
+    if (auto_domain) size_domain_from_waves(s, sc);
     if (!(sc.x0 > sc.x_min && sc.x0 < sc.x_max))
         s.fail("x0", "must lie inside the domain (" + std::to_string(sc.x_min) + ", " + std::to_string(sc.x_max) + ")");
     if (sc.x1 && !(*sc.x1 > sc.x0 && *sc.x1 < sc.x_max)) s.fail("x1", "must lie between x0 and x_max");
-
-    // Outputs: ascending times in (0, t_end]; t_end is always the last.
-    if (const toml::node* o = s.get("outputs")) {
-        const toml::array* a = o->as_array();
-        if (!a) s.fail("outputs", "expected an array of times, e.g. [0.1, 0.2]");
-        for (const auto& node : *a) {
-            if (!node.is_number()) s.fail("outputs", "expected numbers");
-            const double t = node.value<double>().value();
-            if (!std::isfinite(t)) s.fail("outputs", "expected finite numbers");
-            if (overrides.t_end && t > sc.t_end) continue;   // cut short by --t-end
-            if (!(t > 0.0 && t <= sc.t_end))
-                s.fail("outputs", std::to_string(t) + " is outside (0, t_end = " + std::to_string(sc.t_end) + "]");
-            sc.outputs.push_back(t);
-        }
-    }
-    std::sort(sc.outputs.begin(), sc.outputs.end());
-    sc.outputs.erase(std::unique(sc.outputs.begin(), sc.outputs.end()), sc.outputs.end());
-    if (sc.outputs.empty() || sc.outputs.back() != sc.t_end) sc.outputs.push_back(sc.t_end);
+    read_outputs(s, overrides, sc);
     return sc;
 }
 

@@ -19,14 +19,12 @@
 
 #include <cmath>
 
+#include "sph/model.hpp"
+
 namespace sph {
 
-struct Conductivity {
-    double alpha_u = 0.0;   // 0: off (the worksheet), 1: Price's value
-};
-
-inline constexpr Conductivity no_conductivity{0.0};
-inline constexpr Conductivity price_conductivity{1.0};
+// Model::conductivity: alpha_u = 0 is none (the worksheet's), 1 Price's value.
+inline constexpr Conductivity price_conductivity{.alpha_u = 1.0};
 
 inline double conductivity_signal_speed(double P_i, double P_j, double rho_ij) {
     return std::sqrt(std::abs(P_i - P_j) / rho_ij);

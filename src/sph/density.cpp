@@ -5,9 +5,25 @@
 
 namespace sph {
 
+void summation_density_reference(Particles& p, const Model& model) {
+    with_kernel(model.kernel, [&](auto kernel) {
+        using K = decltype(kernel);
+        for (Index i = p.first; i < p.last; ++i) {   // boundary particles keep theirs
+            double rho_i = 0.0;
+            for (Index j = 0; j < p.size(); ++j) rho_i += p.m[j] * K::W(p.x[i] - p.x[j], 1.0 / p.h[i]);
+            p.rho[i] = rho_i;
+        }
+    });
+}
+
+// ---------------------------------------------------------------------------
+// The fast path: the same sums, pair by pair from the neighbour search's
+// ranges, in loops over contiguous arrays that the compiler vectorises. The
+// lesson 02 tests hold it to the reference above.
+
 namespace {
 
-// One run of pairs (i, i + k), begin <= i < end. The two halves of each
+// One range of pairs (i, i + k), begin <= i < end. The two halves of each
 // pair's sum are separate loops, so that no iteration writes what another
 // reads, and both vectorise.
 template <class K>
@@ -31,42 +47,42 @@ void add_pair_densities_one_h(const double* __restrict x, const double* __restri
 
 }  // namespace
 
-void summation_density(Particles& p, Pairs& pairs) {
-    // Boundary particles keep their density: remember theirs (in a work
-    // array: no allocation), sum for all, put theirs back.
+void summation_density(Particles& p, const Model& model, Pairs& pairs) {
+    // Boundary particles keep their density: remember theirs, sum for all,
+    // put theirs back.
+    auto& held = pairs.scratch.held_rho;
     const Index left = p.first, right = p.size() - p.last;
-    pairs.work_e.resize(left + right);
-    pairs.work_e.head(left) = p.rho.head(left);
-    pairs.work_e.tail(right) = p.rho.tail(right);
+    held.resize(left + right);
+    held.head(left) = p.rho.head(left);
+    held.tail(right) = p.rho.tail(right);
     const Index n = p.size();
     const double* x = p.x.data();
     const double* m = p.m.data();
     double* rho = p.rho.data();
-    // Lesson 09: with either kernel, chosen here once for all pairs.
-    with_kernel(p.kernel, [&](auto kernel) {
+    with_kernel(model.kernel, [&](auto kernel) {
         using K = decltype(kernel);
-        // Pair (i, j = i + k), run by run (lesson 02's neighbour search).
         if (pairs.one_h) {
             const double inv_h = 1.0 / p.h[0];
             const double W_0 = K::W(0.0, inv_h);
-            for_each_piece(0, n, pairs.threads, [&](Index b, Index e) {
+            for_each_piece(0, n, model.threads, [&](Index b, Index e) {
                 p.rho.segment(b, e - b) = W_0 * p.m.segment(b, e - b);   // self
             });
-            pairs.work_b.resize(n);
-            double* W_k = pairs.work_b.data();
-            pairs.for_each_run([=](const Pairs::Run& run) {
-                add_pair_densities_one_h<K>(x, m, inv_h, W_k, rho, run.k, run.begin, run.end);
+            pairs.scratch.pair_W.resize(n);
+            double* W_k = pairs.scratch.pair_W.data();
+            pairs.for_each_range(model.threads, [=](const Pairs::Range& r) {
+                add_pair_densities_one_h<K>(x, m, inv_h, W_k, rho, r.k, r.begin, r.end);
             });
         } else {
-            pairs.work_a = 1.0 / p.h;   // 1/h, once per particle
-            const double* inv_h = pairs.work_a.data();
+            pairs.scratch.inv_h = 1.0 / p.h;   // once per particle
+            const double* inv_h = pairs.scratch.inv_h.data();
             for (Index i = 0; i < n; ++i) rho[i] = m[i] * K::W(0.0, inv_h[i]);   // self
-            pairs.for_each_run(
-                [=](const Pairs::Run& run) { add_pair_densities<K>(x, m, inv_h, rho, run.k, run.begin, run.end); });
+            pairs.for_each_range(model.threads, [=](const Pairs::Range& r) {
+                add_pair_densities<K>(x, m, inv_h, rho, r.k, r.begin, r.end);
+            });
         }
     });
-    p.rho.head(left) = pairs.work_e.head(left);
-    p.rho.tail(right) = pairs.work_e.tail(right);
+    p.rho.head(left) = held.head(left);
+    p.rho.tail(right) = held.tail(right);
 }
 
 }  // namespace sph

@@ -6,15 +6,8 @@
 
 #include "sph/particles.hpp"
 #include "sph/riemann.hpp"
-#include "sph/shock_tube.hpp"
 
 namespace sph {
-
-// The exact Riemann solution of a tube's initial states.
-inline ExactRiemann exact_solution(const ShockTube& tube) {
-    auto primitive = [&](const GasState& s) { return Primitive{s.rho, s.v, (tube.gamma - 1.0) * s.rho * s.eps}; };
-    return ExactRiemann(tube.gamma, primitive(tube.left), primitive(tube.right), tube.x0);
-}
 
 // The L1 density error: the mean of |rho_i - rho_exact(x_i, t)| over the real
 // particles with x_lo <= x_i <= x_hi.

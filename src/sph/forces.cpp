@@ -4,11 +4,95 @@
 #include <cmath>
 #include <type_traits>
 
+#include "sph/conductivity.hpp"
 #include "sph/ghosts.hpp"
-#include "sph/kernel.hpp"
+#include "sph/kernels.hpp"
 #include "sph/parallel.hpp"
+#include "sph/viscosity.hpp"
 
 namespace sph {
+
+namespace {
+
+// Boundary particles are held fixed: they push, but nothing moves or heats
+// them. Ghosts (reflecting and periodic ends) follow their sources.
+void hold_boundary_particles(Particles& p, const Model& model) {
+    p.a.head(p.first).setZero();
+    p.deps.head(p.first).setZero();
+    p.a.tail(p.size() - p.last).setZero();
+    p.deps.tail(p.size() - p.last).setZero();
+    copy_acceleration_to_ghosts(p, model.boundary);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// The reference: eqs. (8) and (12) pair by pair, as lessons 03-05 and the
+// book write them, with what later lessons add marked where it enters.
+
+void compute_forces_reference(Particles& p, const Model& model, const Array& v_n) {
+    const Index n = p.size();
+    p.a.setZero(n);
+    p.deps.setZero(n);
+    p.div_v.setZero(n);
+    const bool grad_h = model.smoothing == Smoothing::grad_h;          // lesson 06
+    const bool pdv = model.energy == EnergyEquation::pdv;              // the hard cases
+    const bool switched = model.viscosity_switch.on;                   // lesson 08
+    const double alpha_u = model.conductivity.alpha_u;                 // lesson 07
+    with_kernel(model.kernel, [&](auto kernel) {                       // lesson 09
+        using K = decltype(kernel);
+        for (Index i = 0; i < n; ++i) {
+            for (Index j = i + 1; j < n; ++j) {
+                if (!interacting(p.x, p.h, i, j)) continue;   // W and dW vanish beyond 2h
+                const double x_ij = p.x[i] - p.x[j];
+                const double v_ij = v_n[i] - v_n[j];
+                const double h_ij = 0.5 * (p.h[i] + p.h[j]);
+                const double c_ij = 0.5 * (p.c_s[i] + p.c_s[j]);
+                const double rho_ij = 0.5 * (p.rho[i] + p.rho[j]);
+                // The kernel gradient nabla_i W_ij at h_ij; with grad-h each
+                // side takes its own h, and dW_ij is their mean.
+                const double dW_i = grad_h ? K::dW(x_ij, 1.0 / p.h[i]) : K::dW(x_ij, 1.0 / h_ij);
+                const double dW_j = grad_h ? K::dW(x_ij, 1.0 / p.h[j]) : dW_i;
+                const double dW_ij = 0.5 * (dW_i + dW_j);
+                // Each side's pressure term P/rho^2 (Omega = 1 but with grad-h).
+                const double A_i = p.P[i] / (p.Omega[i] * p.rho[i] * p.rho[i]);
+                const double A_j = p.P[j] / (p.Omega[j] * p.rho[j] * p.rho[j]);
+                // Lesson 04's viscosity; with the switch, the pair's own alpha_ij.
+                const Viscosity visc =
+                    switched ? switched_pair(model.viscosity, 0.5 * (p.alpha[i] + p.alpha[j])) : model.viscosity;
+                const double Pi_ij = sph::Pi_ij(visc, x_ij, v_ij, h_ij, c_ij, rho_ij);
+                // What j does to i, and i to j: (P_i/rho_i^2 + P_j/rho_j^2 +
+                // Pi_ij) dW_ij when both sides share dW_ij.
+                const double F_ij = A_i * dW_i + A_j * dW_j + Pi_ij * dW_ij;
+                p.a[i] -= p.m[j] * F_ij;   // (8)
+                p.a[j] += p.m[i] * F_ij;   // (8), dW_ji = -dW_ij
+                // The pair's work, v_ij F_ij, as heat: half each (12), or each
+                // its own P dV and half of the viscous part.
+                const double heat_i = pdv ? (A_i * dW_i + 0.5 * Pi_ij * dW_ij) * v_ij : 0.5 * F_ij * v_ij;
+                const double heat_j = pdv ? (A_j * dW_j + 0.5 * Pi_ij * dW_ij) * v_ij : 0.5 * F_ij * v_ij;
+                // Lesson 07: heat flows from the hotter particle to the colder.
+                const double v_sig = conductivity_signal_speed(p.P[i], p.P[j], rho_ij);
+                const double C_ij = alpha_u * v_sig * (p.eps[i] - p.eps[j]) / rho_ij * std::copysign(1.0, x_ij) * dW_ij;
+                p.deps[i] += p.m[j] * (heat_i + C_ij);   // (12)
+                p.deps[j] += p.m[i] * (heat_j - C_ij);   // (12), v_ji dW_ji = v_ij dW_ij
+                // Lesson 08: the velocity divergence, each side with its own gradient.
+                p.div_v[i] += p.m[j] * v_ij * dW_i;
+                p.div_v[j] += p.m[i] * v_ij * dW_j;
+            }
+        }
+    });
+    p.div_v = -p.div_v / (p.Omega * p.rho);   // div v_i = -1/(Omega_i rho_i) sum_j m_j v_ij dW_ij(h_i)
+    hold_boundary_particles(p, model);
+}
+
+// ---------------------------------------------------------------------------
+// The fast path: the same sums. The pairs come offset by offset from the
+// neighbour search (lesson 02), so each of the loops below runs over
+// contiguous arrays, and the compiler turns it into vector instructions:
+// each range's pair terms are worked out once, then added to i and to j in
+// two loops. What the model switches on or off is a template parameter, so
+// that each combination compiles to its own loop without branches. The
+// lesson 03 tests hold every combination to the reference above.
 
 namespace {
 
@@ -17,35 +101,39 @@ namespace {
 using In = const double* __restrict;
 using Out = double* __restrict;
 
-// One run of pairs (i, j = i + k), begin <= i < end, in two plain loops.
-// The first works out each pair's terms and what j does to i; it keeps, per
-// pair, the two numbers that i's side does not share with j's: F, the force
-// factor, and E_j, j's heating. The second adds j's side. No iteration of
-// either loop writes what another reads, so both vectorise. The three
-// switches are template parameters: each combination compiles to its own
-// loop without branches (the vectoriser cannot choose per iteration on a
-// run-time flag).
+// The loops vectorise only when the kernel and Pi_ij are inlined into them.
+// GCC stops inlining once a file has grown by a set fraction, and this one
+// holds the reference and 136 versions of the fast loops, so each fast loop
+// says "flatten": inline everything it calls.
+
+// Lessons 03-05, the worksheet's form: one dW_ij per pair. One range of pairs
+// (i, j = i + k), begin <= i < end, in two plain loops. The first works out
+// each pair's terms and what j does to i; it keeps, per pair, the two numbers
+// that i's side does not share with j's: F, the force factor, and j's
+// heating. The second adds j's side. No iteration of either loop writes what
+// another reads, so both vectorise.
 template <bool one_h, bool viscous, bool pdv>
-void add_pair_forces(In x, In h, In v, In c, In rho, In m, In Pr2, Out F_k, Out Ej_k, Out a, Out deps, Index k,
-                     Index begin, Index end, const Viscosity& visc) {
+[[gnu::flatten]] void add_pair_forces(In x, In h, In v, In c, In rho, In m, In P_over_rho2, Out F_k, Out heat_j, Out a, Out deps,
+                     Index k, Index begin, Index end, const Viscosity& visc) {
     const double inv_h = 1.0 / h[0];   // used only when every h is the same
     for (Index i = begin; i < end; ++i) {
         const Index j = i + k;
         const double x_ij = x[i] - x[j], v_ij = v[i] - v[j];
         const double h_ij = one_h ? h[0] : 0.5 * (h[i] + h[j]);
-        const double dW = dW_inv(x_ij, one_h ? inv_h : 1.0 / h_ij);
+        const double dW = M4::dW(x_ij, one_h ? inv_h : 1.0 / h_ij);
         double Pi = 0.0;
-        if constexpr (viscous) Pi = Pi_ij(visc, x_ij, v_ij, h_ij, 0.5 * (c[i] + c[j]), 0.5 * (rho[i] + rho[j]));
-        const double bracket = Pr2[i] + Pr2[j] + Pi;
+        if constexpr (viscous)
+            Pi = Pi_ij_one_division(visc, x_ij, v_ij, h_ij, 0.5 * (c[i] + c[j]), 0.5 * (rho[i] + rho[j]));
+        const double bracket = P_over_rho2[i] + P_over_rho2[j] + Pi;
         const double work = v_ij * dW;
         F_k[i] = bracket * dW;
-        a[i] -= m[j] * F_k[i];                                               // (8)
-        deps[i] += m[j] * (pdv ? Pr2[i] + 0.5 * Pi : 0.5 * bracket) * work;   // (12)
-        Ej_k[i] = (pdv ? Pr2[j] + 0.5 * Pi : 0.5 * bracket) * work;
+        a[i] -= m[j] * F_k[i];                                                                 // (8)
+        deps[i] += m[j] * (pdv ? P_over_rho2[i] + 0.5 * Pi : 0.5 * bracket) * work;             // (12)
+        heat_j[i] = (pdv ? P_over_rho2[j] + 0.5 * Pi : 0.5 * bracket) * work;
     }
     for (Index i = begin; i < end; ++i) {   // what i does to j: equal and opposite
         a[i + k] += m[i] * F_k[i];          // (8), dW_ji = -dW_ij
-        deps[i + k] += m[i] * Ej_k[i];      // (12)
+        deps[i + k] += m[i] * heat_j[i];    // (12)
     }
 }
 
@@ -56,48 +144,47 @@ void with_flag(bool b, F f) {
     else f(std::false_type{});
 }
 
-// Lessons 03-05: the worksheet's form, eqs. (8) and (12), with one dW_ij per pair.
-void compute_worksheet_forces(Particles& p, Pairs& pairs, const Array& v_n, const Viscosity& visc,
-                              EnergyEquation energy) {
+void compute_worksheet_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v_n) {
     const Index n = p.size();
-    pairs.work_a.resize(n);   // P / rho^2 of each particle
-    pairs.work_b.resize(n);   // F of the pairs (i, i+k) of a run
-    pairs.work_c.resize(n);   // E_j of the same pairs
+    auto& s = pairs.scratch;
+    s.P_over_rho2.resize(n);
+    s.pair_force.resize(n);
+    s.pair_heat_j.resize(n);
     p.a.resize(n);
     p.deps.resize(n);
-    for_each_piece(0, n, pairs.threads, [&](Index b, Index e) {
+    for_each_piece(0, n, model.threads, [&](Index b, Index e) {
         const Index len = e - b;
-        pairs.work_a.segment(b, len) = p.P.segment(b, len) / (p.rho.segment(b, len) * p.rho.segment(b, len));
+        s.P_over_rho2.segment(b, len) = p.P.segment(b, len) / (p.rho.segment(b, len) * p.rho.segment(b, len));
         p.a.segment(b, len).setZero();
         p.deps.segment(b, len).setZero();
     });
-    double *F_k = pairs.work_b.data(), *Ej_k = pairs.work_c.data();
+    double *F_k = s.pair_force.data(), *heat_j = s.pair_heat_j.data();
     const double *x = p.x.data(), *h = p.h.data(), *c = p.c_s.data(), *rho = p.rho.data(), *m = p.m.data();
-    const double *v = v_n.data(), *Pr2 = pairs.work_a.data();
+    const double *v = v_n.data(), *P_over_rho2 = s.P_over_rho2.data();
     double *a = p.a.data(), *deps = p.deps.data();
+    const Viscosity& visc = model.viscosity;
     // Only the physics that is switched on; one_h was found with these h by
     // the neighbour search.
     with_flag(pairs.one_h, [&](auto one_h) {
         with_flag(visc.alpha > 0.0 || visc.beta > 0.0, [&](auto viscous) {
-            with_flag(energy == EnergyEquation::pdv, [&](auto pdv) {
-                pairs.for_each_run([&](const Pairs::Run& run) {
-                    add_pair_forces<one_h, viscous, pdv>(x, h, v, c, rho, m, Pr2, F_k, Ej_k, a, deps, run.k,
-                                                         run.begin, run.end, visc);
+            with_flag(model.energy == EnergyEquation::pdv, [&](auto pdv) {
+                pairs.for_each_range(model.threads, [&](const Pairs::Range& r) {
+                    add_pair_forces<one_h, viscous, pdv>(x, h, v, c, rho, m, P_over_rho2, F_k, heat_j, a, deps, r.k,
+                                                         r.begin, r.end, visc);
                 });
             });
         });
     });
 }
 
-// Lessons 06-09: one run of pairs in the general form. Each side of a pair
+// Lessons 06-09: one range of pairs in the general form. Each side of a pair
 // has its own kernel gradient, dWi with h_i and dWj with h_j (the same, with
 // h_ij, when h does not follow the density), its own A = P/(Omega rho^2),
-// and the pair may conduct heat. With Omega = 1, one h_ij and no
-// conductivity or switch, these are add_pair_forces's sums (to round-off).
+// and the pair may conduct heat. It also keeps j's part of the divergence.
 // The five switches are template parameters, as in add_pair_forces.
 template <class K, bool grad_h, bool pdv, bool viscous, bool switched, bool conducting>
-void general_pair_forces(const Particles& p, In v, In A, In inv_h, Out F_k, Out Ej_k, Out Sj_k, Out a, Out deps,
-                         Out S, Index k, Index begin, Index end, const Viscosity& visc, const Conductivity& cond) {
+[[gnu::flatten]] void general_pair_forces(const Particles& p, In v, In A, In inv_h, Out F_k, Out heat_j, Out div_v_j, Out a, Out deps,
+                         Out div_v_sum, Index k, Index begin, Index end, const Viscosity& visc, double alpha_u) {
     In x = p.x.data(), h = p.h.data(), c = p.c_s.data(), rho = p.rho.data(), m = p.m.data();
     In eps = p.eps.data(), P = p.P.data(), alpha = p.alpha.data();
     for (Index i = begin; i < end; ++i) {   // the pair's terms, and what j = i + k does to i
@@ -113,50 +200,54 @@ void general_pair_forces(const Particles& p, In v, In A, In inv_h, Out F_k, Out 
         const double v_ij = v[i] - v[j];
         const double h_ij = 0.5 * (h[i] + h[j]), c_ij = 0.5 * (c[i] + c[j]), rho_ij = 0.5 * (rho[i] + rho[j]);
         double Pi = 0.0;
-        if constexpr (viscous && switched) Pi = Pi_ij(visc, 0.5 * (alpha[i] + alpha[j]), r, v_ij, h_ij, c_ij, rho_ij);
-        else if constexpr (viscous) Pi = Pi_ij(visc, r, v_ij, h_ij, c_ij, rho_ij);
+        if constexpr (viscous && switched)
+            Pi = Pi_ij_one_division(switched_pair(visc, 0.5 * (alpha[i] + alpha[j])), r, v_ij, h_ij, c_ij, rho_ij);
+        else if constexpr (viscous)
+            Pi = Pi_ij_one_division(visc, r, v_ij, h_ij, c_ij, rho_ij);
         double C = 0.0;
         if constexpr (conducting) {
             const double rhat_dW = std::copysign(1.0, r) * 0.5 * (dWi + dWj);   // <= 0
-            C = cond.alpha_u * conductivity_signal_speed(P[i], P[j], rho_ij) * (eps[i] - eps[j]) / rho_ij * rhat_dW;
+            C = alpha_u * conductivity_signal_speed(P[i], P[j], rho_ij) * (eps[i] - eps[j]) / rho_ij * rhat_dW;
         }
         const double dW = 0.5 * (dWi + dWj);
         const double Gi = A[i] * dWi, Gj = A[j] * dWj, GPi = Pi * dW;
         F_k[i] = Gi + Gj + GPi;
         a[i] -= m[j] * F_k[i];                                                              // (8), grad-h form
         deps[i] += m[j] * ((pdv ? Gi + 0.5 * GPi : 0.5 * (Gi + Gj + GPi)) * v_ij + C);      // (12), grad-h form
-        S[i] += m[j] * v_ij * dWi;
-        Ej_k[i] = (pdv ? Gj + 0.5 * GPi : 0.5 * (Gi + Gj + GPi)) * v_ij - C;
-        Sj_k[i] = v_ij * dWj;
+        div_v_sum[i] += m[j] * v_ij * dWi;
+        heat_j[i] = (pdv ? Gj + 0.5 * GPi : 0.5 * (Gi + Gj + GPi)) * v_ij - C;
+        div_v_j[i] = v_ij * dWj;
     }
     for (Index i = begin; i < end; ++i) {   // and i back to j
         a[i + k] += m[i] * F_k[i];
-        deps[i + k] += m[i] * Ej_k[i];
-        S[i + k] += m[i] * Sj_k[i];
+        deps[i + k] += m[i] * heat_j[i];
+        div_v_sum[i + k] += m[i] * div_v_j[i];
     }
 }
 
-void compute_general_forces(Particles& p, Pairs& pairs, const Array& v_n, const Viscosity& visc, EnergyEquation energy,
-                            const Conductivity& cond) {
+void compute_general_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v_n) {
     const Index n = p.size();
-    pairs.work_a = p.P / (p.Omega * p.rho * p.rho);   // A_i = P_i / (Omega_i rho_i^2)
-    pairs.work_f = 1.0 / p.h;
-    for (Array* w : {&pairs.work_b, &pairs.work_c, &pairs.work_d}) w->resize(n);
+    auto& s = pairs.scratch;
+    s.P_over_rho2 = p.P / (p.Omega * p.rho * p.rho);   // A_i = P_i / (Omega_i rho_i^2)
+    s.inv_h = 1.0 / p.h;
+    for (Array* w : {&s.pair_force, &s.pair_heat_j, &s.pair_div_v_j}) w->resize(n);
     p.a.setZero();
     p.deps.setZero();
     p.div_v.setZero(n);   // sum_j m_j v_ij dW_ij(h_i) first; the divergence below
-    const double *v = v_n.data(), *A = pairs.work_a.data(), *inv_h = pairs.work_f.data();
-    double *F_k = pairs.work_b.data(), *Ej_k = pairs.work_c.data(), *Sj_k = pairs.work_d.data();   // j's side of a run's pairs
-    double *a = p.a.data(), *deps = p.deps.data(), *S = p.div_v.data();
-    with_kernel(p.kernel, [&](auto kernel) {
-      with_flag(p.grad_h, [&](auto grad_h) {
-        with_flag(energy == EnergyEquation::pdv, [&](auto pdv) {
+    const double *v = v_n.data(), *A = s.P_over_rho2.data(), *inv_h = s.inv_h.data();
+    double *F_k = s.pair_force.data(), *heat_j = s.pair_heat_j.data(), *div_v_j = s.pair_div_v_j.data();
+    double *a = p.a.data(), *deps = p.deps.data(), *div_v_sum = p.div_v.data();
+    const Viscosity& visc = model.viscosity;
+    const double alpha_u = model.conductivity.alpha_u;
+    with_kernel(model.kernel, [&](auto kernel) {
+      with_flag(model.smoothing == Smoothing::grad_h, [&](auto grad_h) {
+        with_flag(model.energy == EnergyEquation::pdv, [&](auto pdv) {
           with_flag(visc.alpha > 0.0 || visc.beta > 0.0, [&](auto viscous) {
-            with_flag(visc.switched, [&](auto switched) {
-              with_flag(cond.alpha_u > 0.0, [&](auto conducting) {
-                pairs.for_each_run([&](const Pairs::Run& run) {
+            with_flag(model.viscosity_switch.on, [&](auto switched) {
+              with_flag(alpha_u > 0.0, [&](auto conducting) {
+                pairs.for_each_range(model.threads, [&](const Pairs::Range& r) {
                     general_pair_forces<decltype(kernel), grad_h, pdv, viscous, switched, conducting>(
-                        p, v, A, inv_h, F_k, Ej_k, Sj_k, a, deps, S, run.k, run.begin, run.end, visc, cond);
+                        p, v, A, inv_h, F_k, heat_j, div_v_j, a, deps, div_v_sum, r.k, r.begin, r.end, visc, alpha_u);
                 });
               });
             });
@@ -169,18 +260,13 @@ void compute_general_forces(Particles& p, Pairs& pairs, const Array& v_n, const 
 
 }  // namespace
 
-void compute_forces(Particles& p, Pairs& pairs, const Array& v_n, const Viscosity& visc, EnergyEquation energy,
-                    const Conductivity& cond) {
-    if (p.grad_h || cond.alpha_u > 0.0 || visc.switched || p.kernel != Kernel::m4)
-        compute_general_forces(p, pairs, v_n, visc, energy, cond);
+void compute_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v_n) {
+    if (model.smoothing == Smoothing::grad_h || model.conductivity.alpha_u > 0.0 || model.viscosity_switch.on ||
+        model.kernel != Kernel::m4)
+        compute_general_forces(p, model, pairs, v_n);
     else
-        compute_worksheet_forces(p, pairs, v_n, visc, energy);
-    // Boundary particles are held fixed: they push, but nothing moves or heats them.
-    p.a.head(p.first).setZero();
-    p.deps.head(p.first).setZero();
-    p.a.tail(p.size() - p.last).setZero();
-    p.deps.tail(p.size() - p.last).setZero();
-    copy_acceleration_to_ghosts(p);   // scenes' mirror and periodic ghosts follow their sources
+        compute_worksheet_forces(p, model, pairs, v_n);
+    hold_boundary_particles(p, model);
 }
 
 }  // namespace sph

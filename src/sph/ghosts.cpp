@@ -18,24 +18,24 @@ void rotate_real(Particles& p, bool last_to_front) {
 
 }  // namespace
 
-void rebuild_ghosts(Particles& p) {
-    if (p.ghosts == Particles::Ghosts::none) return;
-    const double L = p.wall_hi - p.wall_lo;
+void rebuild_ghosts(Particles& p, Boundary boundary) {
+    if (!has_ghosts(boundary)) return;
+    const double L = p.x_hi - p.x_lo;
     // Particles that left a periodic tube come back at the other end.
-    if (p.ghosts == Particles::Ghosts::periodic) {
-        while (p.x[p.last - 1] >= p.wall_hi) { p.x[p.last - 1] -= L; rotate_real(p, true); }
-        while (p.x[p.first] < p.wall_lo) { p.x[p.first] += L; rotate_real(p, false); }
+    if (boundary == Boundary::periodic) {
+        while (p.x[p.last - 1] >= p.x_hi) { p.x[p.last - 1] -= L; rotate_real(p, true); }
+        while (p.x[p.first] < p.x_lo) { p.x[p.first] += L; rotate_real(p, false); }
     }
     const Index n = p.real_count();
     const double reach = kernel_support * p.h.segment(p.first, n).maxCoeff();
     // Sources: the real particles within reach of each wall (periodic: of the
     // opposite wall, since they reappear there).
     std::vector<Index> left, right;   // real indices (0-based among the real particles)
-    const bool mirror = p.ghosts == Particles::Ghosts::mirror;
+    const bool mirror = boundary == Boundary::reflecting;
     for (Index k = 0; k < n; ++k) {
         const double x = p.x[p.first + k];
-        if (mirror ? x - p.wall_lo < reach : p.wall_hi - x < reach) left.push_back(k);
-        if (mirror ? p.wall_hi - x < reach : x - p.wall_lo < reach) right.push_back(k);
+        if (mirror ? x - p.x_lo < reach : p.x_hi - x < reach) left.push_back(k);
+        if (mirror ? p.x_hi - x < reach : x - p.x_lo < reach) right.push_back(k);
     }
     // Ghosts in x order: the mirror images of the left sources run backwards.
     if (mirror) std::reverse(left.begin(), left.end());
@@ -44,13 +44,8 @@ void rebuild_ghosts(Particles& p) {
     const Index nl = Index(left.size()), nr = Index(right.size()), total = nl + n + nr;
 
     Particles q;
-    q.ghosts = p.ghosts;
-    q.wall_lo = p.wall_lo;
-    q.wall_hi = p.wall_hi;
-    q.adaptive_eta = p.adaptive_eta;
-    q.h_passes = p.h_passes;
-    q.grad_h = p.grad_h;
-    q.kernel = p.kernel;
+    q.x_lo = p.x_lo;
+    q.x_hi = p.x_hi;
     q.first = nl;
     q.last = nl + n;
     const auto from_arrays = p.arrays(), to_arrays = q.arrays();
@@ -71,12 +66,12 @@ void rebuild_ghosts(Particles& p) {
     for (Index g = 0; g < nl; ++g) {
         const Index k = left[g];
         const double x = p.x[p.first + k];
-        add_ghost(g, k, mirror ? 2.0 * p.wall_lo - x : x - L);
+        add_ghost(g, k, mirror ? 2.0 * p.x_lo - x : x - L);
     }
     for (Index g = 0; g < nr; ++g) {
         const Index k = right[g];
         const double x = p.x[p.first + k];
-        add_ghost(nl + n + g, k, mirror ? 2.0 * p.wall_hi - x : x + L);
+        add_ghost(nl + n + g, k, mirror ? 2.0 * p.x_hi - x : x + L);
     }
     p = std::move(q);
 }
@@ -92,8 +87,8 @@ void for_each_ghost(Particles& p, F f) {
 }
 }  // namespace
 
-void copy_state_to_ghosts(Particles& p) {
-    if (p.ghosts == Particles::Ghosts::none) return;
+void copy_state_to_ghosts(Particles& p, Boundary boundary) {
+    if (!has_ghosts(boundary)) return;
     for_each_ghost(p, [&](Index i, Index s) {
         p.rho[i] = p.rho[s];
         p.eps[i] = p.eps[s];
@@ -102,9 +97,9 @@ void copy_state_to_ghosts(Particles& p) {
     });
 }
 
-void copy_acceleration_to_ghosts(Particles& p) {
-    if (p.ghosts == Particles::Ghosts::none) return;
-    const double sign = p.ghosts == Particles::Ghosts::mirror ? -1.0 : 1.0;
+void copy_acceleration_to_ghosts(Particles& p, Boundary boundary) {
+    if (!has_ghosts(boundary)) return;
+    const double sign = boundary == Boundary::reflecting ? -1.0 : 1.0;
     for_each_ghost(p, [&](Index i, Index s) { p.a[i] = sign * p.a[s]; });
 }
 

@@ -1,4 +1,5 @@
-// Scenes: walls made of ghost particles (the `boundary` key of a scene).
+// The hard cases: walls made of ghost particles (Model::boundary, the
+// `boundary` key of a scene).
 //
 //   reflecting: each real particle within reach of a wall has a mirror image
 //               behind it, with the same density and energy and the opposite
@@ -12,18 +13,23 @@
 // never integrated.
 #pragma once
 
+#include "sph/model.hpp"
 #include "sph/particles.hpp"
 
 namespace sph {
 
+// Does this boundary have ghosts? (none and fixed do not.)
+inline bool has_ghosts(Boundary b) { return b == Boundary::reflecting || b == Boundary::periodic; }
+
 // Positions, velocities, masses and smoothing lengths of the ghosts from the
-// real particles (and, for periodic ends, wraps particles that left).
-void rebuild_ghosts(Particles& p);
+// real particles (and, for periodic ends, wraps particles that left). Does
+// nothing for a boundary without ghosts.
+void rebuild_ghosts(Particles& p, Boundary boundary);
 
 // Density, energy, pressure and sound speed of the ghosts from their sources.
-void copy_state_to_ghosts(Particles& p);
+void copy_state_to_ghosts(Particles& p, Boundary boundary);
 
 // Accelerations of the ghosts from their sources (for eq. (9)'s estimate).
-void copy_acceleration_to_ghosts(Particles& p);
+void copy_acceleration_to_ghosts(Particles& p, Boundary boundary);
 
 }  // namespace sph

@@ -1,5 +1,6 @@
 #include "sph/integrate.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -13,51 +14,53 @@
 
 namespace sph {
 
-Pairs update_density(Particles& p, double gamma) {
+Pairs update_density(Particles& p, const Model& model) {
     Pairs pairs;
-    update_density(p, gamma, pairs);
+    update_density(p, model, pairs);
     return pairs;
 }
 
-void update_density(Particles& p, double gamma, Pairs& pairs) {
+// How many times adaptive h and the density are found from each other in a
+// step: the fixed point converges fast, because rho depends weakly on h.
+constexpr int adaptive_h_passes = 2;
+
+void update_density(Particles& p, const Model& model, Pairs& pairs) {
     const Index f = p.first, n = p.real_count();
+    const double eta = model.h_over_dx;
     // Lesson 06: h and rho solved together, particle by particle; then the
-    // pairs for the forces, which need the new h. (Scenes' ghosts take their
+    // pairs for the forces, which need the new h. (Ghosts take their
     // sources' new h when rebuilt: their own h lags one solve behind while
     // the real particles' is solved.)
-    if (p.grad_h) {
-        rebuild_ghosts(p);
-        solve_smoothing_lengths(p);
-        rebuild_ghosts(p);
-        find_pairs(p.x, p.h, pairs);
-        apply_equation_of_state(p, gamma);
-        copy_state_to_ghosts(p);
+    if (model.smoothing == Smoothing::grad_h) {
+        rebuild_ghosts(p, model.boundary);
+        solve_smoothing_lengths(p, model);
+        rebuild_ghosts(p, model.boundary);
+        find_pairs(p.x, p.h, pairs, model.threads);
+        apply_equation_of_state(p, model.gamma);
+        copy_state_to_ghosts(p, model.boundary);
         return;
     }
-    // Lagged adaptive h (scenes): h from the density of the step before, and
-    // one sum. Cheap, but a step behind where the density changes fast.
-    if (p.adaptive_eta > 0.0 && p.h_passes == 0)
-        p.h.segment(f, n) = p.adaptive_eta * p.m.segment(f, n) / p.rho.segment(f, n);
-    rebuild_ghosts(p);                 // scenes' walls; nothing for the lessons
-    find_pairs(p.x, p.h, pairs);
-    summation_density(p, pairs);
-    // Iterated adaptive h (scenes): h = eta m / rho and the density again,
-    // h_passes times; the fixed point converges fast because rho depends
-    // weakly on h.
-    for (int pass = 0; pass < p.h_passes && p.adaptive_eta > 0.0; ++pass) {
-        p.h.segment(f, n) = p.adaptive_eta * p.m.segment(f, n) / p.rho.segment(f, n);
-        rebuild_ghosts(p);   // ghosts take their sources' new h
-        find_pairs(p.x, p.h, pairs);
-        summation_density(p, pairs);
+    // Lagged adaptive h: h from the density of the step before, and one sum.
+    // Cheap, but a step behind where the density changes fast.
+    if (model.smoothing == Smoothing::lagged) p.h.segment(f, n) = eta * p.m.segment(f, n) / p.rho.segment(f, n);
+    rebuild_ghosts(p, model.boundary);   // reflecting or periodic ends; nothing for the lessons
+    find_pairs(p.x, p.h, pairs, model.threads);
+    summation_density(p, model, pairs);
+    // Adaptive h: h = eta m / rho and the density again.
+    for (int pass = 0; pass < adaptive_h_passes && model.smoothing == Smoothing::adaptive; ++pass) {
+        p.h.segment(f, n) = eta * p.m.segment(f, n) / p.rho.segment(f, n);
+        rebuild_ghosts(p, model.boundary);   // ghosts take their sources' new h
+        find_pairs(p.x, p.h, pairs, model.threads);
+        summation_density(p, model, pairs);
     }
     p.P.resize(p.size());   // no allocation once sized
     p.c_s.resize(p.size());
-    for_each_piece(0, p.size(), pairs.threads, [&](Index b, Index e) { apply_equation_of_state(p, gamma, b, e); });
-    copy_state_to_ghosts(p);
+    for_each_piece(0, p.size(), model.threads, [&](Index b, Index e) { apply_equation_of_state(p, model.gamma, b, e); });
+    copy_state_to_ghosts(p, model.boundary);
 }
 
-void drift_boundary_particles(Particles& p, double dt) {
-    if (p.ghosts != Particles::Ghosts::none) return;   // ghosts are rebuilt instead
+void drift_boundary_particles(Particles& p, const Model& model, double dt) {
+    if (model.boundary != Boundary::fixed) return;   // none: there are none; ghosts are rebuilt instead
     p.x.head(p.first) += dt * p.v.head(p.first);
     const Index right = p.size() - p.last;
     p.x.tail(right) += dt * p.v.tail(right);
@@ -113,36 +116,38 @@ std::optional<std::string> breakdown(const Particles& p, int threads) {
     return std::nullopt;
 }
 
-std::optional<std::string> symplectic_euler_step(Particles& p, Pairs& pairs, double dt, double gamma,
-                                                 const Viscosity& visc) {
-    compute_forces(p, pairs, p.v, visc);
+std::optional<std::string> symplectic_euler_step(Particles& p, const Model& model, Pairs& pairs, double dt) {
+    compute_forces(p, model, pairs, p.v);
     const Index f = p.first, n = p.real_count();
     p.v.segment(f, n) += dt * p.a.segment(f, n);
     p.x.segment(f, n) += dt * p.v.segment(f, n);
     p.eps.segment(f, n) += dt * p.deps.segment(f, n);   // (11)
-    drift_boundary_particles(p, dt);
+    drift_boundary_particles(p, model, dt);
     if (auto why = breakdown(p)) return why;
-    update_density(p, gamma, pairs);
+    update_density(p, model, pairs);
     return breakdown(p);
 }
 
-Run run_symplectic_euler(Particles& p, double gamma, double dt, double t_end, const Viscosity& visc) {
+Run run_symplectic_euler(const Particles& start, const Model& model, double dt, double t_end) {
     const long steps = long(std::ceil(t_end / dt - 1e-9));
     dt = t_end / steps;
-    Pairs pairs = find_pairs(p.x, p.h);
-    Particles last_good = p;
     Run run;
+    run.p = start;
+    Particles p = start;
+    Pairs pairs = find_pairs(p.x, p.h, model.threads);
+    const auto started = std::chrono::steady_clock::now();
     for (; run.steps < steps; ++run.steps) {
-        if (auto why = symplectic_euler_step(p, pairs, dt, gamma, visc)) {
+        if (auto why = symplectic_euler_step(p, model, pairs, dt)) {
             char when[64];
             std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.5f: ", run.steps + 1, run.t + dt);
             run.stopped = when + *why;
-            p = last_good;
-            return run;
+            break;
         }
         run.t = (run.steps + 1) * dt;
-        last_good = p;
+        run.p = p;
     }
+    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    run.v = run.p.v;
     return run;
 }
 

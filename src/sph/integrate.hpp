@@ -12,20 +12,22 @@
 #include <optional>
 #include <string>
 
+#include "sph/model.hpp"
 #include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
-#include "sph/viscosity.hpp"
 
 namespace sph {
 
-// rho (summation), P and c_s at the current positions; returns the pairs.
-Pairs update_density(Particles& p, double gamma);
-// The same into an existing pair list (no allocation per step).
-void update_density(Particles& p, double gamma, Pairs& pairs);
+// rho (summation), P and c_s at the current positions, with h as the model
+// finds it (lesson 06 and the hard cases let it follow the density), into
+// pairs (no allocation once sized).
+void update_density(Particles& p, const Model& model, Pairs& pairs);
+// The same, returning the pairs.
+Pairs update_density(Particles& p, const Model& model);
 
 // Boundary particles keep their state, and so their velocity: they move with
 // it as the undisturbed gas beyond the ends would (at rest in the lessons).
-void drift_boundary_particles(Particles& p, double dt);
+void drift_boundary_particles(Particles& p, const Model& model, double dt);
 
 // What went wrong, or nothing: a value that is not finite, rho <= 0,
 // eps < 0, or particles out of order (one overtook another). threads: as
@@ -33,21 +35,23 @@ void drift_boundary_particles(Particles& p, double dt);
 std::optional<std::string> breakdown(const Particles& p, int threads = 1);
 
 // One step; on breakdown returns the diagnosis, and p holds the broken state.
-std::optional<std::string> symplectic_euler_step(Particles& p, Pairs& pairs, double dt, double gamma,
-                                                 const Viscosity& visc = no_viscosity);
+std::optional<std::string> symplectic_euler_step(Particles& p, const Model& model, Pairs& pairs, double dt);
 
-// The outcome of a run: how far it got and, if it stopped early, why.
+// What a run ends with.
 struct Run {
+    Particles p;            // the last good state: at the end time, or before the flow broke down
+    Array v;                // the velocity at time t (the leap-frog keeps p.v half a step away)
     double t = 0.0;
     long steps = 0;
-    std::string stopped;   // empty when the run reached its end time
+    double seconds = 0.0;   // wall time of the stepping
+    std::optional<std::string> stopped;   // why the run stopped before its end time, if it did
 };
 
-// Steps of symplectic Euler from p at t = 0 (rho, P, c_s up to date) until
-// t_end, with dt shortened so that a whole number of steps lands on t_end. If
-// the flow breaks down, p is left in the last good state and Run::stopped
-// says when and why.
-Run run_symplectic_euler(Particles& p, double gamma, double dt, double t_end, const Viscosity& visc = no_viscosity);
+// Steps of symplectic Euler from `start` at t = 0 (rho, P, c_s up to date)
+// until t_end, with dt shortened so that a whole number of steps lands on
+// t_end. If the flow breaks down, the run ends in the last good state and
+// Run::stopped says when and why.
+Run run_symplectic_euler(const Particles& start, const Model& model, double dt, double t_end);
 
 // The largest stable step for sound waves: CFL h / max c_s (eq. (4) without
 // dt_old), over the real particles.

@@ -1,5 +1,5 @@
 // Lesson 09: a second kernel, Wendland's C2 function, and how the solver
-// picks one. Lesson 01's M4 spline (eq. (10)) stays the default.
+// picks one (Model::kernel). Lesson 01's M4 spline (eq. (10)) stays the default.
 //
 // The 1D Wendland C2 kernel (Wendland 1995; Dehnen & Aly 2012, MNRAS 425,
 // 1068, table 1), written with the same support 2h as M4 so that h means the
@@ -18,41 +18,33 @@
 #include <cmath>
 
 #include "sph/kernel.hpp"
+#include "sph/model.hpp"
 
 namespace sph {
 
-enum class Kernel { m4, wendland_c2 };
+// Like M4 (sph/kernel.hpp): r = x_i - x_j, given 1/h.
+struct WendlandC2 {
+    static double W(double r, double inv_h) {
+        const double q = std::abs(r) * inv_h;
+        const double a = std::max(0.0, 1.0 - 0.5 * q);
+        return 0.625 * inv_h * a * a * a * (1.0 + 1.5 * q);
+    }
 
-inline double W_wendland_inv(double r, double inv_h) {
-    const double q = std::abs(r) * inv_h;
-    const double a = std::max(0.0, 1.0 - 0.5 * q);
-    return 0.625 * inv_h * a * a * a * (1.0 + 1.5 * q);
-}
-
-// dW/dx_i for r = x_i - x_j. d/dq of a^3 (1 + 3q/2) is -3 q a^2: it vanishes
-// at q = 0 (smooth peak) and at q = 2.
-inline double dW_wendland_inv(double r, double inv_h) {
-    const double q = std::abs(r) * inv_h;
-    const double a = std::max(0.0, 1.0 - 0.5 * q);
-    return std::copysign(1.0, r) * -1.875 * inv_h * inv_h * q * a * a;
-}
-
-// The kernels as types, so that the pair loops are compiled once for each
-// and pick the kernel outside the loop, not per pair.
-struct M4Kernel {
-    static double W(double r, double inv_h) { return W_inv(r, inv_h); }
-    static double dW(double r, double inv_h) { return dW_inv(r, inv_h); }
-};
-struct WendlandC2Kernel {
-    static double W(double r, double inv_h) { return W_wendland_inv(r, inv_h); }
-    static double dW(double r, double inv_h) { return dW_wendland_inv(r, inv_h); }
+    // dW/dx_i. d/dq of a^3 (1 + 3q/2) is -3 q a^2: it vanishes at q = 0
+    // (smooth peak) and at q = 2.
+    static double dW(double r, double inv_h) {
+        const double q = std::abs(r) * inv_h;
+        const double a = std::max(0.0, 1.0 - 0.5 * q);
+        return std::copysign(1.0, r) * -1.875 * inv_h * inv_h * q * a * a;
+    }
 };
 
-// Calls f(M4Kernel{}) or f(WendlandC2Kernel{}).
+// Calls f(M4{}) or f(WendlandC2{}): the pair loops are compiled once for
+// each kernel, which is chosen outside the loop, not per pair.
 template <class F>
 decltype(auto) with_kernel(Kernel kernel, F&& f) {
-    if (kernel == Kernel::wendland_c2) return f(WendlandC2Kernel{});
-    return f(M4Kernel{});
+    if (kernel == Kernel::wendland_c2) return f(WendlandC2{});
+    return f(M4{});
 }
 
 // The density sum at a particle of an endless uniform lattice (spacing 1,

@@ -1,6 +1,7 @@
 #include "sph/leapfrog.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -21,11 +22,12 @@ double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double
     // Branch-free loops over the runs of pairs (they vectorise), as for the
     // forces: each pair's signal speed s, or 0 for a pair out of reach.
     const Index n = p.size();
-    pairs.work_a = p.c_s;   // v_sig of each particle; no allocation once sized
-    pairs.work_b.resize(n);
-    double *v_sig = pairs.work_a.data(), *s_k = pairs.work_b.data();
+    auto& s = pairs.scratch;
+    s.v_sig = p.c_s;   // no allocation once sized
+    s.pair_v_sig.resize(n);
+    double *v_sig = s.v_sig.data(), *s_k = s.pair_v_sig.data();
     const double *x = p.x.data(), *h = p.h.data(), *c = p.c_s.data(), *u = v.data();
-    for (const auto [k, begin, end] : pairs.runs) {
+    for (const auto [k, begin, end] : pairs.ranges) {
         for (Index i = begin; i < end; ++i) {
             const Index j = i + k;
             const double w_ij = u[i] - u[j];   // j is right of i: positive when i gains on j
@@ -37,8 +39,8 @@ double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double
     }
     // The three limits of each particle (infinity where one does not apply),
     // then the smallest.
-    pairs.work_c.resize(n);
-    double* dt_i = pairs.work_c.data();
+    s.dt_limit.resize(n);
+    double* dt_i = s.dt_limit.data();
     const double *a = p.a.data(), *deps = p.deps.data(), *eps = p.eps.data();
     constexpr double none = std::numeric_limits<double>::infinity();
     for (Index i = p.first; i < p.last; ++i) {
@@ -47,65 +49,68 @@ double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double
         const double by_cooling = deps[i] < 0.0 && eps[i] > 0.0 ? cfl * eps[i] / -deps[i] : none;   // no overcooling
         dt_i[i] = std::min(by_signal, std::min(by_force, by_cooling));
     }
-    return p.last > p.first ? pairs.work_c.segment(p.first, p.last - p.first).minCoeff() : none;
+    return p.last > p.first ? s.dt_limit.segment(p.first, p.last - p.first).minCoeff() : none;
 }
 
-std::optional<std::string> leapfrog_step(Particles& p, Pairs& pairs, double dt, double gamma, const Viscosity& visc,
-                                         EnergyEquation energy, const Conductivity& cond) {
+std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs& pairs, double dt) {
     p.v_n.resize(p.size());   // no allocation once sized
-    for_each_piece(0, p.size(), pairs.threads, [&](Index b, Index e) {
+    for_each_piece(0, p.size(), model.threads, [&](Index b, Index e) {
         p.v_n.segment(b, e - b) = p.v.segment(b, e - b) + 0.5 * dt * p.a.segment(b, e - b);   // (9)
     });
-    compute_forces(p, pairs, p.v_n, visc, energy, cond);     // (8), (12)
-    if (visc.switched) update_viscosity_switch(p, visc, dt);
-    for_each_piece(p.first, p.last, pairs.threads, [&](Index b, Index e) {   // the real particles
+    compute_forces(p, model, pairs, p.v_n);     // (8), (12)
+    if (model.viscosity_switch.on) update_viscosity_switch(p, model, dt);
+    for_each_piece(p.first, p.last, model.threads, [&](Index b, Index e) {   // the real particles
         const Index n = e - b;
         p.v.segment(b, n) += dt * p.a.segment(b, n);         // (7)
         p.eps.segment(b, n) += dt * p.deps.segment(b, n);    // (11)
         p.x.segment(b, n) += dt * p.v.segment(b, n);         // (13)
     });
-    drift_boundary_particles(p, dt);
+    drift_boundary_particles(p, model, dt);
     try {
-        update_density(p, gamma, pairs);
+        update_density(p, model, pairs);
     } catch (const std::runtime_error&) {   // particles out of order: breakdown() says which
     }
-    return breakdown(p, pairs.threads);
+    return breakdown(p, model.threads);
 }
 
-std::optional<std::string> advance_to(Particles& p, Pairs& pairs, LeapFrog& clock, double t_out, double gamma,
-                                      const Viscosity& visc,
+namespace {
+// Steps between the copies of the state kept to fall back on if the flow
+// breaks down (a copy every step would cost as much as a step).
+constexpr long snapshot_interval = 32;
+}  // namespace
+
+std::optional<std::string> advance_to(Particles& p, const Model& model, Pairs& pairs, LeapFrog& clock, double t_out,
                                       const std::function<void(const Particles&, const LeapFrog&)>& after_step) {
-    // A copy of the state every snapshot_interval steps, to fall back on if
-    // the flow breaks down (a copy every step would cost as much as a step).
     Particles last_good = p;
     double t_good = clock.t;
     while (clock.t < t_out) {
-        if (clock.steps >= clock.max_steps)
+        if (clock.steps >= model.max_steps)
             return "stopped at t = " + std::to_string(clock.t) + " after " + std::to_string(clock.steps) +
                    " steps (the step limit)";
-        clock.dt_old = clock.signal_step ? signal_time_step(p, pairs, p.v, clock.cfl)
-                                         : worksheet_time_step(p, clock.cfl, clock.dt_old, pairs.threads);
-        if (!(clock.dt_old > clock.dt_min)) {
+        clock.dt_old = model.time_step == TimeStep::signal
+                           ? signal_time_step(p, pairs, p.v, model.cfl)
+                           : worksheet_time_step(p, model.cfl, clock.dt_old, model.threads);
+        if (!(clock.dt_old > model.dt_min)) {
             char why[160];
             std::snprintf(why, sizeof why, "at t = %.6g the time step fell to %.3g, below its floor %.3g", clock.t,
-                          clock.dt_old, clock.dt_min);
+                          clock.dt_old, model.dt_min);
             return std::string(why);
         }
         const bool lands = clock.t + clock.dt_old >= t_out;
         const double dt = lands ? t_out - clock.t : clock.dt_old;   // the last step lands on t_out
-        if (auto why = leapfrog_step(p, pairs, dt, gamma, visc, clock.energy, clock.conductivity)) {
+        if (auto why = leapfrog_step(p, model, pairs, dt)) {
             char when[160];
             std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.5f (last good state: t = %.5f): ",
                           clock.steps + 1, clock.t + dt, t_good);
             p = last_good;
             clock.t = t_good;
-            find_pairs(p.x, p.h, pairs);
+            find_pairs(p.x, p.h, pairs, model.threads);
             return when + *why;
         }
         clock.t = lands ? t_out : clock.t + dt;
         clock.dt_last = dt;
         ++clock.steps;
-        if (clock.steps % clock.snapshot_interval == 0) {
+        if (clock.steps % snapshot_interval == 0) {
             last_good = p;
             t_good = clock.t;
         }
@@ -116,6 +121,34 @@ std::optional<std::string> advance_to(Particles& p, Pairs& pairs, LeapFrog& cloc
 
 Array velocity_at_time(const Particles& p, const LeapFrog& clock) {
     return p.v + 0.5 * clock.dt_last * p.a;
+}
+
+Run run_leapfrog(const Particles& start, const Model& model, const std::vector<double>& outputs,
+                 const std::function<void(const Run&)>& at_output,
+                 const std::function<void(const Particles&, double)>& after_step) {
+    Run run;
+    run.p = start;
+    Pairs pairs;
+    update_density(run.p, model, pairs);
+    if (model.viscosity_switch.on) start_viscosity_switch(run.p, model);
+    LeapFrog clock;
+    auto step_seen = [&](const Particles& q, const LeapFrog& c) {
+        if (after_step) after_step(q, c.t);
+    };
+    for (double t_out : outputs) {
+        const auto started = std::chrono::steady_clock::now();
+        const auto why = advance_to(run.p, model, pairs, clock, t_out, step_seen);
+        run.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        run.t = clock.t;
+        run.steps = clock.steps;
+        run.v = velocity_at_time(run.p, clock);
+        if (why) {
+            run.stopped = *why;
+            return run;
+        }
+        if (at_output) at_output(run);
+    }
+    return run;
 }
 
 }  // namespace sph

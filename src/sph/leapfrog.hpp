@@ -19,61 +19,61 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
-#include "sph/forces.hpp"
+#include "sph/integrate.hpp"
+#include "sph/model.hpp"
 #include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
-#include "sph/viscosity.hpp"
 
 namespace sph {
 
+// Where a leap-frog run is in time: the clock, which the steps advance.
 struct LeapFrog {
-    double cfl = 0.25;
     double t = 0.0;
     double dt_old = std::numeric_limits<double>::infinity();   // the dt of eq. (4)
     double dt_last = 0.0;                                       // the step just taken
     long steps = 0;
-    long max_steps = 10'000'000;   // a guard: a run never hangs
-    long snapshot_interval = 32;   // steps between the copies kept to fall back on
-    // Scenes: the signal-speed step instead of eq. (4), and a floor below
-    // which the step counts as collapsed.
-    bool signal_step = false;
-    double dt_min = 0.0;
-    EnergyEquation energy = EnergyEquation::symmetric;   // eq. (12); scenes may choose pdv
-    Conductivity conductivity = no_conductivity;        // lesson 07
 };
 
 // (4)
 double worksheet_time_step(const Particles& p, double cfl, double dt_old, int threads = 1);
 
-// For scenes with fast flows or strong shocks, where eq. (4), which sees only
-// the sound speed, is not enough: the smallest over real particles of
+// The hard cases' step (Model::time_step = signal), for fast flows and
+// strong shocks, where eq. (4), which sees only the sound speed, is not
+// enough: the smallest over real particles of
 //   CFL h_i / v_sig,i   with v_sig,i = max_j (c_ij + 2 max(0, -w_ij)),
 //   w_ij = v_ij x_ij / |x_ij| (the speed at which i and j approach),
 // of CFL sqrt(h_i / |a_i|), and of CFL eps_i / |deps_i| where the particle
 // cools (so that no step takes more heat than a fraction of what there is).
-// At rest v_sig = c_s, the step of (4); the
-// factor 2 on the approach speed is the weight beta = 2 gives it in Pi_ij.
-// (pairs lends its work arrays.)
+// At rest v_sig = c_s, the step of (4); the factor 2 on the approach speed is
+// the weight beta = 2 gives it in Pi_ij. (pairs lends its scratch arrays.)
 double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double cfl);
 
 // One step; p.v holds v^{n-1/2} before and v^{n+1/2} after, p.a the latest
 // acceleration. On breakdown returns the diagnosis.
-// Lesson 07 adds the conductivity cond; lesson 08 the switch (visc.switched),
-// whose alpha_i step after the forces.
-std::optional<std::string> leapfrog_step(Particles& p, Pairs& pairs, double dt, double gamma, const Viscosity& visc,
-                                         EnergyEquation energy = EnergyEquation::symmetric,
-                                         const Conductivity& cond = no_conductivity);
+// Lesson 08 adds the switch (model.viscosity_switch), whose alpha_i step
+// after the forces.
+std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs& pairs, double dt);
 
-// Steps until clock.t == t_out exactly. p must have rho, P, c_s up to date.
-// On breakdown p and clock.t go back to the last good state kept (at most
-// snapshot_interval steps earlier), and the diagnosis says when and why.
-// after_step, if given, sees every step (scenes: progress and recording).
-std::optional<std::string> advance_to(Particles& p, Pairs& pairs, LeapFrog& clock, double t_out, double gamma,
-                                      const Viscosity& visc,
+// Steps until clock.t == t_out exactly, each step's length from the model
+// (eq. (4) or the signal step). p must have rho, P, c_s up to date. On
+// breakdown p and clock.t go back to the last good state kept (at most 32
+// steps earlier), and the diagnosis says when and why. after_step, if given,
+// sees every step (progress, recording).
+std::optional<std::string> advance_to(Particles& p, const Model& model, Pairs& pairs, LeapFrog& clock, double t_out,
                                       const std::function<void(const Particles&, const LeapFrog&)>& after_step = {});
 
 // The velocity at the current time, v^n ~ v^{n-1/2} + dt/2 a^{n-1}: the one to plot.
 Array velocity_at_time(const Particles& p, const LeapFrog& clock);
+
+// A whole run: the density of `start` (its h as the model finds it), the
+// switch's start when it is on, then the leap-frog to each of the output
+// times (ascending; the last is the end time), calling at_output at each and
+// after_step after every step. Stops at the first breakdown, in the last
+// good state, with Run::stopped saying when and why.
+Run run_leapfrog(const Particles& start, const Model& model, const std::vector<double>& outputs,
+                 const std::function<void(const Run&)>& at_output = {},
+                 const std::function<void(const Particles&, double t)>& after_step = {});
 
 }  // namespace sph

@@ -7,13 +7,13 @@
 
 namespace sph {
 
-Pairs find_pairs(const Array& x, const Array& h) {
+Pairs find_pairs(const Array& x, const Array& h, int threads) {
     Pairs pairs;
-    find_pairs(x, h, pairs);
+    find_pairs(x, h, pairs, threads);
     return pairs;
 }
 
-void find_pairs(const Array& x, const Array& h, Pairs& pairs) {
+void find_pairs(const Array& x, const Array& h, Pairs& pairs, int threads) {
     const Index n = x.size();
     // No pair can be farther apart than the largest reach.
     const double h_max = n > 0 ? h.maxCoeff() : 0.0, reach_max = kernel_support * h_max;
@@ -23,12 +23,12 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs) {
     // its k-th neighbour on the right, none reaches a farther one either: the
     // block's band ends there. Each offset is one branch-free count over the
     // block (it vectorises); with one h, in reach is interacting. Blocks are
-    // independent, so threads (sph/parallel.hpp) may share them; the runs are
-    // then listed in order.
+    // independent, so threads (sph/parallel.hpp) may share them; the ranges
+    // are then listed in order.
     const Index blocks = (n + Pairs::block - 1) / Pairs::block;
     pairs.block_k.resize(std::size_t(blocks));   // the farthest neighbour of any particle in the block
     Index disorder = 0, count = 0;              // how many x[i + 1] < x[i] (must be none); pairs
-    for_each_piece(0, blocks, pairs.threads, [&](Index first_block, Index last_block) {
+    for_each_piece(0, blocks, threads, [&](Index first_block, Index last_block) {
         Index my_disorder = 0, my_count = 0;
         for (Index b = first_block; b < last_block; ++b) {
             const Index begin = b * Pairs::block, end = std::min(n, begin + Pairs::block);
@@ -63,12 +63,12 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs) {
     }, Pairs::block);
     pairs.count = count;
     pairs.k_max = 0;
-    pairs.runs.clear();
-    pairs.block_runs.assign(1, 0);
+    pairs.ranges.clear();
+    pairs.block_ranges.assign(1, 0);
     for (Index b = 0; b < blocks; ++b) {
         const Index begin = b * Pairs::block, end = std::min(n, begin + Pairs::block), k_block = pairs.block_k[std::size_t(b)];
-        for (Index k = 1; k <= k_block; ++k) pairs.runs.push_back({k, begin, std::min(end, n - k)});
-        pairs.block_runs.push_back(pairs.runs.size());
+        for (Index k = 1; k <= k_block; ++k) pairs.ranges.push_back({k, begin, std::min(end, n - k)});
+        pairs.block_ranges.push_back(pairs.ranges.size());
         pairs.k_max = std::max(pairs.k_max, k_block);
     }
     if (disorder > 0)

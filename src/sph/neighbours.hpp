@@ -25,34 +25,48 @@ namespace sph {
 struct Pairs {
     // The band's width varies along the tube (compressed gas has more
     // neighbours), so it is worked out per block of particles, and the loops
-    // run over runs: the pairs (i, i + k) for begin <= i < end, one offset k
+    // run over ranges: the pairs (i, i + k) for begin <= i < end, one offset k
     // at a time.
     static constexpr Index block = 64;
-    struct Run { Index k, begin, end; };
-    std::vector<Run> runs;
-    std::vector<std::size_t> block_runs;   // block b's runs: runs[block_runs[b]] ... runs[block_runs[b + 1] - 1]
-    std::vector<Index> block_k;            // block b's farthest offset
-    Index k_max = 0;   // the widest band
-    Index count = 0;   // how many pairs interact
+    struct Range { Index k, begin, end; };
+    std::vector<Range> ranges;
+    std::vector<std::size_t> block_ranges;   // block b's ranges: ranges[block_ranges[b]] ... ranges[block_ranges[b + 1] - 1]
+    std::vector<Index> block_k;              // block b's farthest offset
+    Index k_max = 0;    // the widest band
+    Index count = 0;    // how many pairs interact
     bool one_h = false; // every particle has the same h (the loops then share one kernel value)
-    int threads = 1;   // OpenMP threads of the step, for the pair loops and the passes over particles (1: none)
-    // Per-pair terms of one run, reused by the loops: no allocation per step.
-    Array work_a, work_b, work_c, work_d, work_e, work_f, work_g;
 
-    // Calls work(run) for every run, chunk by chunk (32 blocks, 2048
+    // What the loops that use these pairs keep from call to call, so that a
+    // step allocates nothing. Per particle:
+    struct Scratch {
+        Array inv_h;         // 1 / h_i
+        Array P_over_rho2;   // P_i / (Omega_i rho_i^2), each particle's part of the pressure force (Omega = 1 but in lesson 06)
+        Array held_rho;      // the boundary particles' density, kept through the density sum
+        Array v_sig;         // the signal speed of the time step
+        Array dt_limit;      // each particle's own step limit
+        // ... and per pair (i, i + k) of one range, at index i:
+        Array pair_W;        // W_ij, when one h serves both (density)
+        Array pair_force;    // the force factor F_ij: a_i -= m_j F_ij, a_j += m_i F_ij
+        Array pair_heat_j;   // what the pair adds to j's d eps / dt, per unit m_i
+        Array pair_div_v_j;  // v_ij dW_ij(h_j), j's part of the velocity divergence
+        Array pair_v_sig;    // the pair's signal speed
+    } scratch;
+
+    // Calls work(range) for every range, chunk by chunk (32 blocks, 2048
     // particles): the even chunks first, then the odd ones, each chunk's
     // blocks in order. A chunk's pairs reach at most into the next chunk
     // (k <= block), so chunks of one parity write disjoint particles and may
-    // run in parallel, and every particle's sums are made in the same order
-    // whatever the number of threads: the results do not depend on it.
+    // run in parallel on `threads` threads, and every particle's sums are
+    // made in the same order whatever the number of threads: the results do
+    // not depend on it.
     static constexpr Index chunk = 32;   // blocks
     template <class Work>
-    void for_each_run(Work work) const {
-        const Index blocks = Index(block_runs.size()) - 1, chunks = (blocks + chunk - 1) / chunk;
+    void for_each_range(int threads, Work work) const {
+        const Index blocks = Index(block_ranges.size()) - 1, chunks = (blocks + chunk - 1) / chunk;
         auto do_chunk = [&](Index c) {
-            const std::size_t first = block_runs[std::size_t(c * chunk)];
-            const std::size_t last = block_runs[std::size_t(std::min(blocks, (c + 1) * chunk))];
-            for (std::size_t r = first; r < last; ++r) work(runs[r]);
+            const std::size_t first = block_ranges[std::size_t(c * chunk)];
+            const std::size_t last = block_ranges[std::size_t(std::min(blocks, (c + 1) * chunk))];
+            for (std::size_t r = first; r < last; ++r) work(ranges[r]);
         };
         for (Index parity = 0; parity < 2; ++parity) {
             if (threads > 1 && k_max <= block) {
@@ -71,9 +85,10 @@ inline bool interacting(const Array& x, const Array& h, Index i, Index j) {
 
 // Throws std::runtime_error naming the first out-of-order particle when x is
 // not sorted (particles that overtook each other: the flow broke down).
-Pairs find_pairs(const Array& x, const Array& h);
+// threads: as for the step (sph/parallel.hpp); the pairs do not depend on them.
+Pairs find_pairs(const Array& x, const Array& h, int threads = 1);
 
-// The same into an existing Pairs, keeping its work arrays.
-void find_pairs(const Array& x, const Array& h, Pairs& pairs);
+// The same into an existing Pairs, keeping its scratch arrays.
+void find_pairs(const Array& x, const Array& h, Pairs& pairs, int threads = 1);
 
 }  // namespace sph

@@ -1,5 +1,5 @@
 // The optional threads of a step (OpenMP), for the passes over particles.
-// The pair loops have their own scheme (Pairs::for_each_run); this is for
+// The pair loops have their own scheme (Pairs::for_each_range); this is for
 // the plain passes: the half kick, the drift, P/rho^2, the equation of state,
 // the checks and the time step.
 //

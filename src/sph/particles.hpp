@@ -1,6 +1,7 @@
-// Lesson 02: particles, one Eigen array per quantity.
+// Lesson 02: particles, one Eigen array per quantity, and nothing else: every
+// choice about how they are treated is the model's (sph/model.hpp).
 // The arrays hold the real particles and, on either side, the boundary
-// particles; all stay ordered by x. Real particles are [first, last).
+// particles or ghosts; all stay ordered by x. Real particles are [first, last).
 #pragma once
 
 // GCC 12.0 to 12.2 (Debian 12 has 12.2) warns "may be used uninitialized"
@@ -19,7 +20,7 @@
 #include <array>
 #include <vector>
 
-#include "sph/kernels.hpp"
+#include "sph/model.hpp"
 #include "sph/shock_tube.hpp"
 
 namespace sph {
@@ -51,23 +52,12 @@ struct Particles {
     Array alpha;
     Array div_v;
     Index first = 0, last = 0;   // the real particles
-
-    // Scenes add walls whose ghost particles are rebuilt from the real ones
-    // at every step (src/sph/ghosts.hpp): a mirror image for a reflecting
-    // wall, a shifted copy for periodic ends. Boundary particles of the
-    // lessons' kind (ghosts = none) are set up once and keep their state.
-    enum class Ghosts { none, mirror, periodic } ghosts = Ghosts::none;
-    double wall_lo = 0.0, wall_hi = 0.0;
-    std::vector<Index> ghost_source;   // per ghost, in array order: the real particle it copies
-    // Scenes may let h follow the density, h_i = eta m_i / rho_i (eta > 0),
-    // instead of keeping it fixed (eta = 0, the worksheet's way).
-    double adaptive_eta = 0.0;
-    int h_passes = 2;   // adaptive h: passes of h = eta m/rho per step (0: h lags a step)
-    // Lesson 06: h_i and rho_i solved together (Newton-Raphson) with the
-    // grad-h terms in the forces, instead of the passes above.
-    bool grad_h = false;
-    // Lesson 09: which kernel the density and the forces use.
-    Kernel kernel = Kernel::m4;
+    // The tube the real particles fill; reflecting and periodic boundaries
+    // put their walls at its ends.
+    double x_lo = 0.0, x_hi = 0.0;
+    // Ghosts (reflecting or periodic boundaries, sph/ghosts.hpp), in array
+    // order: the real particle each one copies.
+    std::vector<Index> ghost_source;
 
     // Every per-particle array, for code that reorders or copies particles
     // (v_n is left out: it is worked out afresh at every step).
@@ -78,37 +68,45 @@ struct Particles {
     bool is_real(Index i) const { return i >= first && i < last; }
 };
 
-// How the ends of the tube are treated.
-//   none:  the particle lattice simply stops. The end particles miss the
-//          neighbours beyond the end and their density drops (to 1/2 of the
-//          ambient value and less): a wall of low density that pushes inwards.
-//   fixed: the lattice continues past each end for the reach of the kernel
-//          with boundary particles that keep their initial state for ever.
-//          The worksheet's waves never reach the ends (by t = 0.2 the fastest
-//          is 0.2 from them), so the gas there stays in its initial state and
-//          the fixed particles are exactly the rest of an undisturbed, longer
-//          tube. (A reflecting wall would model a closed tube instead: a
-//          different problem, needed once waves reach the ends.)
-enum class Boundary { none, fixed };
-
-// The worksheet's initial condition on N evenly spaced particles: rho, eps from
-// eqs. (1), (2), v = 0, m_j = rho_j dx from eq. (3), h = h_over_dx * dx. The
-// density is the initial state's; lesson 02's summation density replaces it.
-Particles make_particles(const ShockTube& tube, int N, double h_over_dx, Boundary boundary);
-
-// What that is made of, and what the scenes (src/sph/scene_run.hpp) use for
-// other layouts: real particles at x (ascending) on the tube [x_lo, x_hi],
-// each with its mass, the spacing of the lattice it sits on, and its state.
+// Where the particles go: real particles at x (ascending) on the tube
+// [x_lo, x_hi], each with its mass, the spacing of the lattice it sits on,
+// and its state.
 struct Lattice {
     double x_lo = 0.0, x_hi = 0.0;
     std::vector<double> x, m, spacing;
     std::vector<GasState> state;
 };
 
-// The particles of a lattice with h = h_over_dx times each one's spacing.
-// With a fixed boundary the end lattices continue beyond x_lo and x_hi for
-// as far as the kernel reaches (k spacing < 2h), with the end particles'
-// mass, spacing and state.
-Particles make_particles(const Lattice& lattice, double h_over_dx, Boundary boundary);
+// A stretch of uniform gas, [x_lo, x_hi] (a tube has two, a scene may have three).
+struct Region {
+    double x_lo, x_hi;
+    GasState state;
+};
+std::vector<Region> regions(const ShockTube& tube);
+
+// The worksheet's lattice: N evenly spaced particles on the regions' tube at
+// the centres of N equal cells, x_j = x_lo + (j + 1/2) dx, each with the state
+// of its region (x on a boundary belongs to the left one) and m_j = rho_j dx,
+// eq. (3). The density jumps through the masses.
+Lattice equal_spacing_lattice(const std::vector<Region>& regions, int N);
+
+// N particles of as nearly one mass as whole numbers allow: each region gets
+// its share of N by mass, evenly spaced, m = rho times its spacing. The
+// density jumps through the spacing (lesson 06 says why that matters).
+Lattice equal_mass_lattice(const std::vector<Region>& regions, int N);
+
+// How the particles are laid out: one of the two lattices above.
+enum class Layout { equal_spacing, equal_mass };
+Lattice lattice(const std::vector<Region>& regions, int N, Layout layout);
+
+// The particles of a lattice, with h = model.h_over_dx times each one's
+// spacing, the density of its state (lesson 02's summation replaces it) and
+// the model's ends: with fixed boundary particles the end lattices continue
+// beyond x_lo and x_hi for as far as the kernel reaches (k spacing < 2h),
+// with the end particles' mass, spacing and state.
+Particles make_particles(const Lattice& lattice, const Model& model);
+
+// The worksheet's particles (equal spacing) on a tube.
+Particles make_particles(const ShockTube& tube, int N, const Model& model);
 
 }  // namespace sph

@@ -5,6 +5,8 @@
 // depends only on the speed S = (x - x0) / t (Toro section 4.5).
 #pragma once
 
+#include "sph/shock_tube.hpp"
+
 namespace sph {
 
 struct Primitive {
@@ -48,5 +50,11 @@ private:
     double p_star_ = 0, u_star_ = 0, rho_star_L_ = 0, rho_star_R_ = 0;
     int iterations_ = 0;
 };
+
+// The exact solution of a tube's two initial states, for an ideal gas with this gamma.
+inline ExactRiemann exact_solution(const ShockTube& tube, double gamma) {
+    auto primitive = [&](const GasState& s) { return Primitive{s.rho, s.v, (gamma - 1.0) * s.rho * s.eps}; };
+    return ExactRiemann(gamma, primitive(tube.left), primitive(tube.right), tube.x0);
+}
 
 }  // namespace sph

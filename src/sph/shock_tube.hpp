@@ -1,5 +1,6 @@
 // Lesson 01: the problem. A shock tube is two uniform gas states side by side,
-// at rest, separated at x0; the worksheet's is eqs. (1) and (2).
+// separated at x0; the worksheet's, at rest, is eqs. (1) and (2). The gas law
+// (gamma) is the model's (sph/model.hpp).
 #pragma once
 
 #include <vector>
@@ -15,16 +16,16 @@ struct GasState {
 struct ShockTube {
     double x_min, x_max;  // the tube
     double x0;            // the interface: x <= x0 is left
-    double gamma;         // ratio of specific heats, ideal gas
     GasState left, right;
 
     const GasState& state_at(double x) const { return x <= x0 ? left : right; }
 };
 
-// The worksheet's tube. gamma is not printed in the source; 1.4 (air) gives
-// P = 1 on the left and 0.1795 on the right, the classic SPH shock tube.
+// The worksheet's tube. With gamma = 1.4 (not printed in the source) the
+// pressures are P = 1 on the left and 0.1795 on the right, the classic SPH
+// shock tube.
 inline constexpr ShockTube worksheet_tube{
-    -0.5, 0.5, 0.0, 1.4,
+    -0.5, 0.5, 0.0,
     {1.0, 0.0, 2.5},      // (1), (2) for x <= 0
     {0.25, 0.0, 1.795},   // (1), (2) for x > 0
 };

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sph/kernels.hpp"
+
 namespace sph {
 
 namespace {
@@ -32,15 +34,15 @@ DensityAt density_at(const Particles& p, Index i, double h) {
 
 }  // namespace
 
-DensityAt density_at(const Particles& p, Index i, double h) {
-    return with_kernel(p.kernel, [&](auto k) { return density_at<decltype(k)>(p, i, h); });
+DensityAt density_at(const Particles& p, Kernel kernel, Index i, double h) {
+    return with_kernel(kernel, [&](auto k) { return density_at<decltype(k)>(p, i, h); });
 }
 
-SmoothingStats solve_smoothing_lengths(Particles& p) {
+SmoothingStats solve_smoothing_lengths(Particles& p, const Model& model) {
     SmoothingStats stats;
-    const double eta = p.adaptive_eta;
+    const double eta = model.h_over_dx;
     constexpr int max_iterations = 100;   // bisection alone halves the bracket 100 times: never reached
-    with_kernel(p.kernel, [&](auto kernel) {
+    with_kernel(model.kernel, [&](auto kernel) {
         using K = decltype(kernel);
         for (Index i = p.first; i < p.last; ++i) {
             double h = p.h[i];

@@ -16,6 +16,7 @@
 // section on variable smoothing lengths).
 #pragma once
 
+#include "sph/model.hpp"
 #include "sph/particles.hpp"
 
 namespace sph {
@@ -33,7 +34,7 @@ struct DensityAt {
     double rho = 0.0;
     double drho_dh = 0.0;
 };
-DensityAt density_at(const Particles& p, Index i, double h);
+DensityAt density_at(const Particles& p, Kernel kernel, Index i, double h);
 
 struct SmoothingStats {
     long sums = 0;         // density sums made, over all particles
@@ -41,9 +42,10 @@ struct SmoothingStats {
     long bisections = 0;
 };
 
-// Solves h, rho and Omega of every real particle (eta = p.adaptive_eta),
-// starting from their current h. Boundary particles and ghosts keep theirs.
-// Throws std::runtime_error naming the particle if no root is found.
-SmoothingStats solve_smoothing_lengths(Particles& p);
+// Solves h, rho and Omega of every real particle (eta = model.h_over_dx,
+// with model.kernel), starting from their current h. Boundary particles and
+// ghosts keep theirs. Throws std::runtime_error naming the particle if no
+// root is found.
+SmoothingStats solve_smoothing_lengths(Particles& p, const Model& model);
 
 }  // namespace sph

@@ -12,48 +12,45 @@
 // strong shocks; eta^2 = 0.01 h^2 keeps mu finite when particles nearly meet.
 #pragma once
 
+#include "sph/model.hpp"
+
 namespace sph {
 
-struct Viscosity {
-    double alpha = 0.0;
-    double beta = 0.0;
-    double eta2_over_h2 = 0.01;
-    // Lesson 08: the viscosity switch. When on, each particle carries its own
-    // alpha_i between alpha_min and alpha (above), and a pair uses
-    // alpha_ij = (alpha_i + alpha_j)/2 and beta alpha_ij / alpha in place of
-    // alpha and beta: full strength at a shock, little elsewhere.
-    bool switched = false;
-    double alpha_min = 0.1;   // where nothing is compressed
-    double sigma = 0.1;       // decay: alpha_i relaxes to alpha_min over h_i / (sigma c_i)
-};
-
-// Off: what lesson 03 runs with.
-inline constexpr Viscosity no_viscosity{0.0, 0.0, 0.01};
+// Off: what lesson 03 runs with (Model's default).
+inline constexpr Viscosity no_viscosity{};
 // The usual choice, and the worksheet's (the source does not state one).
-inline constexpr Viscosity monaghan_viscosity{1.0, 2.0, 0.01};
-// Lesson 08: the same with the switch.
-inline constexpr Viscosity switched_viscosity{1.0, 2.0, 0.01, true, 0.1, 0.1};
+inline constexpr Viscosity monaghan_viscosity{.alpha = 1.0, .beta = 2.0};
 
+// Pi_ij as written above.
 inline double Pi_ij(const Viscosity& visc, double x_ij, double v_ij, double h_ij, double c_ij, double rho_ij) {
+    if (!(v_ij * x_ij < 0.0)) return 0.0;   // receding, or passing at equal speed: no viscosity
+    const double mu_ij = h_ij * v_ij * x_ij / (x_ij * x_ij + visc.eta2_over_h2 * h_ij * h_ij);
+    return (-visc.alpha * c_ij * mu_ij + visc.beta * mu_ij * mu_ij) / rho_ij;
+}
+
+// The same number with one division instead of two, for the pair loops (a
+// division costs several multiplications, and those loops are limited by
+// them). With d = x_ij^2 + eta^2, mu_ij = h_ij vx / d (vx = v_ij x_ij), so
+//   Pi_ij = mu_ij (-alpha c_ij + beta mu_ij) / rho_ij
+//         = h_ij vx (-alpha c_ij d + beta h_ij vx) / (d^2 rho_ij).
+// Branch-free, so that the loops vectorise.
+inline double Pi_ij_one_division(const Viscosity& visc, double x_ij, double v_ij, double h_ij, double c_ij,
+                                 double rho_ij) {
     const double vx = v_ij * x_ij;
-    // mu_ij = h_ij vx / d with d = x_ij^2 + eta^2, so
-    //   Pi_ij = mu_ij (-alpha c_ij + beta mu_ij) / rho_ij
-    //         = h_ij vx (-alpha c_ij d + beta h_ij vx) / (d^2 rho_ij):
-    // the same number with one division instead of two (a division costs
-    // several multiplications, and the pair loops are limited by them).
     const double d = x_ij * x_ij + visc.eta2_over_h2 * h_ij * h_ij;
     const double h_vx = h_ij * vx;   // mu_ij d
     const double Pi = h_vx * (-visc.alpha * c_ij * d + visc.beta * h_vx) / (d * d * rho_ij);
-    return vx < 0.0 ? Pi : 0.0;   // receding (or passing at equal speed): no viscosity
+    return vx < 0.0 ? Pi : 0.0;
 }
 
-// Lesson 08: the same with the pair's own alpha_ij, and beta scaled with it.
-inline double Pi_ij(const Viscosity& visc, double alpha_ij, double x_ij, double v_ij, double h_ij, double c_ij,
-                    double rho_ij) {
+// Lesson 08: the viscosity of a pair with its own alpha_ij (the viscosity
+// switch): alpha_ij in place of alpha, and beta scaled with it, beta
+// alpha_ij / alpha.
+inline Viscosity switched_pair(const Viscosity& visc, double alpha_ij) {
     Viscosity pair = visc;
     pair.alpha = alpha_ij;
     pair.beta = visc.alpha > 0.0 ? visc.beta * alpha_ij / visc.alpha : visc.beta;
-    return Pi_ij(pair, x_ij, v_ij, h_ij, c_ij, rho_ij);
+    return pair;
 }
 
 }  // namespace sph

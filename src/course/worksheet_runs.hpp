@@ -1,0 +1,47 @@
+// The models the lessons run (sph/model.hpp) and the runs of lessons 06-09
+// on the worksheet's tube, for the lessons that build on an earlier one's
+// and for the tests that check them.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "sph/integrate.hpp"
+#include "sph/model.hpp"
+#include "sph/particles.hpp"
+#include "sph/viscosity.hpp"
+
+namespace sph {
+
+// Lesson 05's, the worksheet's scheme: lesson 03's defaults (M4, h = 2 dx
+// fixed, eq. (12), fixed boundary particles, eq. (4) with CFL 0.25) and
+// lesson 04's viscosity.
+inline Model worksheet_model() {
+    Model m;
+    m.viscosity = monaghan_viscosity;   // alpha = 1, beta = 2
+    return m;
+}
+
+// The times of the worksheet's Figures 2-5: lesson 05 stops at each, and so
+// do the runs of lessons 06-09 that are compared with it.
+inline const std::vector<double> worksheet_times = {0.025, 0.063, 0.127, 0.2};
+
+// Lesson 06's, which lessons 07-09 build on: lesson 05's with h that
+// follows the density, on equal-mass particles (sph::equal_mass_lattice: with
+// the worksheet's 4:1 mass jump at the contact the grad-h form breaks down).
+inline Model grad_h_model() {
+    Model m = worksheet_model();
+    m.smoothing = Smoothing::grad_h;        // h and rho solved together, with the grad-h terms in the forces
+    m.h_over_dx = 1.0;                      // h = 1 x m/rho: M4 is exact on a lattice at whole h/dx; 1 is the narrowest
+    m.energy = EnergyEquation::pdv;         // the energy equation that goes with the grad-h force
+    m.time_step = TimeStep::signal;         // a step that also sees approaching particles
+    return m;
+}
+
+// The worksheet's tube on N particles, evenly spaced (the worksheet's) or of
+// equal mass, with the model, to t = 0.2 by the leap-frog, stopping at the
+// worksheet's figure times on the way (at_output sees each). Throws
+// std::runtime_error with the diagnosis if the flow breaks down.
+Run run_worksheet_tube(const Model& model, int N, Layout layout, const std::function<void(const Run&)>& at_output = {});
+
+}  // namespace sph

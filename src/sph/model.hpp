@@ -1,0 +1,89 @@
+// Every choice the solver makes about the physics and the numerics, in one
+// struct. Each field names the lesson that introduces it, and its default is
+// what the lessons before that one run with: a lesson switches on what it
+// teaches and nothing else moves. Lessons set the fields in C++; a scene file
+// sets them by name (src/scene/, scenes/README.md). The particles
+// (sph/particles.hpp) hold only state.
+#pragma once
+
+namespace sph {
+
+// Lesson 09: the kernel of the density and the forces (lesson 01's M4 until then).
+enum class Kernel { m4, wendland_c2 };
+
+// How each particle's smoothing length h is found.
+//   fixed:    h_over_dx times its initial spacing, for ever (the worksheet's, lessons 02-05);
+//   adaptive: h_i = h_over_dx m_i / rho_i, by two passes of the density sum a step (the hard cases);
+//   lagged:   the same from the step before's density (one sum a step);
+//   grad_h:   h and rho solved together by Newton-Raphson, with the grad-h terms in the forces (lesson 06).
+enum class Smoothing { fixed, adaptive, lagged, grad_h };
+
+// The ends of the tube.
+//   none:       the particle lattice just stops (lesson 02 shows what that does);
+//   fixed:      boundary particles continue the end lattices for the kernel's reach and keep
+//               their initial state: the rest of a longer tube (lesson 02);
+//   reflecting: closed ends, each a wall of mirror-image ghosts rebuilt every step (the hard cases);
+//   periodic:   a ring: the particles near one end reappear beyond the other.
+enum class Boundary { none, fixed, reflecting, periodic };
+
+// How the energy equation shares out the work of the pair forces.
+//   symmetric: eq. (12): each particle of a pair gets half of (P_i/rho_i^2 + P_j/rho_j^2) v_ij dW_ij;
+//   pdv:       each gets its own P dV work, P_i/rho_i^2 m_j v_ij dW_ij, and half the viscous
+//              heating (the hard cases, and lesson 06's grad-h form).
+enum class EnergyEquation { symmetric, pdv };
+
+// How long a step is.
+//   sound:  eq. (4), dt = min(dt_old, CFL h / max c_s) (lesson 05);
+//   signal: CFL times the time a signal takes to cross h, counting approaching
+//           particles as well as sound (the hard cases; sph/leapfrog.hpp).
+enum class TimeStep { sound, signal };
+
+// Lesson 04: Monaghan's artificial viscosity Pi_ij (sph/viscosity.hpp).
+// alpha = beta = 0 is no viscosity.
+struct Viscosity {
+    double alpha = 0.0;         // the linear (bulk) term
+    double beta = 0.0;          // the quadratic term, against streaming through in strong shocks
+    double eta2_over_h2 = 0.01; // eta^2 / h^2, keeps mu_ij finite when two particles nearly meet
+};
+
+// Lesson 07: Price's artificial conductivity (sph/conductivity.hpp). 0 is none, 1 Price's value.
+struct Conductivity {
+    double alpha_u = 0.0;
+};
+
+// Lesson 08: the viscosity switch (sph/viscosity_switch.hpp): each particle's
+// alpha_i between alpha_min and the viscosity's alpha.
+struct ViscositySwitch {
+    bool on = false;
+    double alpha_min = 0.1;   // where nothing is compressed
+    double sigma = 0.1;       // decay: alpha_i relaxes to alpha_min over h_i / (sigma c_i)
+};
+
+struct Model {
+    // Lesson 02: h = h_over_dx times the particle spacing, and the ends.
+    double h_over_dx = 2.0;
+    Boundary boundary = Boundary::fixed;
+    // Lesson 03: the gas, P = (gamma - 1) rho eps (eq. (6)). The worksheet
+    // does not print gamma; 1.4 gives its pressures 1 and 0.1795.
+    double gamma = 1.4;
+    // Lesson 04.
+    Viscosity viscosity{};
+    // Lesson 05: the time step (lesson 03's integrator takes CFL h / max c_s once).
+    TimeStep time_step = TimeStep::sound;
+    double cfl = 0.25;
+    // The hard cases, and lesson 06.
+    EnergyEquation energy = EnergyEquation::symmetric;
+    Smoothing smoothing = Smoothing::fixed;
+    // Lessons 07, 08, 09.
+    Conductivity conductivity{};
+    ViscositySwitch viscosity_switch{};
+    Kernel kernel = Kernel::m4;
+    // Guards: a run stops with a diagnosis rather than crawl or run for ever.
+    long max_steps = 10'000'000;
+    double dt_min = 0.0;   // a step at or below this counts as collapsed
+    // Not physics: the OpenMP threads of a step (sph/parallel.hpp). The
+    // results are the same, to the last bit, for any number.
+    int threads = 1;
+};
+
+}  // namespace sph
