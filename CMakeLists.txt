@@ -54,7 +54,8 @@ find_file(SPH_FONT_BOLD DejaVuSans-Bold.ttf PATHS /usr/share/fonts/truetype/deja
 #   sph_io      src/io/      files written atomically, CSV
 #   sph_scene   src/scene/   TOML scenes: parsed, checked, and run (solver, io, toml++)
 #   sph_plot    src/plot/    figures to PNG: OSMesa, FreeType, libpng (io only)
-#   sph_course  src/course/  what the lessons' mains share (solver, plot, io)
+#   sph_course  src/course/  what the lessons' mains share (solver, plot, io), and
+#                            sph_lesson_main, the frame of every lesson's main (nothing)
 #
 # A layer's headers can be included only by code that links it: each target's
 # include root is a folder of its own in the build tree holding one link, to
@@ -77,13 +78,16 @@ foreach(source IN LISTS sph_all_sources)
   endif()
 endforeach()
 
-# Where the lessons write their figures unless told otherwise: a folder in the
-# build tree. The committed expected figures in figures/ are written only on
-# purpose, by the `figures` target (README command (1)).
+# The committed expected figures, figures/, are written only on purpose: by
+# the `figures` target (README command (1)), and by `sph bench --out figures`.
+# Unless told otherwise the lessons write theirs into build/figures/ and
+# `sph bench` its report into build/bench/, so that an exercise never
+# overwrites what the figure tests compare against.
 set(SPH_FIGURES_DIR ${CMAKE_SOURCE_DIR}/figures)
 set(SPH_OUTPUT_DIR ${CMAKE_BINARY_DIR}/figures)
+set(SPH_BENCH_DIR ${CMAKE_BINARY_DIR}/bench)
 
-add_library(sph_solver
+set(SPH_SOLVER_SOURCES
   src/sph/density.cpp
   src/sph/forces.cpp
   src/sph/ghosts.cpp
@@ -95,12 +99,19 @@ add_library(sph_solver
   src/sph/smoothing_length.cpp
   src/sph/viscosity_switch.cpp
 )
-sph_layer(sph_solver sph)
-# Floating-point operations never trap here, and saying so lets the compiler
-# vectorise the pair loops' max(0, 2 - q) (it changes no result: rounding and
-# NaN and infinity handling stay IEEE).
-target_compile_options(sph_solver PRIVATE -fno-trapping-math)
-target_link_libraries(sph_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+# The solver library (a function, so that tests/ can build a deliberately
+# perturbed copy of it: see tests/perturbations.cmake).
+function(sph_solver_library target)
+  list(TRANSFORM SPH_SOLVER_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/ OUTPUT_VARIABLE sources)
+  add_library(${target} ${sources})
+  sph_layer(${target} sph)
+  # Floating-point operations never trap here, and saying so lets the compiler
+  # vectorise the pair loops' max(0, 2 - q) (it changes no result: rounding and
+  # NaN and infinity handling stay IEEE).
+  target_compile_options(${target} PRIVATE -fno-trapping-math)
+  target_link_libraries(${target} PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+endfunction()
+sph_solver_library(sph_solver)
 
 add_library(sph_io src/io/atomic_file.cpp src/io/csv.cpp)
 sph_layer(sph_io io)
@@ -115,28 +126,43 @@ sph_layer(sph_plot plot)
 target_compile_definitions(sph_plot PRIVATE SPH_FONT_REGULAR="${SPH_FONT_REGULAR}" SPH_FONT_BOLD="${SPH_FONT_BOLD}")
 target_link_libraries(sph_plot PUBLIC sph_io PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
 
-add_library(sph_course src/course/figures.cpp src/course/lesson_main.cpp src/course/worksheet_runs.cpp)
-sph_layer(sph_course course)
-target_compile_definitions(sph_course PRIVATE SPH_FIGURES_DIR="${SPH_FIGURES_DIR}")
-target_link_libraries(sph_course PUBLIC sph_solver sph_plot sph_io)
+add_library(sph_lesson_main src/course/lesson_main.cpp)   # every lesson's main: no solver, no plotting
+sph_layer(sph_lesson_main course)
+target_compile_definitions(sph_lesson_main PRIVATE SPH_OUTPUT_DIR="${SPH_OUTPUT_DIR}")
+function(sph_course_library target solver)
+  add_library(${target} ${CMAKE_SOURCE_DIR}/src/course/figures.cpp ${CMAKE_SOURCE_DIR}/src/course/worksheet_runs.cpp)
+  sph_layer(${target} course)
+  target_link_libraries(${target} PUBLIC ${solver} sph_plot sph_io)
+endfunction()
+sph_course_library(sph_course sph_solver)
 
 # The `sph` command: scenes from TOML files (scenes/), run from the command line.
 add_executable(sph_command src/cli/sph.cpp src/cli/bench.cpp)
 set_target_properties(sph_command PROPERTIES OUTPUT_NAME sph)
 target_link_libraries(sph_command PRIVATE sph_scene sph_course CLI11::CLI11)
-target_compile_definitions(sph_command PRIVATE SPH_OUTPUT_DIR="${SPH_OUTPUT_DIR}" SPH_FIGURES_DIR="${SPH_FIGURES_DIR}")
+target_compile_definitions(sph_command PRIVATE SPH_BENCH_DIR="${SPH_BENCH_DIR}")
 
-# One executable per lesson: lessons/01_kernel/main.cpp -> build/bin/lesson01_kernel.
-file(GLOB lesson_dirs RELATIVE ${CMAKE_SOURCE_DIR}/lessons CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lessons/*)
-list(SORT lesson_dirs)
-set(SPH_LESSONS "")
-foreach(dir IN LISTS lesson_dirs)
-  if(EXISTS ${CMAKE_SOURCE_DIR}/lessons/${dir}/main.cpp)
-    set(target lesson${dir})
-    add_executable(${target} lessons/${dir}/main.cpp)
-    target_link_libraries(${target} PRIVATE sph_course)
-    list(APPEND SPH_LESSONS ${target})
+# One executable per lesson: lessons/01_kernel/main.cpp -> build/bin/lesson01_kernel,
+# linking only the layers it uses: lesson 01 the kernel and the plotter,
+# lesson 02 also CSV files, the others the course's shared figures. (A
+# function, for the perturbed copies of tests/perturbations.cmake.)
+function(sph_lesson target dir solver course)
+  add_executable(${target} ${CMAKE_SOURCE_DIR}/lessons/${dir}/main.cpp)
+  if(dir STREQUAL "01_kernel")
+    target_link_libraries(${target} PRIVATE sph_lesson_main ${solver} sph_plot)
+  elseif(dir STREQUAL "02_density")
+    target_link_libraries(${target} PRIVATE sph_lesson_main ${solver} sph_plot sph_io)
+  else()
+    target_link_libraries(${target} PRIVATE sph_lesson_main ${course})
   endif()
+endfunction()
+file(GLOB SPH_LESSON_DIRS RELATIVE ${CMAKE_SOURCE_DIR}/lessons CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lessons/*/main.cpp)
+list(TRANSFORM SPH_LESSON_DIRS REPLACE "/main.cpp$" "")
+list(SORT SPH_LESSON_DIRS)
+set(SPH_LESSONS "")
+foreach(dir IN LISTS SPH_LESSON_DIRS)
+  sph_lesson(lesson${dir} ${dir} sph_solver sph_course)
+  list(APPEND SPH_LESSONS lesson${dir})
 endforeach()
 
 # `cmake --build build --target figures` regenerates every figure in figures/:

@@ -27,9 +27,16 @@ FigureDifference compare_with_expected(const std::string& new_dir, const std::st
     const std::filesystem::path new_path = std::filesystem::path(new_dir) / name;
     REQUIRE_MESSAGE(std::filesystem::exists(expected_path), "no expected figure " << expected_path);
     REQUIRE_MESSAGE(std::filesystem::exists(new_path), "the lesson did not write " << new_path);
-    const plot::Image expected = plot::read_png(expected_path);
-    const plot::Image got = plot::read_png(new_path);
-    FigureDifference d{name, 1.0, ""};
+    plot::PngText expected_text, got_text;
+    const plot::Image expected = plot::read_png(expected_path, &expected_text);
+    const plot::Image got = plot::read_png(new_path, &got_text);
+    const std::string drew_expected = expected_text["Renderer"], drew_got = got_text["Renderer"];
+    const bool same = !drew_expected.empty() && drew_expected == drew_got;
+    FigureDifference d{name, 1.0, same ? same_renderer : other_renderer,
+                       same ? "both drawn by " + drew_got
+                            : "expected drawn by " + (drew_expected.empty() ? std::string("(not recorded)") : drew_expected) +
+                                  ", new by " + drew_got,
+                       ""};
     if (expected.width != got.width || expected.height != got.height) return d;
     plot::Image diff(got.width, got.height);
     std::size_t differing = 0;
@@ -40,7 +47,7 @@ FigureDifference compare_with_expected(const std::string& new_dir, const std::st
             int worst = 0;
             for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(a[c]) - int(b[c])));
             auto* o = diff.at(x, y);
-            if (worst > channel_tolerance) {
+            if (worst > d.tolerance.channel) {
                 ++differing;
                 o[0] = 255; o[1] = 0; o[2] = 0;
             } else {
@@ -48,7 +55,7 @@ FigureDifference compare_with_expected(const std::string& new_dir, const std::st
             }
         }
     d.fraction = double(differing) / (double(got.width) * got.height);
-    if (d.fraction > pixel_fraction) {
+    if (d.fraction > d.tolerance.pixel_fraction) {
         d.diff_path = (std::filesystem::path(new_dir) / (name + ".diff.png")).string();
         plot::write_png(d.diff_path, diff);
     }
@@ -60,8 +67,10 @@ void check_lesson_figures(const std::string& executable, const std::string& less
     const std::string dir = run_lesson(executable, lesson);
     for (const auto& name : names) {
         const auto d = compare_with_expected(dir, name);
-        INFO(name << ": " << 100.0 * d.fraction << " % of pixels differ; diff image: " << d.diff_path);
-        CHECK(d.fraction <= pixel_fraction);
+        INFO(name << ": " << 100.0 * d.fraction << " % of pixels differ by more than " << d.tolerance.channel
+                  << " levels (at most " << 100.0 * d.tolerance.pixel_fraction << " % may; " << d.renderers
+                  << "); diff image: " << d.diff_path);
+        CHECK(d.fraction <= d.tolerance.pixel_fraction);
     }
 }
 

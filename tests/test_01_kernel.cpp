@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <vector>
 #include <stdexcept>
@@ -175,6 +176,18 @@ TEST_CASE("renderer: 1e5 markers, and the parameters in a PNG text chunk") {
     CHECK(blue > 3000);
     CHECK(blue < image.width * image.height / 4);
     CHECK_FALSE(std::filesystem::exists(path + ".tmp." + std::to_string(::getpid())));   // renamed into place
+}
+
+TEST_CASE("a lesson run by hand writes into the build tree and leaves the committed figures alone") {
+    // The book's exercises change a line and run the lesson: its figures must
+    // not replace the expected ones that the figure checks compare against.
+    namespace fs = std::filesystem;
+    const fs::path committed = fs::path(SPH_FIGURES_DIR) / "lesson01_kernel.png";
+    const auto before = fs::last_write_time(committed);
+    const std::string command = "MESA_SHADER_CACHE_DISABLE=true '" SPH_LESSON_EXECUTABLE "' > /dev/null";
+    REQUIRE(std::system(command.c_str()) == 0);
+    CHECK(fs::last_write_time(committed) == before);
+    CHECK(fs::exists(fs::path(SPH_OUTPUT_DIR) / "lesson01_kernel.png"));
 }
 
 TEST_CASE("figures match the committed expected figures") {

@@ -287,11 +287,12 @@ int main(int argc, char** argv) {
 
     auto* list = app.add_subcommand("list", "list the preset scenes");
 
-    auto* bench = app.add_subcommand("bench", "speed against error on the worksheet problem (writes figures/speed_vs_error.*)");
+    auto* bench = app.add_subcommand("bench", "speed against error on the worksheet problem (writes speed_vs_error.*)");
     bool quick = false;
-    std::string bench_out = SPH_FIGURES_DIR;
+    std::string bench_out = SPH_BENCH_DIR;
     bench->add_flag("--quick", quick, "N up to 4000 instead of 64000 (under a minute instead of about 25)");
-    bench->add_option("--out", bench_out, "folder for speed_vs_error.{png,csv,md} (default: figures/)");
+    bench->add_option("--out", bench_out,
+                      "folder for speed_vs_error.{png,csv,md} (default: build/bench; the committed report: --out figures)");
     bool replot = false;
     bench->add_flag("--replot", replot, "only redraw speed_vs_error.png from the CSV in --out (no measuring)");
 

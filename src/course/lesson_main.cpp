@@ -10,10 +10,10 @@ namespace sph {
 int run_lesson(int argc, char** argv, const std::function<void(const std::filesystem::path&)>& body) {
     const std::string program = std::filesystem::path(argv[0]).filename().string();
     if (argc > 2 || (argc == 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help"))) {
-        std::cerr << "usage: " << program << " [FIGURES_DIR]   (default: " << SPH_FIGURES_DIR << ")\n";
+        std::cerr << "usage: " << program << " [FIGURES_DIR]   (default: " << SPH_OUTPUT_DIR << ")\n";
         return argc > 2 ? 2 : 0;
     }
-    const std::filesystem::path figures = argc == 2 ? argv[1] : SPH_FIGURES_DIR;
+    const std::filesystem::path figures = argc == 2 ? argv[1] : SPH_OUTPUT_DIR;
     try {
         std::error_code ec;
         std::filesystem::create_directories(figures, ec);

@@ -2,9 +2,11 @@
 //
 //   build/bin/lessonNN_topic [FIGURES_DIR]
 //
-// writes the lesson's figures into FIGURES_DIR (default: the source tree's
-// figures/, the committed expected figures). An error becomes one line on
-// stderr naming the program and a non-zero exit status, never a crash.
+// writes the lesson's figures into FIGURES_DIR (default: build/figures/, in
+// the build tree, so that the exercises' runs never touch the committed
+// expected figures in figures/, which only `bash .ci/setup figures`
+// rewrites). An error becomes one line on stderr naming the program and a
+// non-zero exit status, never a crash.
 #pragma once
 
 #include <filesystem>

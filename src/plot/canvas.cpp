@@ -70,7 +70,10 @@ struct Canvas::Impl {
     int width = 0, height = 0;
     GLuint program = 0, vao = 0, vbo = 0;
     GLint u_viewport = -1, u_colour = -1, u_round = -1, u_size = -1, u_half_width = -1;
+    std::string renderer;
 };
+
+const std::string& Canvas::renderer() const { return impl_->renderer; }
 
 Canvas& Canvas::get() {
     static Canvas canvas(3, 3);
@@ -101,6 +104,11 @@ Canvas::Canvas(int major, int minor) : impl_(new Impl) {
         throw std::runtime_error("figure renderer: cannot make the OSMesa context current");
     }
     impl_->width = impl_->height = 1;
+    const auto gl_string = [](GLenum name) {
+        const GLubyte* s = glGetString(name);
+        return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
+    };
+    impl_->renderer = "OSMesa; " + gl_string(GL_RENDERER) + "; " + gl_string(GL_VERSION);
     GLuint vs = compile(GL_VERTEX_SHADER, vertex_source);
     GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_source);
     impl_->program = glCreateProgram();

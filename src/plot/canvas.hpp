@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "plot/image.hpp"
@@ -25,6 +26,12 @@ public:
     // A canvas asking for OpenGL major.minor core profile; for tests of the
     // error path. Throws as get() does.
     static std::unique_ptr<Canvas> create(int major, int minor);
+
+    // Which renderer draws: the back end, GL_RENDERER and GL_VERSION, e.g.
+    // "OSMesa; llvmpipe (LLVM 15.0.6, 256 bits); 4.5 (Core Profile) Mesa 22.3.6".
+    // Saved with every figure, so that a comparison knows whether two figures
+    // came from the same rasteriser.
+    const std::string& renderer() const;
 
     ~Canvas();
     Canvas(const Canvas&) = delete;

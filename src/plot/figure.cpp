@@ -436,7 +436,10 @@ Image render(const Figure& figure) {
 }
 
 void save_png(const Figure& figure, const std::filesystem::path& path) {
-    write_png(path, render(figure), figure.metadata);
+    const Image image = render(figure);
+    PngText text = figure.metadata;
+    text["Renderer"] = Canvas::get().renderer();
+    write_png(path, image, text);
 }
 
 }  // namespace plot

@@ -102,6 +102,8 @@ std::vector<double> log_ticks(double lo, double hi);
 std::string log_tick_label(double value);
 
 Image render(const Figure& figure);
+// Renders the figure into a PNG file, with its metadata and the renderer
+// (Canvas::renderer) as text chunks.
 void save_png(const Figure& figure, const std::filesystem::path& path);
 
 }  // namespace plot
