@@ -3,15 +3,28 @@
 find_package(doctest REQUIRED)
 include(doctest)
 
+# The doctest main and the figure comparison (plotting only).
 add_library(test_support STATIC test_main.cpp figure_check.cpp)
-target_link_libraries(test_support PUBLIC sph_scene sph_course doctest::doctest)
+target_link_libraries(test_support PUBLIC sph_plot doctest::doctest)
 target_compile_definitions(test_support PUBLIC
-  SPH_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-figures" SPH_FIGURES_DIR="${SPH_FIGURES_DIR}")
+  SPH_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-figures" SPH_FIGURES_DIR="${SPH_FIGURES_DIR}"
+  SPH_OUTPUT_DIR="${SPH_OUTPUT_DIR}" SPH_BENCH_DIR="${SPH_BENCH_DIR}")
 
 # Each ctest test runs one doctest case by name. A name that CMake cannot pass
 # on (a ';' splits a CMake list) would select no case and pass without
 # running anything: such a test fails instead.
 set(no_case_ran "test cases: 0 ")
+
+# A lesson's test executable, built against a course library (the real one,
+# or a perturbed copy), whose figure checks run the given lesson executable.
+function(sph_lesson_test target source course lesson)
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE test_support ${course})
+  if(TARGET ${lesson})
+    add_dependencies(${target} ${lesson})
+    target_compile_definitions(${target} PRIVATE SPH_LESSON_EXECUTABLE="$<TARGET_FILE:${lesson}>")
+  endif()
+endfunction()
 
 file(GLOB test_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS test_[0-9][0-9]_*.cpp)
 list(SORT test_sources)
@@ -19,16 +32,8 @@ foreach(source IN LISTS test_sources)
   string(REGEX MATCH "^test_([0-9][0-9])_([a-z0-9_]+)\\.cpp$" _ ${source})
   set(number ${CMAKE_MATCH_1})
   set(topic ${CMAKE_MATCH_2})
-  set(target test_lesson${number})
-  add_executable(${target} ${source})
-  target_link_libraries(${target} PRIVATE test_support)
-  # The figure checks run the lesson's own executable.
-  if(TARGET lesson${number}_${topic})
-    add_dependencies(${target} lesson${number}_${topic})
-    target_compile_definitions(${target} PRIVATE
-      SPH_LESSON_EXECUTABLE="$<TARGET_FILE:lesson${number}_${topic}>")
-  endif()
-  doctest_discover_tests(${target}
+  sph_lesson_test(test_lesson${number} ${source} sph_course lesson${number}_${topic})
+  doctest_discover_tests(test_lesson${number}
     TEST_PREFIX "lesson${number}: "
     PROPERTIES LABELS lesson${number} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true"
       FAIL_REGULAR_EXPRESSION "${no_case_ran}")
@@ -41,7 +46,7 @@ list(SORT other_sources)
 foreach(source IN LISTS other_sources)
   string(REGEX REPLACE "^test_([a-z_]+)\\.cpp$" "\\1" topic ${source})
   add_executable(test_${topic} ${source})
-  target_link_libraries(test_${topic} PRIVATE test_support)
+  target_link_libraries(test_${topic} PRIVATE test_support sph_scene sph_course)
   add_dependencies(test_${topic} sph_command)
   target_compile_definitions(test_${topic} PRIVATE SPH_COMMAND="$<TARGET_FILE:sph_command>"
     SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -50,3 +55,7 @@ foreach(source IN LISTS other_sources)
     PROPERTIES LABELS ${topic} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true"
       FAIL_REGULAR_EXPRESSION "${no_case_ran}")
 endforeach()
+
+# The checks must be able to fail: the same tests against a deliberately
+# broken solver (label "perturbed").
+include(perturbations.cmake)

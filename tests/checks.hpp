@@ -51,3 +51,19 @@ inline std::string compared(double got, double want, double difference, double a
         INFO(#got " against " #want ": " << sph::test::compared(sph_got_, sph_want_, sph_rel_, sph_tol_, "relative")); \
         REQUIRE(std::abs(sph_got_ - sph_want_) <= sph_tol_ * std::abs(sph_want_));                                \
     } while (false)
+
+namespace sph::test {
+
+// Half a unit in the last of `figures` significant figures of `quoted`: how
+// far a value may be from the number printed for it (1.41e-3 to three
+// figures: 5e-6).
+inline double half_unit(double quoted, int figures) {
+    return 0.5 * std::pow(10.0, std::floor(std::log10(std::abs(quoted))) - (figures - 1));
+}
+
+}  // namespace sph::test
+
+// A number as the book (or the notes, or a paper) quotes it: got rounds to
+// `quoted` at `figures` significant figures, i.e. |got - quoted| <= half a
+// unit of the last.
+#define CHECK_QUOTED(got, quoted, figures) CHECK_ABSOLUTE(got, quoted, sph::test::half_unit(quoted, figures))

@@ -156,6 +156,14 @@ TEST_CASE("without viscosity the run stops cleanly and says why") {
     CHECK(run.stopped->find("crossed") != std::string::npos);
     CHECK(run.t < 0.01);
     CHECK_FALSE(sph::breakdown(run.p).has_value());   // the run ends in the last good state
+    // What the book says of it: particles 501 and 502 cross in step 8, and
+    // the last good state, after 7 steps (t = 0.0030), has L1 = 7.41e-4 on
+    // [-0.4, 0.4] (three figures: half a unit of the last, 5e-7).
+    CHECK(run.steps == 7);
+    CHECK(run.stopped->find("step 8") != std::string::npos);
+    CHECK(run.stopped->find("particles 501 and 502") != std::string::npos);
+    CHECK_ABSOLUTE(sph::l1_density_error(run.p, sph::exact_solution(sph::worksheet_tube, 1.4), run.t, -0.4, 0.4),
+                   7.41e-4, 5e-7);
 }
 
 TEST_CASE("breakdown() names each kind of failure, for a particle anywhere") {

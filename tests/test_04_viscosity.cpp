@@ -117,6 +117,16 @@ TEST_CASE("the shocked gas is smooth: density noise below 0.2 % of rho*R") {
     CHECK_RELATIVE(mean, exact.rho_star_right(), 0.005);
 }
 
+TEST_CASE("the numbers the book quotes: L1 = 7.00e-3 at t = 0.2, energy drift 1.06e-3") {
+    // Three figures each, so half a unit of the last: 5e-6 of L1 and of the drift.
+    const auto& r = viscous_run();
+    CHECK(r.run.steps == 474);
+    CHECK_ABSOLUTE(sph::l1_density_error(r.run.p, sph::exact_solution(sph::worksheet_tube, 1.4), r.run.t, -0.4, 0.4),
+                   7.00e-3, 5e-6);
+    const double E0 = sph::total_energy(r.start, r.start.v);
+    CHECK_ABSOLUTE((sph::total_energy(r.run.p, r.run.p.v) - E0) / E0, 1.06e-3, 5e-6);
+}
+
 TEST_CASE("figures match the committed expected figures") {
     sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson04", {"lesson04_viscosity.png"});
 }

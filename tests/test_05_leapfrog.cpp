@@ -72,23 +72,23 @@ TEST_CASE("(4), (7), (13) the run lands exactly on each figure time") {
     REQUIRE_FALSE(r.stopped.has_value());
     REQUIRE(r.snapshots.size() == 4);
     for (int k = 0; k < 4; ++k) CHECK(r.snapshots[k].t == figure_times[k]);   // exactly, not approximately
-    CHECK(r.snapshots[3].steps > 400);
-    CHECK(r.snapshots[3].steps < 600);
+    CHECK(r.snapshots[3].steps == 475);   // as the book says
 }
 
 TEST_CASE("L1 density error on [-0.4, 0.4] at each figure time") {
-    // Measured at N = 1000, h = 2 dx: 1.90e-3, 2.88e-3, 4.70e-3, 6.77e-3.
-    // The error grows with time because fixed h does not follow the
-    // rarefaction (see the book); the bounds are the measured values plus
-    // 10 %, a margin for round-off and compiler, not for a change of method.
-    const double bound[] = {2.1e-3, 3.2e-3, 5.2e-3, 7.5e-3};
+    // The book's table: 1.90e-3, 2.88e-3, 4.70e-3, 6.77e-3, to three figures
+    // (half a unit of the last: 5e-6). The error grows with time because
+    // fixed h does not follow the rarefaction (see the book). Round-off and
+    // the compiler move these by far less (a build for the x86-64 baseline
+    // prints the same four figures); 10 % more viscosity moves the first by
+    // 2.5 %, the last by 0.8 %.
+    const double book[] = {1.90e-3, 2.88e-3, 4.70e-3, 6.77e-3};
     const auto& r = worksheet_run();
     REQUIRE(r.snapshots.size() == 4);
     for (int k = 0; k < 4; ++k) {
         const auto& s = r.snapshots[k];
-        const double L1 = sph::l1_density_error(s.p, exact(), s.t, -0.4, 0.4);
-        INFO("t = " << s.t << ": L1 = " << L1);
-        CHECK(L1 < bound[k]);
+        CAPTURE(s.t);
+        CHECK_ABSOLUTE(sph::l1_density_error(s.p, exact(), s.t, -0.4, 0.4), book[k], 5e-6);
     }
 }
 

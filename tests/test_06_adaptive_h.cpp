@@ -90,6 +90,21 @@ TEST_CASE("h = m/rho with grad-h terms converges where fixed h stalls, and conse
     CHECK(std::abs(sph::total_energy(run.p, run.v) - E0) < 1e-4 * E0);
 }
 
+TEST_CASE("the book's table: L1 at t = 0.2 for N = 250 ... 2000, fixed h and grad-h") {
+    // What lesson 06 prints and the book's table quotes, to three figures.
+    const auto exact = sph::exact_solution(sph::worksheet_tube, 1.4);
+    struct Row { int N; double fixed, grad_h; };
+    const Row rows[] = {{250, 1.00e-2, 5.40e-3}, {500, 7.85e-3, 2.72e-3}, {1000, 6.77e-3, 1.41e-3}, {2000, 6.25e-3, 7.64e-4}};
+    for (const auto& row : rows) {
+        CAPTURE(row.N);
+        const sph::Run f = sph::run_worksheet_tube(sph::worksheet_model(), row.N, sph::Layout::equal_spacing);
+        const sph::Run g = sph::run_worksheet_tube(sph::grad_h_model(), row.N, sph::Layout::equal_mass);
+        CHECK_QUOTED(sph::l1_density_error(f.p, exact, f.t, -0.4, 0.4), row.fixed, 3);
+        CHECK_QUOTED(sph::l1_density_error(g.p, exact, g.t, -0.4, 0.4), row.grad_h, 3);
+        if (row.N == 1000) CHECK(g.steps == 1588);
+    }
+}
+
 TEST_CASE("lesson 06's figure matches the expected one") {
     sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson06", {"lesson06_adaptive_h.png"});
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "checks.hpp"
 #include "course/worksheet_runs.hpp"
 #include "figure_check.hpp"
 #include "sph/conductivity.hpp"
@@ -50,9 +51,10 @@ TEST_CASE("heat flows from the hot side to the cold one, and the total is kept")
     CHECK(std::abs(total) < 1e-12 * scale);
 }
 
-TEST_CASE("the pressure blip at the contact: measured 4.8 % without, 0.5 % with (N = 1000)") {
-    // Bounds: without, over 3 % (the effect is there to remove); with, under
-    // the issue's 2 %, and at least five times smaller.
+TEST_CASE("the pressure blip at the contact: 4.8 % without, 0.50 % with (N = 1000), and L1 hardly moves") {
+    // The claim: without, over 3 % (the effect is there to remove); with,
+    // under 2 %, and at least five times smaller. The book's table, to the
+    // figures it quotes: blips 4.8 % and 0.50 %, L1 1.41e-3 and 1.42e-3.
     sph::Model conducting = sph::grad_h_model();
     conducting.conductivity = sph::price_conductivity;
     const sph::Run before = sph::run_worksheet_tube(sph::grad_h_model(), 1000, sph::Layout::equal_mass);
@@ -60,6 +62,11 @@ TEST_CASE("the pressure blip at the contact: measured 4.8 % without, 0.5 % with 
     CHECK(blip(before) > 0.03);
     CHECK(blip(after) < 0.02);
     CHECK(blip(after) < 0.2 * blip(before));
+    CHECK_QUOTED(blip(before), 0.048, 2);
+    CHECK_QUOTED(blip(after), 0.0050, 2);
+    const auto exact = sph::exact_solution(sph::worksheet_tube, 1.4);
+    CHECK_QUOTED(sph::l1_density_error(before.p, exact, before.t, -0.4, 0.4), 1.41e-3, 3);
+    CHECK_QUOTED(sph::l1_density_error(after.p, exact, after.t, -0.4, 0.4), 1.42e-3, 3);
 }
 
 TEST_CASE("lesson 07's figure matches the expected one") {

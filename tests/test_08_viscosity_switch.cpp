@@ -64,12 +64,19 @@ TEST_CASE("in the run, alpha_i is high at the shock and alpha_min on the plateau
         if (std::abs(x - shock) < 0.01) at_shock = std::max(at_shock, a);
         if (x > -0.05 && x < 0.1) plateau = std::max(plateau, a);
     }
-    // Measured: 0.42 at the shock, 0.100 on the plateau between the waves.
+    // The claim: high at the shock, alpha_min on the plateau, and a smaller
+    // error. The book's numbers, to the figures it quotes: alpha_i 0.42 at
+    // the shock and at most 0.102 on the plateau; L1 1.41e-3 with alpha = 1
+    // and 1.26e-3 with the switch.
     CHECK(at_shock > 0.3);
     CHECK(plateau < 0.11);
-    // Measured L1: 1.41e-3 with alpha = 1, 1.26e-3 with the switch.
-    CHECK(sph::l1_density_error(with.p, exact, with.t, -0.4, 0.4) <
-          0.95 * sph::l1_density_error(plain.p, exact, plain.t, -0.4, 0.4));
+    const double L1_plain = sph::l1_density_error(plain.p, exact, plain.t, -0.4, 0.4);
+    const double L1_with = sph::l1_density_error(with.p, exact, with.t, -0.4, 0.4);
+    CHECK(L1_with < 0.95 * L1_plain);
+    CHECK_QUOTED(at_shock, 0.42, 2);
+    CHECK_QUOTED(plateau, 0.102, 3);
+    CHECK_QUOTED(L1_plain, 1.41e-3, 3);
+    CHECK_QUOTED(L1_with, 1.26e-3, 3);
 }
 
 TEST_CASE("lesson 08's figure matches the expected one") {

@@ -52,15 +52,21 @@ TEST_CASE("lattice bias: M4 exact at whole h/dx, Wendland C2 biased high and fal
     CHECK(sph::lattice_sum<sph::WendlandC2>(4.0) - 1.0 < sph::lattice_sum<sph::WendlandC2>(3.0) - 1.0);
 }
 
-TEST_CASE("a run with Wendland C2 at h = 3 m/rho: stable, and below its measured error bound") {
-    sph::Model model = sph::grad_h_model();
-    model.kernel = sph::Kernel::wendland_c2;
-    model.h_over_dx = 3.0;   // in place of lesson 06's 1
-    const sph::Run r = sph::run_worksheet_tube(model, 500, sph::Layout::equal_mass);
+TEST_CASE("runs with Wendland C2 at h = 3 m/rho and M4 at h = m/rho: the errors the book quotes") {
+    // The book, at N = 1000 (lesson 06's run with each kernel): L1 3.87e-3
+    // with Wendland C2 at h = 3 m/rho, 1.41e-3 with M4 at h = m/rho, to
+    // three figures; and M4 the more accurate.
+    sph::Model wendland = sph::grad_h_model();
+    wendland.kernel = sph::Kernel::wendland_c2;
+    wendland.h_over_dx = 3.0;   // in place of lesson 06's 1
+    const sph::Run w = sph::run_worksheet_tube(wendland, 1000, sph::Layout::equal_mass);
+    const sph::Run m = sph::run_worksheet_tube(sph::grad_h_model(), 1000, sph::Layout::equal_mass);
     const auto exact = sph::exact_solution(sph::worksheet_tube, 1.4);
-    // Measured 3.9e-3 at N = 1000 and first-order convergence (bench): the
-    // bound is the 1/N line through that value at N = 500, 2 x 3.9e-3.
-    CHECK(sph::l1_density_error(r.p, exact, r.t, -0.4, 0.4) < 8e-3);
+    const double L1_w = sph::l1_density_error(w.p, exact, w.t, -0.4, 0.4);
+    const double L1_m = sph::l1_density_error(m.p, exact, m.t, -0.4, 0.4);
+    CHECK(L1_m < L1_w);
+    CHECK_QUOTED(L1_w, 3.87e-3, 3);
+    CHECK_QUOTED(L1_m, 1.41e-3, 3);
 }
 
 TEST_CASE("lesson 09's figure matches the expected one") {

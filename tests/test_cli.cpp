@@ -9,7 +9,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
+
+#include "checks.hpp"
+#include "plot/figure.hpp"
+#include "plot/png.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_run.hpp"
 
 namespace fs = std::filesystem;
 
@@ -36,7 +44,7 @@ std::string slurp(const fs::path& p) {
     return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-Result sph(const std::string& args) {
+Result run_sph(const std::string& args) {
     const fs::path out = work_dir() / "stdout.txt", err = work_dir() / "stderr.txt";
     const std::string command = "cd '" + work_dir().string() + "' && '" SPH_COMMAND "' " + args + " > '" +
                                 out.string() + "' 2> '" + err.string() + "' < /dev/null";
@@ -60,6 +68,35 @@ std::string scene_with(const std::string& name, const std::string& from, const s
     return p.string();
 }
 
+struct Csv {
+    std::string header;
+    std::vector<std::vector<double>> values;
+};
+
+Csv read_csv(const fs::path& p) {
+    std::ifstream in(p);
+    Csv csv;
+    std::getline(in, csv.header);
+    for (std::string line; std::getline(in, line);) {
+        std::vector<double> row;
+        std::istringstream fields(line);
+        for (std::string f; std::getline(fields, f, ',');) row.push_back(std::stod(f));
+        csv.values.push_back(row);
+    }
+    return csv;
+}
+
+// Pixels within 40 levels of a colour, in the rectangle at (x0, y0).
+long count_colour(const plot::Image& image, int x0, int y0, int width, int height, plot::Rgb colour) {
+    long n = 0;
+    for (int y = y0; y < y0 + height; ++y)
+        for (int x = x0; x < x0 + width; ++x) {
+            const auto* c = image.at(x, y);
+            n += std::abs(c[0] - colour.r) <= 40 && std::abs(c[1] - colour.g) <= 40 && std::abs(c[2] - colour.b) <= 40;
+        }
+    return n;
+}
+
 int lines(const std::string& s) {
     int n = 0;
     for (char c : s) n += c == '\n';
@@ -71,7 +108,7 @@ int lines(const std::string& s) {
 void check_rejected(const std::string& args, const std::string& expect) {
     const fs::path csv = work_dir() / "out.csv";
     std::ofstream(csv) << "old contents\n";
-    const Result r = sph(args + " --csv '" + csv.string() + "'");
+    const Result r = run_sph(args + " --csv '" + csv.string() + "'");
     INFO("sph " << args << "\nstderr: " << r.err);
     CHECK(r.status == 2);
     CHECK(lines(r.err) == 1);
@@ -84,7 +121,7 @@ void check_rejected(const std::string& args, const std::string& expect) {
 TEST_SUITE("cli") {
 
 TEST_CASE("sph run: the worksheet by default, a one-line summary") {
-    const Result r = sph("run --quiet");
+    const Result r = run_sph("run --quiet");
     CHECK(r.status == 0);
     CHECK(lines(r.out) == 1);
     CHECK(r.out.find("1006 particles modelled") != std::string::npos);
@@ -93,35 +130,86 @@ TEST_CASE("sph run: the worksheet by default, a one-line summary") {
     CHECK(r.err.empty());   // not a terminal: no progress bar
 }
 
-TEST_CASE("sph run --csv --png --out: the files, complete") {
+TEST_CASE("sph run --csv --png --out: the files, complete and right") {
     const fs::path dir = work_dir() / "runs";
-    const Result r = sph("run sod --n 100 --quiet --csv sod.csv --png sod.png --out '" + dir.string() + "'");
+    const Result r = run_sph("run sod --n 100 --quiet --csv sod.csv --png sod.png --out '" + dir.string() + "'");
     REQUIRE(r.status == 0);
-    const std::string csv = slurp(work_dir() / "sod.csv");
-    CHECK(csv.rfind("x,rho,v,eps,P,h,m,rho_exact,v_exact,P_exact,eps_exact\n", 0) == 0);
-    CHECK(lines(csv) == 101);   // header and the 100 real particles
-    CHECK(fs::file_size(work_dir() / "sod.png") > 10000);
     for (const char* f : {"sod_t0.1.csv", "sod_t0.1.png", "sod_t0.2.csv", "sod_t0.2.png", "sod_spacetime.png"})
         CHECK_MESSAGE(fs::exists(dir / f), f);
     for (const auto& e : fs::directory_iterator(work_dir()))
         CHECK_MESSAGE(e.path().string().find(".tmp.") == std::string::npos, e.path());   // no leftovers
+
+    // The CSV: the header, then the 100 real particles in order, each row
+    // eleven finite numbers, the exact columns the exact solution at the
+    // particle (%.9g: 1e-8 relative), and the density's mean distance from
+    // it the L1 error that the summary line prints (4 figures).
+    const auto rows = read_csv(work_dir() / "sod.csv");
+    REQUIRE(rows.header == "x,rho,v,eps,P,h,m,rho_exact,v_exact,P_exact,eps_exact");
+    REQUIRE(rows.values.size() == 100);
+    const sph::Scene sc = sph::load_scene("sod", {.n = 100});
+    const auto exact = sph::exact_solution(sc);
+    REQUIRE(exact.has_value());
+    double sum = 0.0, previous_x = -1e300;
+    for (const auto& row : rows.values) {
+        REQUIRE(row.size() == 11);
+        for (double v : row) REQUIRE(std::isfinite(v));
+        CHECK(row[0] > previous_x);
+        previous_x = row[0];
+        CHECK(row[1] > 0.0);
+        const sph::ExactSample e = exact->sample(row[0], 0.2);
+        CHECK_RELATIVE(row[7], e.rho, 1e-8);
+        CHECK_RELATIVE(row[9], e.p, 1e-8);
+        sum += std::abs(row[1] - row[7]);
+    }
+    const auto over_the_tube = r.out.find("over the tube");
+    REQUIRE(over_the_tube != std::string::npos);
+    const double printed = std::stod(r.out.substr(r.out.rfind(", ", over_the_tube) + 2));
+    CHECK_RELATIVE(sum / 100.0, printed, 5e-4);
+
+    // The figure: four panels of the final state, the scene and its file in
+    // the text (no folder of this machine), particles and the exact curve
+    // drawn in each panel, and the same picture as the last output time's.
+    plot::PngText text;
+    const plot::Image png = plot::read_png(work_dir() / "sod.png", &text);
+    CHECK(png.width == 1400);
+    CHECK(png.height == 1100);
+    CHECK(text["Scene"] == "sod");
+    CHECK(text["Source"] == "scenes/sod.toml");
+    for (int panel = 0; panel < 4; ++panel) {
+        const int x0 = (panel % 2) * png.width / 2, y0 = (panel / 2) * png.height / 2;
+        CAPTURE(panel);
+        CHECK(count_colour(png, x0, y0, png.width / 2, png.height / 2, plot::blue) > 200);    // the particles
+        CHECK(count_colour(png, x0, y0, png.width / 2, png.height / 2, plot::black) > 500);   // axes, text, the exact curve
+    }
+    CHECK(plot::read_png(dir / "sod_t0.2.png").rgb == png.rgb);
+    CHECK(plot::read_png(dir / "sod_t0.1.png").rgb != png.rgb);
+    // The space-time image: the density's colour map fills its plot.
+    const plot::Image spacetime = plot::read_png(dir / "sod_spacetime.png");
+    CHECK(spacetime.width == 1200);
+    CHECK(spacetime.height == 820);
+    CHECK(count_colour(spacetime, 0, 0, spacetime.width, spacetime.height, plot::viridis(0.0)) > 2000);
+    CHECK(count_colour(spacetime, 0, 0, spacetime.width, spacetime.height, plot::viridis(1.0)) > 2000);
 }
 
 TEST_CASE("sph run FILE --set: a user's scene, overridden") {
     const std::string file = scene_with("user", "n = 1000", "n = 64");
-    const Result r = sph("run '" + file + "' --set physics.alpha=0.5 --set physics.cfl=0.2 --t-end 0.05 --quiet");
+    const Result r = run_sph("run '" + file + "' --set physics.alpha=0.5 --set physics.cfl=0.2 --t-end 0.05 --quiet --png user.png");
     CHECK(r.status == 0);
     CHECK(r.out.find("64 real") != std::string::npos);
+    // The figure names the scene file, without its folder (here an absolute path).
+    plot::PngText text;
+    plot::read_png(work_dir() / "user.png", &text);
+    CHECK(text["Source"] == "user.toml");
 }
 
 TEST_CASE("sph list and sph --help") {
-    const Result l = sph("list");
+    const Result l = run_sph("list");
     CHECK(l.status == 0);
     CHECK(lines(l.out) == 10);
     for (const char* name : {"worksheet", "sod", "strong_shock", "near_vacuum", "colliding_shocks", "colliding_flows",
                              "blast_waves", "leblanc", "stationary_contact", "worksheet_accurate"})
         CHECK_MESSAGE(l.out.find(name) != std::string::npos, name);
-    const Result h = sph("--help");
+    const Result h = run_sph("--help");
     CHECK(h.status == 0);
     CHECK(h.out.find("run") != std::string::npos);
     CHECK(h.out.find("Examples") != std::string::npos);
@@ -129,7 +217,7 @@ TEST_CASE("sph list and sph --help") {
 
 TEST_CASE("a run that breaks down: exit 3, a diagnosis, the last good state written") {
     // Lesson 03's failure: the worksheet without viscosity.
-    const Result r = sph("run --set physics.alpha=0 --set physics.beta=0 --quiet --csv last.csv");
+    const Result r = run_sph("run --set physics.alpha=0 --set physics.beta=0 --quiet --csv last.csv");
     CHECK(r.status == 3);
     CHECK(r.err.find("broke down") != std::string::npos);
     CHECK(r.err.find("crossed") != std::string::npos);
@@ -138,7 +226,7 @@ TEST_CASE("a run that breaks down: exit 3, a diagnosis, the last good state writ
 }
 
 TEST_CASE("a run never hangs: the step limit stops it") {
-    const Result r = sph("run --set physics.max_steps=50 --quiet");
+    const Result r = run_sph("run --set physics.max_steps=50 --quiet");
     CHECK(r.status == 3);
     CHECK(r.err.find("step limit") != std::string::npos);
 }
@@ -182,7 +270,7 @@ TEST_CASE("bad input: an unwritable output folder") {
     check_rejected("run --png /proc/sph_figure.png", "--png /proc/sph_figure.png: cannot write in /proc");
     check_rejected("run --out /proc/sph_runs", "--out /proc/sph_runs: cannot write in /proc");
     // A --csv that names a folder is refused whoever runs it.
-    const Result r = sph("run --csv '" + work_dir().string() + "'");
+    const Result r = run_sph("run --csv '" + work_dir().string() + "'");
     CHECK(r.status == 2);
     CHECK(r.err.find("is a directory") != std::string::npos);
 }
@@ -195,18 +283,51 @@ TEST_CASE("sph bench --replot: the figure from the CSV, and a broken CSV is bad 
         "variant,N,steps,wall_median_s,wall_min_s,wall_max_s,ns_per_particle_step,L1_window,L1_tube,order\n";
     std::ofstream(csv) << header << "\"fixed h = 2 dx (the worksheet's)\",125,61,0.0001,0.0001,0.0002,11.0,0.0149,0.0119,\n"
                        << "\"fixed h = 2 dx (the worksheet's)\",250,120,0.0004,0.0003,0.0005,10.1,0.0099,0.0079,0.59\n";
-    const Result good = sph("bench --replot --out '" + dir.string() + "'");
+    const Result good = run_sph("bench --replot --out '" + dir.string() + "'");
     CHECK(good.status == 0);
-    CHECK(fs::file_size(png) > 10000);
+    // The figure: its size, and the variant's line and markers in its colour.
+    const plot::Image figure = plot::read_png(png);
+    CHECK(figure.width == 1200);
+    CHECK(figure.height == 820);
+    CHECK(count_colour(figure, 0, 0, figure.width, figure.height, plot::vermilion) > 100);
     // One row cut short: exit 2, the file and line named, the figure untouched.
     std::ofstream(csv) << header << "\"fixed h = 2 dx (the worksheet's)\",125,61\n";
     const auto before = fs::last_write_time(png);
-    const Result bad = sph("bench --replot --out '" + dir.string() + "'");
+    const Result bad = run_sph("bench --replot --out '" + dir.string() + "'");
     INFO("stderr: " << bad.err);
     CHECK(bad.status == 2);
     CHECK(lines(bad.err) == 1);
     CHECK(bad.err.find("speed_vs_error.csv:2") != std::string::npos);
     CHECK(fs::last_write_time(png) == before);
+}
+
+TEST_CASE("the committed figures name no folder of the machine that made them") {
+    // Their text chunks go into the repository: a path of this machine would
+    // make every regenerated figure differ on another checkout.
+    int figures = 0;
+    for (const auto& e : fs::directory_iterator(SPH_FIGURES_DIR)) {
+        if (e.path().extension() != ".png") continue;
+        ++figures;
+        plot::PngText text;
+        plot::read_png(e.path(), &text);
+        for (const auto& [key, value] : text) {
+            CAPTURE(e.path().filename().string());
+            CAPTURE(key);
+            CHECK(value.find(SPH_SOURCE_DIR) == std::string::npos);
+            CHECK((value.empty() || value[0] != '/'));
+        }
+    }
+    CHECK(figures > 30);
+}
+
+TEST_CASE("sph bench writes into the build tree unless told to write figures/") {
+    // The committed report is a full run; a quick one must not replace it.
+    const fs::path committed = fs::path(SPH_FIGURES_DIR) / "speed_vs_error.png";
+    const auto before = fs::last_write_time(committed);
+    const Result r = run_sph("bench --replot");   // the quickest bench command: no measuring
+    CHECK(fs::last_write_time(committed) == before);
+    if (r.status == 0) CHECK(fs::exists(fs::path(SPH_BENCH_DIR) / "speed_vs_error.png"));
+    else CHECK(r.err.find(std::string(SPH_BENCH_DIR) + "/speed_vs_error.csv") != std::string::npos);   // nothing measured there yet
 }
 
 }  // TEST_SUITE
