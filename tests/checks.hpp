@@ -25,14 +25,17 @@ inline std::string compared(double got, double want, double difference, double a
 
 }  // namespace sph::test
 
-// |got - want| <= tol |want|.
-#define CHECK_RELATIVE(got, want, tol)                                                                            \
+// |got - want| <= tol |want|, as a CHECK, or a REQUIRE that stops the test
+// case at the first failure (for checks in a loop over particles).
+#define SPH_RELATIVE_(assertion, got, want, tol)                                                                  \
     do {                                                                                                          \
         const double sph_got_ = (got), sph_want_ = (want), sph_tol_ = (tol);                                      \
         const double sph_rel_ = std::abs(sph_got_ - sph_want_) / std::abs(sph_want_);                             \
         INFO(#got " against " #want ": " << sph::test::compared(sph_got_, sph_want_, sph_rel_, sph_tol_, "relative")); \
-        CHECK(std::abs(sph_got_ - sph_want_) <= sph_tol_ * std::abs(sph_want_));                                  \
+        assertion(std::abs(sph_got_ - sph_want_) <= sph_tol_ * std::abs(sph_want_));                              \
     } while (false)
+#define CHECK_RELATIVE(got, want, tol) SPH_RELATIVE_(CHECK, got, want, tol)
+#define REQUIRE_RELATIVE(got, want, tol) SPH_RELATIVE_(REQUIRE, got, want, tol)
 
 // |got - want| <= tol.
 #define CHECK_ABSOLUTE(got, want, tol)                                                                            \
@@ -41,15 +44,6 @@ inline std::string compared(double got, double want, double difference, double a
         const double sph_abs_ = std::abs(sph_got_ - sph_want_);                                                   \
         INFO(#got " against " #want ": " << sph::test::compared(sph_got_, sph_want_, sph_abs_, sph_tol_, "absolute")); \
         CHECK(sph_abs_ <= sph_tol_);                                                                              \
-    } while (false)
-
-// The same, stopping the test case at the first failure (for checks in a loop over particles).
-#define REQUIRE_RELATIVE(got, want, tol)                                                                          \
-    do {                                                                                                          \
-        const double sph_got_ = (got), sph_want_ = (want), sph_tol_ = (tol);                                      \
-        const double sph_rel_ = std::abs(sph_got_ - sph_want_) / std::abs(sph_want_);                             \
-        INFO(#got " against " #want ": " << sph::test::compared(sph_got_, sph_want_, sph_rel_, sph_tol_, "relative")); \
-        REQUIRE(std::abs(sph_got_ - sph_want_) <= sph_tol_ * std::abs(sph_want_));                                \
     } while (false)
 
 namespace sph::test {
