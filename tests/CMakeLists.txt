@@ -56,6 +56,18 @@ foreach(source IN LISTS other_sources)
       FAIL_REGULAR_EXPRESSION "${no_case_ran}")
 endforeach()
 
+# The layers hold (label "layers"): code built against the plotting layer
+# cannot include the solver's headers, while the same file without that
+# include builds.
+foreach(check plot_includes_solver plot_alone)
+  add_library(layer_${check} OBJECT EXCLUDE_FROM_ALL layers/${check}.cpp)
+  target_link_libraries(layer_${check} PRIVATE sph_plot)
+  add_test(NAME "layers: ${check}" COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layer_${check})
+endforeach()
+set_tests_properties("layers: plot_includes_solver" PROPERTIES LABELS layers
+  PASS_REGULAR_EXPRESSION "sph/kernel.hpp: No such file or directory")
+set_tests_properties("layers: plot_alone" PROPERTIES LABELS layers)
+
 # The checks must be able to fail: the same tests against a deliberately
 # broken solver (label "perturbed").
 include(perturbations.cmake)
