@@ -113,7 +113,7 @@ function(sph_solver_library target)
 endfunction()
 sph_solver_library(sph_solver)
 
-add_library(sph_io src/io/atomic_file.cpp src/io/csv.cpp)
+add_library(sph_io src/io/atomic_file.cpp src/io/csv.cpp src/io/text.cpp)
 sph_layer(sph_io io)
 
 add_library(sph_scene src/scene/scene.cpp src/scene/scene_run.cpp)
@@ -137,10 +137,14 @@ endfunction()
 sph_course_library(sph_course sph_solver)
 
 # The `sph` command: scenes from TOML files (scenes/), run from the command line.
-add_executable(sph_command src/cli/sph.cpp src/cli/bench.cpp)
+# (The command as a library too, for the fuzz test that runs it in one process.)
+add_library(sph_cli src/cli/sph_main.cpp src/cli/bench.cpp)
+target_include_directories(sph_cli PUBLIC src/cli)
+target_link_libraries(sph_cli PUBLIC sph_scene sph_course PRIVATE CLI11::CLI11)
+target_compile_definitions(sph_cli PRIVATE SPH_BENCH_DIR="${SPH_BENCH_DIR}")
+add_executable(sph_command src/cli/main.cpp)
 set_target_properties(sph_command PROPERTIES OUTPUT_NAME sph)
-target_link_libraries(sph_command PRIVATE sph_scene sph_course CLI11::CLI11)
-target_compile_definitions(sph_command PRIVATE SPH_BENCH_DIR="${SPH_BENCH_DIR}")
+target_link_libraries(sph_command PRIVATE sph_cli)
 
 # One executable per lesson: lessons/01_kernel/main.cpp -> build/bin/lesson01_kernel,
 # linking only the layers it uses: lesson 01 the kernel and the plotter,

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "checks.hpp"
+#include "commands.hpp"
 #include "plot/figure.hpp"
 #include "plot/png.hpp"
 #include "scene/scene.hpp"
@@ -23,68 +24,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-    int status;
-    std::string out, err;
-};
-
-const fs::path& work_dir() {
-    static const fs::path d = [] {
-        // One folder per process: ctest runs the cases in parallel.
-        fs::path p = fs::path(SPH_TEST_OUTPUT_DIR) / ("cli-" + std::to_string(::getpid()));
-        fs::remove_all(p);
-        fs::create_directories(p);
-        return p;
-    }();
-    return d;
-}
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-Result run_sph(const std::string& args) {
-    const fs::path out = work_dir() / "stdout.txt", err = work_dir() / "stderr.txt";
-    const std::string command = "cd '" + work_dir().string() + "' && '" SPH_COMMAND "' " + args + " > '" +
-                                out.string() + "' 2> '" + err.string() + "' < /dev/null";
-    const int raw = std::system(command.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
-
-// A scene file in the work folder: the worksheet's, with one line replaced
-// (or added).
-std::string scene_with(const std::string& name, const std::string& from, const std::string& to) {
-    std::string text = slurp(fs::path(SPH_SOURCE_DIR) / "scenes" / "worksheet.toml");
-    if (!from.empty()) {
-        const auto at = text.find(from);
-        REQUIRE_MESSAGE(at != std::string::npos, "no '" << from << "' in worksheet.toml");
-        text.replace(at, from.size(), to);
-    } else {
-        text = to + "\n" + text;
-    }
-    const fs::path p = work_dir() / (name + ".toml");
-    std::ofstream(p) << text;
-    return p.string();
-}
-
-struct Csv {
-    std::string header;
-    std::vector<std::vector<double>> values;
-};
-
-Csv read_csv(const fs::path& p) {
-    std::ifstream in(p);
-    Csv csv;
-    std::getline(in, csv.header);
-    for (std::string line; std::getline(in, line);) {
-        std::vector<double> row;
-        std::istringstream fields(line);
-        for (std::string f; std::getline(fields, f, ',');) row.push_back(std::stod(f));
-        csv.values.push_back(row);
-    }
-    return csv;
-}
+using namespace sph::test;
 
 // Pixels within 40 levels of a colour, in the rectangle at (x0, y0).
 long count_colour(const plot::Image& image, int x0, int y0, int width, int height, plot::Rgb colour) {
@@ -97,11 +37,6 @@ long count_colour(const plot::Image& image, int x0, int y0, int width, int heigh
     return n;
 }
 
-int lines(const std::string& s) {
-    int n = 0;
-    for (char c : s) n += c == '\n';
-    return n;
-}
 
 // A bad input: exit 2, one line on stderr containing `expect`, and the
 // output file named by --csv neither created nor overwritten.
@@ -237,16 +172,16 @@ TEST_CASE("bad input: one line, exit 2, nothing written") {
     check_rejected("run '" + scene_with("unknown2", "cfl = 0.25", "cfll = 0.25") + "'", "did you mean 'physics.cfl'");
     check_rejected("run '" + scene_with("missing", "gamma = 1.4", "") + "'", "gamma: missing");
     check_rejected("run '" + scene_with("type", "gamma = 1.4", "gamma = \"air\"") + "'", "gamma: expected a number, got string");
-    check_rejected("run '" + scene_with("rho", "rho = 0.25", "rho = -0.25") + "'", "right.rho: must be > 0");
-    check_rejected("run '" + scene_with("eps", "eps = 2.5", "eps = -2.5") + "'", "left.eps: must be >= 0");
-    check_rejected("run '" + scene_with("P", "eps = 2.5", "P = -1") + "'", "left.P: must be >= 0");
+    check_rejected("run '" + scene_with("rho", "rho = 0.25", "rho = -0.25") + "'", "right.rho: must be in [1e-12, 1e+12], got -0.25");
+    check_rejected("run '" + scene_with("eps", "eps = 2.5", "eps = -2.5") + "'", "left.eps: must be in [0, 1e+12], got -2.5");
+    check_rejected("run '" + scene_with("P", "eps = 2.5", "P = -1") + "'", "left.P: must be in [0, 1e+12], got -1");
     check_rejected("run '" + scene_with("both", "eps = 2.5", "eps = 2.5, P = 1") + "'", "give P or eps, not both");
-    check_rejected("run '" + scene_with("gamma", "gamma = 1.4", "gamma = 1.0") + "'", "gamma: must be > 1");
+    check_rejected("run '" + scene_with("gamma", "gamma = 1.4", "gamma = 1.0") + "'", "gamma: must be in [1.01, 10], got 1");
     check_rejected("run '" + scene_with("small", "n = 1000", "n = 15") + "'", "n: must be in [16, 1000000]");
     check_rejected("run '" + scene_with("large", "n = 1000", "n = 1000001") + "'", "n: must be in [16, 1000000]");
-    check_rejected("run '" + scene_with("tend", "t_end = 0.2", "t_end = 0") + "'", "t_end: must be a finite number > 0");
-    check_rejected("run '" + scene_with("output", "0.127, 0.2]", "0.127, 0.3]") + "'", "outputs: 0.300000 is outside (0, t_end");
-    check_rejected("run '" + scene_with("output0", "[0.025,", "[0.0,") + "'", "outputs: 0.000000 is outside");
+    check_rejected("run '" + scene_with("tend", "t_end = 0.2", "t_end = 0") + "'", "t_end: must be a finite number in (0, 1e+06], got 0");
+    check_rejected("run '" + scene_with("output", "0.127, 0.2]", "0.127, 0.3]") + "'", "outputs: 0.3 is outside (0, t_end = 0.2]");
+    check_rejected("run '" + scene_with("output0", "[0.025,", "[0.0,") + "'", "outputs: 0 is outside");
     check_rejected("run '" + scene_with("cfl", "cfl = 0.25", "cfl = 1.5") + "'", "physics.cfl: must be in (0, 1]");
     check_rejected("run '" + scene_with("cfl0", "cfl = 0.25", "cfl = 0") + "'", "physics.cfl: must be in (0, 1]");
     check_rejected("run '" + scene_with("domain", "[-0.5, 0.5]", "[0.5, -0.5]") + "'", "domain: x_min must be < x_max");
@@ -260,7 +195,7 @@ TEST_CASE("bad input: one line, exit 2, nothing written") {
     check_rejected("run --set physics.alhpa=1", "did you mean 'physics.alpha'");
     check_rejected("run --set physics.cfl=2", "--set physics.cfl=2: physics.cfl: must be in (0, 1]");
     check_rejected("run --n 8", "--n: must be in [16, 1000000]");
-    check_rejected("run --t-end -1", "--t-end: must be a finite number > 0");
+    check_rejected("run --t-end -1", "--t-end: must be a finite number in (0, 1e+06], got -1");
     check_rejected("run --png /no/such/dir/x.png", "--png /no/such/dir/x.png: no such directory");
     check_rejected("run --bogus", "sph: error: The following argument was not expected: --bogus");
 }

@@ -3,12 +3,16 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
+#include "io/text.hpp"
 #include "sph/riemann.hpp"
 
 namespace sph {
@@ -56,35 +60,46 @@ class Source {
 public:
     Source(std::string file, toml::table table) : file_(std::move(file)), table_(std::move(table)) {}
 
+    // KEY=VALUE, VALUE in TOML syntax (a bare word is a string). A table,
+    // --set 'left={rho=5, P=1}', replaces the file's whole table.
     void add_override(const std::string& assignment) {
+        const std::string shown = "--set " + printable(assignment);
         const auto eq = assignment.find('=');
         if (eq == std::string::npos || eq == 0)
-            throw SceneError("--set " + assignment + ": expected KEY=VALUE, e.g. --set physics.alpha=0.5");
+            throw SceneError(shown + ": expected KEY=VALUE, e.g. --set physics.alpha=0.5");
         const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
-        check_known(key, "--set " + assignment);
+        check_known(key, shown);
         toml::table parsed;
         try {
             parsed = toml::parse("value = " + value);
         } catch (const toml::parse_error& e) {
             // Bare words are strings: --set layout=equal_mass.
             try {
+                if (value.find_first_of("\"\\\n\r") != std::string::npos) throw;
                 parsed = toml::parse("value = \"" + value + "\"");
             } catch (const toml::parse_error&) {
-                throw SceneError("--set " + assignment + ": the value is not a TOML value: " +
-                                 std::string(e.description()));
+                throw SceneError(shown + ": the value is not a TOML value: " + std::string(e.description()));
             }
         }
+        if (const toml::table* t = parsed.get("value")->as_table())
+            for (auto&& [k, node] : *t) {
+                (void)node;
+                check_known(key + "." + std::string(k.str()), shown);
+            }
         overrides_[key] = {assignment, std::move(parsed)};
     }
 
-    // The node at a dotted key, or null.
+    // The node at a dotted key, or null: from a --set of the key, or of the
+    // table it is in, or else from the file.
     const toml::node* get(const std::string& key) const {
         if (auto it = overrides_.find(key); it != overrides_.end()) return it->second.table.get("value");
+        if (const Override* o = table_override(key)) return o->table.get("value")->as_table()->get(key.substr(key.find('.') + 1));
         return table_.at_path(key).node();
     }
 
     std::string where(const std::string& key) const {
-        if (auto it = overrides_.find(key); it != overrides_.end()) return "--set " + it->second.assignment;
+        if (auto it = overrides_.find(key); it != overrides_.end()) return "--set " + printable(it->second.assignment);
+        if (const Override* o = table_override(key)) return "--set " + printable(o->assignment);
         if (const toml::node* n = table_.at_path(key).node(); n && n->source().begin.line)
             return file_ + ":" + std::to_string(n->source().begin.line);
         return file_;
@@ -116,7 +131,7 @@ private:
         const std::string head = key.substr(0, dot);
         if (std::find(top_keys.begin(), top_keys.end(), head) == top_keys.end()) {
             const std::string guess = nearest(head, top_keys);
-            throw SceneError(where + ": unknown key '" + head + "'" +
+            throw SceneError(where + ": unknown key '" + printable(head) + "'" +
                              (guess.empty() ? "; known keys: " + join(top_keys) : " (did you mean '" + guess + "'?)"));
         }
         if (dot == std::string::npos) return;
@@ -124,10 +139,11 @@ private:
         const auto& allowed = head == "physics" ? physics_keys
                               : (head == "left" || head == "right" || head == "middle") ? state_keys
                                                                                          : std::vector<std::string>{};
-        if (allowed.empty()) throw SceneError(where + ": '" + head + "' has no sub-keys, so '" + key + "' is unknown");
+        if (allowed.empty())
+            throw SceneError(where + ": '" + head + "' has no sub-keys, so '" + printable(key) + "' is unknown");
         if (std::find(allowed.begin(), allowed.end(), tail) == allowed.end()) {
             const std::string guess = nearest(tail, allowed);
-            throw SceneError(where + ": unknown key '" + key + "'" +
+            throw SceneError(where + ": unknown key '" + printable(key) + "'" +
                              (guess.empty() ? "; " + head + " takes " + join(allowed)
                                             : " (did you mean '" + head + "." + guess + "'?)"));
         }
@@ -137,6 +153,14 @@ private:
         std::string assignment;
         toml::table table;
     };
+    // The --set that gave the whole table a dotted key is in, if one did.
+    const Override* table_override(const std::string& key) const {
+        const auto dot = key.find('.');
+        if (dot == std::string::npos) return nullptr;
+        const auto it = overrides_.find(key.substr(0, dot));
+        if (it == overrides_.end() || !it->second.table.get("value")->is_table()) return nullptr;
+        return &it->second;
+    }
     std::string file_;
     toml::table table_;
     std::map<std::string, Override> overrides_;
@@ -157,7 +181,15 @@ double number(const Source& s, const std::string& key, const std::optional<doubl
     }
     if (!n->is_number()) s.fail(key, "expected a number, got " + type_name(*n));
     const double v = n->value<double>().value();
-    if (!std::isfinite(v)) s.fail(key, "expected a finite number, got " + std::to_string(v));
+    if (!std::isfinite(v)) s.fail(key, "expected a finite number, got " + shortest(v));
+    return v;
+}
+
+// A number in [lo, hi] (or (lo, hi] when lo is open); the message names the range.
+double ranged(const Source& s, const std::string& key, double v, double lo, double hi, bool lo_open = false) {
+    if (lo_open ? !(v > lo && v <= hi) : !(v >= lo && v <= hi))
+        s.fail(key, "must be in " + std::string(lo_open ? "(" : "[") + shortest(lo) + ", " + shortest(hi) + "], got " +
+                        shortest(v));
     return v;
 }
 
@@ -180,28 +212,49 @@ E choice(const Source& s, const std::string& key, const std::vector<std::pair<st
         if (v == name) return e;
         names.push_back("\"" + name + "\"");
     }
-    s.fail(key, "\"" + v + "\" is not one of " + join(names));
+    s.fail(key, "\"" + printable(v) + "\" is not one of " + join(names));
 }
+
+// What the solver is built for, in any units: densities, pressures and
+// energies within 24 decades, speeds up to 1e6, lengths and times up to 1e6.
+// Beyond them sums and sound speeds overflow or lose all their digits.
+constexpr double rho_range[] = {1e-12, 1e12};
+constexpr double P_max = 1e12, eps_max = 1e12, v_max = 1e6, x_max_size = 1e6, t_max = 1e6;
+// gamma: nearer 1 the exact solution's 2 / (gamma - 1) terms lose their digits.
+constexpr double gamma_range[] = {1.01, 10.0};
 
 GasState state(const Source& s, const std::string& side, double gamma) {
     const toml::node* t = s.get(side);
     if (!t) s.fail(side, "missing: expected a table { rho = .., v = .., P = .. } (or eps instead of P)");
     if (!t->is_table()) s.fail(side, "expected a table { rho = .., v = .., P = .. }");
     GasState g{};
-    g.rho = number(s, side + ".rho");
-    if (!(g.rho > 0.0)) s.fail(side + ".rho", "must be > 0, got " + std::to_string(g.rho));
-    g.v = number(s, side + ".v", 0.0);
+    g.rho = ranged(s, side + ".rho", number(s, side + ".rho"), rho_range[0], rho_range[1]);
+    g.v = ranged(s, side + ".v", number(s, side + ".v", 0.0), -v_max, v_max);
     const bool has_P = s.get(side + ".P"), has_eps = s.get(side + ".eps");
     if (has_P == has_eps) s.fail(side, has_P ? "give P or eps, not both" : "missing: expected P or eps");
     if (has_P) {
-        const double P = number(s, side + ".P");
-        if (P < 0.0) s.fail(side + ".P", "must be >= 0, got " + std::to_string(P));
+        const double P = ranged(s, side + ".P", number(s, side + ".P"), 0.0, P_max);
         g.eps = P / ((gamma - 1.0) * g.rho);
     } else {
-        g.eps = number(s, side + ".eps");
-        if (g.eps < 0.0) s.fail(side + ".eps", "must be >= 0, got " + std::to_string(g.eps));
+        g.eps = ranged(s, side + ".eps", number(s, side + ".eps"), 0.0, eps_max);
     }
     return g;
+}
+
+// A scene's name names its output files: a plain file-name stem, so that no
+// output lands outside the folder it is written into, or on another's name.
+void check_name(const Source& s, const std::string& name) {
+    constexpr std::size_t longest = 64;
+    const auto allowed = [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+               c == '.';
+    };
+    const bool ok = !name.empty() && name.size() <= longest && std::all_of(name.begin(), name.end(), allowed) &&
+                    name.front() != '.' && name.front() != '-';
+    if (!ok)
+        s.fail("name", "must be a plain file name: 1 to " + std::to_string(longest) +
+                           " letters, digits, '_', '-' or '.', not starting with '.' or '-'; got \"" +
+                           printable(name.size() > 80 ? name.substr(0, 80) + "..." : name) + "\"");
 }
 
 std::filesystem::path preset_path(const std::string& name) { return std::filesystem::path(SPH_SCENES_DIR) / (name + ".toml"); }
@@ -213,14 +266,24 @@ bool looks_like_path(const std::string& s) {
 // --- Parsing: the file, every key known, and the --set overrides on top.
 
 Source parse(const std::filesystem::path& path, const std::vector<std::string>& set) {
-    const std::string file = path.string();
-    if (!std::filesystem::is_regular_file(path)) throw SceneError(file + ": no such scene file");
+    const std::string file = printable(path.string());
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (!std::filesystem::exists(status)) throw SceneError(file + ": no such scene file");
+    if (std::filesystem::is_directory(status)) throw SceneError(file + ": is a directory, not a scene file");
+    if (!std::filesystem::is_regular_file(status)) throw SceneError(file + ": is not a regular file, so not a scene file");
+    constexpr std::uintmax_t largest = 1 << 20;   // a scene is a few dozen lines
+    if (std::filesystem::file_size(path, ec) > largest) throw SceneError(file + ": over 1 MiB, too large for a scene file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SceneError(file + ": cannot be read: " + std::strerror(errno));
+    const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw SceneError(file + ": cannot be read: " + std::strerror(errno));
     toml::table table;
     try {
-        table = toml::parse_file(file);
+        table = toml::parse(content, path.string());
     } catch (const toml::parse_error& e) {
         throw SceneError(file + ":" + std::to_string(e.source().begin.line) + ": malformed TOML: " +
-                         std::string(e.description()));
+                         printable(e.description()));
     }
     Source s(file, std::move(table));
     s.check_file_keys();
@@ -232,27 +295,26 @@ Source parse(const std::filesystem::path& path, const std::vector<std::string>& 
 
 double read_t_end(const Source& s, const SceneOverrides& overrides) {
     const double t_end = overrides.t_end ? *overrides.t_end : number(s, "t_end");
-    if (!(t_end > 0.0) || !std::isfinite(t_end))
+    if (!(t_end > 0.0 && t_end <= t_max))
         throw SceneError((overrides.t_end ? std::string("--t-end") : s.where("t_end") + ": t_end") +
-                         ": must be a finite number > 0, got " + std::to_string(t_end));
+                         ": must be a finite number in (0, " + shortest(t_max) + "], got " + shortest(t_end));
     return t_end;
 }
 
 int read_n(const Source& s, const SceneOverrides& overrides) {
-    int n = 0;
+    std::int64_t n = 0;
     if (overrides.n) {
         n = *overrides.n;
     } else {
         const toml::node* node = s.get("n");
         if (!node) s.fail("n", "missing: expected an integer number of particles");
-        if (!node->is_integer()) s.fail("n", "expected an integer");
-        const auto v = node->value<std::int64_t>().value();
-        n = int(std::clamp<std::int64_t>(v, -1, std::int64_t(max_particles) + 1));
+        if (!node->is_integer()) s.fail("n", "expected an integer, got " + type_name(*node));
+        n = node->value<std::int64_t>().value();
     }
     if (n < 16 || n > max_particles)
         throw SceneError((overrides.n ? std::string("--n") : s.where("n") + ": n") + ": must be in [16, " +
                          std::to_string(max_particles) + "], got " + std::to_string(n));
-    return n;
+    return int(n);
 }
 
 // The states, the interfaces, the domain (or "auto") and the layout.
@@ -261,8 +323,8 @@ bool read_tube(const Source& s, double gamma, Scene& sc) {
     sc.left = state(s, "left", gamma);
     sc.right = state(s, "right", gamma);
     if (s.get("middle")) sc.middle = state(s, "middle", gamma);
-    sc.x0 = number(s, "x0");
-    if (s.get("x1")) sc.x1 = number(s, "x1");
+    sc.x0 = ranged(s, "x0", number(s, "x0"), -x_max_size, x_max_size);
+    if (s.get("x1")) sc.x1 = ranged(s, "x1", number(s, "x1"), -x_max_size, x_max_size);
     if (sc.middle.has_value() != sc.x1.has_value())
         s.fail(sc.middle ? "middle" : "x1", "a middle state needs both 'middle' and its right edge 'x1'");
 
@@ -277,6 +339,8 @@ bool read_tube(const Source& s, double gamma, Scene& sc) {
         sc.x_max = (*a)[1].value<double>().value();
         if (!std::isfinite(sc.x_min) || !std::isfinite(sc.x_max)) s.fail("domain", "expected finite numbers");
         if (!(sc.x_min < sc.x_max)) s.fail("domain", "x_min must be < x_max");
+        if (!(std::abs(sc.x_min) <= x_max_size && std::abs(sc.x_max) <= x_max_size))
+            s.fail("domain", "the ends must lie in [" + shortest(-x_max_size) + ", " + shortest(x_max_size) + "]");
     } else {
         s.fail("domain", "expected [x_min, x_max] (two numbers) or \"auto\"");
     }
@@ -293,42 +357,38 @@ Model read_model(const Source& s, double gamma) {
         s, "boundary", {{"fixed", Boundary::fixed}, {"reflecting", Boundary::reflecting}, {"periodic", Boundary::periodic}},
         Boundary::fixed);
     if (const toml::node* p = s.get("physics"); p && !p->is_table()) s.fail("physics", "expected a table");
-    m.viscosity.alpha = number(s, "physics.alpha", m.viscosity.alpha);
-    m.viscosity.beta = number(s, "physics.beta", m.viscosity.beta);
-    if (m.viscosity.alpha < 0.0) s.fail("physics.alpha", "must be >= 0");
-    if (m.viscosity.beta < 0.0) s.fail("physics.beta", "must be >= 0");
-    m.cfl = number(s, "physics.cfl", m.cfl);
-    if (!(m.cfl > 0.0 && m.cfl <= 1.0)) s.fail("physics.cfl", "must be in (0, 1], got " + std::to_string(m.cfl));
-    m.h_over_dx = number(s, "physics.h_over_dx", m.h_over_dx);
-    if (!(m.h_over_dx >= 0.5 && m.h_over_dx <= 10.0))
-        s.fail("physics.h_over_dx", "must be in [0.5, 10], got " + std::to_string(m.h_over_dx));
+    m.viscosity.alpha = ranged(s, "physics.alpha", number(s, "physics.alpha", m.viscosity.alpha), 0.0, 10.0);
+    m.viscosity.beta = ranged(s, "physics.beta", number(s, "physics.beta", m.viscosity.beta), 0.0, 20.0);
+    m.cfl = ranged(s, "physics.cfl", number(s, "physics.cfl", m.cfl), 0.0, 1.0, true);
     m.time_step = choice<TimeStep>(s, "physics.timestep", {{"sound", TimeStep::sound}, {"signal", TimeStep::signal}},
                                    m.time_step);
     m.energy = choice<EnergyEquation>(s, "physics.energy",
                                       {{"pdv", EnergyEquation::pdv}, {"symmetric", EnergyEquation::symmetric}}, m.energy);
     if (const toml::node* n = s.get("physics.max_steps")) {
-        if (!n->is_integer()) s.fail("physics.max_steps", "expected an integer");
-        m.max_steps = long(n->value<std::int64_t>().value());
-        if (m.max_steps < 1) s.fail("physics.max_steps", "must be >= 1");
+        if (!n->is_integer()) s.fail("physics.max_steps", "expected an integer, got " + type_name(*n));
+        const std::int64_t steps = n->value<std::int64_t>().value();
+        if (steps < 1 || steps > 1'000'000'000)
+            s.fail("physics.max_steps", "must be in [1, 1000000000], got " + std::to_string(steps));
+        m.max_steps = long(steps);
     }
     m.smoothing = choice<Smoothing>(s, "physics.smoothing",
                                     {{"adaptive", Smoothing::adaptive}, {"lagged", Smoothing::lagged},
                                      {"fixed", Smoothing::fixed}, {"grad_h", Smoothing::grad_h}},
                                     m.smoothing);
-    m.conductivity.alpha_u = number(s, "physics.conductivity", m.conductivity.alpha_u);
-    if (!(m.conductivity.alpha_u >= 0.0 && m.conductivity.alpha_u <= 10.0))
-        s.fail("physics.conductivity", "must be in [0, 10], got " + std::to_string(m.conductivity.alpha_u));
+    // Where h follows the density, h = h_over_dx m/rho has no solution below
+    // the kernel's own share of the sum (m W(0, h): 2/3 m/h for M4); 1 leaves room.
+    const double h_lo = m.smoothing == Smoothing::fixed ? 0.5 : 1.0;
+    m.h_over_dx = ranged(s, "physics.h_over_dx", number(s, "physics.h_over_dx", m.h_over_dx), h_lo, 10.0);
+    m.conductivity.alpha_u =
+        ranged(s, "physics.conductivity", number(s, "physics.conductivity", m.conductivity.alpha_u), 0.0, 10.0);
     if (const toml::node* b = s.get("physics.viscosity_switch")) {
-        if (!b->is_boolean()) s.fail("physics.viscosity_switch", "expected true or false");
+        if (!b->is_boolean()) s.fail("physics.viscosity_switch", "expected true or false, got " + type_name(*b));
         m.viscosity_switch.on = b->value<bool>().value();
     }
     m.viscosity_switch.alpha_min = number(s, "physics.alpha_min", m.viscosity_switch.alpha_min);
-    if (m.viscosity_switch.on && !(m.viscosity_switch.alpha_min >= 0.0 && m.viscosity_switch.alpha_min <= m.viscosity.alpha))
-        s.fail("physics.alpha_min", "must be in [0, physics.alpha = " + std::to_string(m.viscosity.alpha) + "], got " +
-                                        std::to_string(m.viscosity_switch.alpha_min));
-    m.viscosity_switch.sigma = number(s, "physics.sigma", m.viscosity_switch.sigma);
-    if (!(m.viscosity_switch.sigma > 0.0 && m.viscosity_switch.sigma <= 10.0))
-        s.fail("physics.sigma", "must be in (0, 10], got " + std::to_string(m.viscosity_switch.sigma));
+    if (m.viscosity_switch.on)
+        ranged(s, "physics.alpha_min", m.viscosity_switch.alpha_min, 0.0, m.viscosity.alpha);
+    m.viscosity_switch.sigma = ranged(s, "physics.sigma", number(s, "physics.sigma", m.viscosity_switch.sigma), 0.0, 10.0, true);
     m.kernel = choice<Kernel>(s, "physics.kernel", {{"m4", Kernel::m4}, {"wendland_c2", Kernel::wendland_c2}}, m.kernel);
     return m;
 }
@@ -365,7 +425,7 @@ void read_outputs(const Source& s, const SceneOverrides& overrides, Scene& sc) {
             if (!std::isfinite(t)) s.fail("outputs", "expected finite numbers");
             if (overrides.t_end && t > sc.t_end) continue;   // cut short by --t-end
             if (!(t > 0.0 && t <= sc.t_end))
-                s.fail("outputs", std::to_string(t) + " is outside (0, t_end = " + std::to_string(sc.t_end) + "]");
+                s.fail("outputs", shortest(t) + " is outside (0, t_end = " + shortest(sc.t_end) + "]");
             sc.outputs.push_back(t);
         }
     }
@@ -412,7 +472,7 @@ Scene load_scene(const std::string& name_or_path, const SceneOverrides& override
             std::vector<std::string> names;
             for (const auto& [n, d] : list_presets()) names.push_back(n);
             const std::string guess = nearest(name_or_path, names);
-            throw SceneError("unknown preset '" + name_or_path + "'" +
+            throw SceneError("unknown preset '" + printable(name_or_path) + "'" +
                              (guess.empty() ? "" : " (did you mean '" + guess + "'?)") + "; presets: " + join(names) +
                              "; or give the path of a .toml file");
         }
@@ -422,9 +482,9 @@ Scene load_scene(const std::string& name_or_path, const SceneOverrides& override
     Scene sc;
     sc.source = preset ? "scenes/" + name_or_path + ".toml" : path.filename().string();
     sc.name = text(s, "name");
+    check_name(s, sc.name);
     sc.description = text(s, "description", std::string());
-    const double gamma = number(s, "gamma");
-    if (!(gamma > 1.0)) s.fail("gamma", "must be > 1, got " + std::to_string(gamma));
+    const double gamma = ranged(s, "gamma", number(s, "gamma"), gamma_range[0], gamma_range[1]);
     sc.t_end = read_t_end(s, overrides);
     sc.n = read_n(s, overrides);
     const bool auto_domain = read_tube(s, gamma, sc);
@@ -432,8 +492,26 @@ Scene load_scene(const std::string& name_or_path, const SceneOverrides& override
     sc.model.dt_min = 1e-12 * sc.t_end;   // a step this short means the run has stalled
     if (auto_domain) size_domain_from_waves(s, sc);
     if (!(sc.x0 > sc.x_min && sc.x0 < sc.x_max))
-        s.fail("x0", "must lie inside the domain (" + std::to_string(sc.x_min) + ", " + std::to_string(sc.x_max) + ")");
+        s.fail("x0", "must lie inside the domain (" + shortest(sc.x_min) + ", " + shortest(sc.x_max) + ")");
     if (sc.x1 && !(*sc.x1 > sc.x0 && *sc.x1 < sc.x_max)) s.fail("x1", "must lie between x0 and x_max");
+    // The particles must be told apart: their spacing well above the
+    // rounding of their positions.
+    const double size = std::max({1.0, std::abs(sc.x_min), std::abs(sc.x_max)});
+    if (!((sc.x_max - sc.x_min) / sc.n > 1e-9 * size))
+        s.fail("domain", "too narrow for " + std::to_string(sc.n) + " particles: their spacing would be " +
+                             shortest((sc.x_max - sc.x_min) / sc.n) + ", below 1e-9 of the positions' size " +
+                             shortest(size));
+    // The exact solution of two states is part of the run (its error and its
+    // figure): states for which it cannot be found are refused here.
+    if (sc.has_exact_solution()) {
+        try {
+            exact_solution(sc.tube(), gamma);
+        } catch (const std::domain_error&) {
+            // vacuum: a run without an exact solution
+        } catch (const std::exception& e) {
+            s.fail("left", std::string("with the right state: ") + e.what());
+        }
+    }
     read_outputs(s, overrides, sc);
     return sc;
 }

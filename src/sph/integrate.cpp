@@ -139,7 +139,7 @@ Run run_symplectic_euler(const Particles& start, const Model& model, double dt, 
     for (; run.steps < steps; ++run.steps) {
         if (auto why = symplectic_euler_step(p, model, pairs, dt)) {
             char when[64];
-            std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.5f: ", run.steps + 1, run.t + dt);
+            std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.6g: ", run.steps + 1, run.t + dt);
             run.stopped = when + *why;
             break;
         }

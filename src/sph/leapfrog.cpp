@@ -68,7 +68,11 @@ std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs
     drift_boundary_particles(p, model, dt);
     try {
         update_density(p, model, pairs);
-    } catch (const std::runtime_error&) {   // particles out of order: breakdown() says which
+    } catch (const std::runtime_error& e) {
+        // Particles out of order (breakdown() names them), or no smoothing
+        // length found for one (the solve names it).
+        if (auto why = breakdown(p, model.threads)) return why;
+        return std::string(e.what());
     }
     return breakdown(p, model.threads);
 }
@@ -84,9 +88,11 @@ std::optional<std::string> advance_to(Particles& p, const Model& model, Pairs& p
     Particles last_good = p;
     double t_good = clock.t;
     while (clock.t < t_out) {
-        if (clock.steps >= model.max_steps)
-            return "stopped at t = " + std::to_string(clock.t) + " after " + std::to_string(clock.steps) +
-                   " steps (the step limit)";
+        if (clock.steps >= model.max_steps) {
+            char why[160];
+            std::snprintf(why, sizeof why, "stopped at t = %.6g after %ld steps (the step limit)", clock.t, clock.steps);
+            return std::string(why);
+        }
         clock.dt_old = model.time_step == TimeStep::signal
                            ? signal_time_step(p, pairs, p.v, model.cfl)
                            : worksheet_time_step(p, model.cfl, clock.dt_old, model.threads);
@@ -100,7 +106,7 @@ std::optional<std::string> advance_to(Particles& p, const Model& model, Pairs& p
         const double dt = lands ? t_out - clock.t : clock.dt_old;   // the last step lands on t_out
         if (auto why = leapfrog_step(p, model, pairs, dt)) {
             char when[160];
-            std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.5f (last good state: t = %.5f): ",
+            std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.6g (last good state: t = %.6g): ",
                           clock.steps + 1, clock.t + dt, t_good);
             p = last_good;
             clock.t = t_good;
@@ -129,7 +135,13 @@ Run run_leapfrog(const Particles& start, const Model& model, const std::vector<d
     Run run;
     run.p = start;
     Pairs pairs;
-    update_density(run.p, model, pairs);
+    try {
+        update_density(run.p, model, pairs);
+    } catch (const std::runtime_error& e) {   // the start itself: no smoothing length, particles out of order
+        run.stopped = std::string("at t = 0: ") + e.what();
+        run.v = run.p.v;
+        return run;
+    }
     if (model.viscosity_switch.on) start_viscosity_switch(run.p, model);
     LeapFrog clock;
     auto step_seen = [&](const Particles& q, const LeapFrog& c) {

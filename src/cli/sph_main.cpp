@@ -20,8 +20,11 @@
 #include <vector>
 
 #include "bench.hpp"
+#include "sph_main.hpp"
 #include "plot/figure.hpp"
 #include "course/figures.hpp"
+#include "io/atomic_file.hpp"
+#include "io/text.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_run.hpp"
 #include "sph/errors.hpp"
@@ -46,21 +49,34 @@ bool can_create_in(const fs::path& dir) {
     return true;
 }
 
+// An output file: its folder exists and takes new files, and what is there
+// now, if anything, is a regular file that the output may replace.
 void check_writable_file(const std::string& flag, const std::string& path) {
     const fs::path p(path);
+    const std::string shown = flag + " " + sph::printable(path);
     const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-    if (fs::is_directory(p)) throw BadInput(flag + " " + path + ": is a directory, expected a file name");
-    if (!fs::is_directory(dir)) throw BadInput(flag + " " + path + ": no such directory " + dir.string());
-    if (!can_create_in(dir)) throw BadInput(flag + " " + path + ": cannot write in " + dir.string());
+    if (p.filename().empty()) throw BadInput(shown + ": expected a file name, not a folder");
+    if (const auto why = sph::not_replaceable(p)) throw BadInput(shown + ": " + *why);
+    if (!fs::is_directory(dir)) throw BadInput(shown + ": no such directory " + sph::printable(dir.string()));
+    if (!can_create_in(dir)) throw BadInput(shown + ": cannot write in " + sph::printable(dir.string()));
 }
 
 void check_writable_dir(const std::string& flag, const std::string& path) {
     const fs::path p(path);
-    if (fs::exists(p) && !fs::is_directory(p)) throw BadInput(flag + " " + path + ": exists and is not a directory");
+    const std::string shown = flag + " " + sph::printable(path);
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(p, ec)) && !fs::is_directory(p, ec)) throw BadInput(shown + ": exists and is not a directory");
     fs::path existing = p;   // the nearest folder that exists must accept new entries
-    while (!existing.empty() && !fs::exists(existing)) existing = existing.parent_path();
+    while (!existing.empty() && !fs::exists(existing, ec)) existing = existing.parent_path();
     if (existing.empty()) existing = ".";
-    if (!can_create_in(existing)) throw BadInput(flag + " " + path + ": cannot write in " + existing.string());
+    if (!can_create_in(existing)) throw BadInput(shown + ": cannot write in " + sph::printable(existing.string()));
+}
+
+// Two output paths that name the same file (the folders need not exist yet).
+bool same_file(const fs::path& a, const fs::path& b) {
+    std::error_code ec;
+    const fs::path ca = fs::weakly_canonical(fs::absolute(a, ec), ec), cb = fs::weakly_canonical(fs::absolute(b, ec), ec);
+    return !ca.empty() && ca == cb;
 }
 
 // Progress on stderr: a bar, the simulated time and an estimate of the time
@@ -143,9 +159,7 @@ private:
 void four_panels(const sph::Scene& sc, const sph::Run& run, const sph::ExactRiemann* exact, const fs::path& png,
                  const std::string& note) {
     plot::Figure fig(1400, 1100, 2);
-    char title[200];
-    std::snprintf(title, sizeof title, "%s at t = %.4g%s", sc.name.c_str(), run.t, note.c_str());
-    fig.title = title;
+    fig.title = sph::printf_string("%s at t = %.4g%s", sc.name.c_str(), run.t, note.c_str());
     fig.metadata = {{"Scene", sc.name}, {"Source", sc.source},
                     {"Parameters", "n=" + std::to_string(sc.n) + " alpha=" + std::to_string(sc.model.viscosity.alpha) +
                                        " beta=" + std::to_string(sc.model.viscosity.beta) + " cfl=" +
@@ -163,10 +177,16 @@ void four_panels(const sph::Scene& sc, const sph::Run& run, const sph::ExactRiem
     plot::save_png(fig, png);
 }
 
-std::string time_tag(double t) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "t%.6g", t);
-    return buf;
+// Each time as it goes into file names, t0.025, with as many significant
+// figures as it takes (6 at least) for no two times to share a name.
+std::vector<std::string> time_tags(const std::vector<double>& times) {
+    for (int figures = 6;; ++figures) {
+        std::vector<std::string> tags;
+        for (double t : times) tags.push_back(sph::printf_string("t%.*g", figures, t));
+        std::vector<std::string> sorted = tags;
+        std::sort(sorted.begin(), sorted.end());
+        if (std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end() || figures == 17) return tags;
+    }
 }
 
 // Runs a command; an error becomes one line on stderr and its exit status:
@@ -176,13 +196,13 @@ int exit_status_of(Command command) {
     try {
         return command();
     } catch (const sph::SceneError& e) {
-        std::fprintf(stderr, "sph: error: %s\n", e.what());
+        std::fprintf(stderr, "sph: error: %s\n", sph::printable(e.what()).c_str());
         return 2;
     } catch (const BadInput& e) {
-        std::fprintf(stderr, "sph: error: %s\n", e.what());
+        std::fprintf(stderr, "sph: error: %s\n", sph::printable(e.what()).c_str());
         return 2;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "sph: error: %s\n", e.what());
+        std::fprintf(stderr, "sph: error: %s\n", sph::printable(e.what()).c_str());
         return 1;
     }
 }
@@ -191,6 +211,27 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
                 const std::string& csv, const std::string& png, bool quiet, int threads) {
     sph::Scene sc = sph::load_scene(scene_name, overrides);
     sc.model.threads = threads;
+    // Every output its own file: --csv and --png apart, and neither one of
+    // the folder's; then each writable.
+    const std::vector<std::string> tags = time_tags(sc.outputs);
+    const std::string stem = (fs::path(out_dir) / sc.name).string();
+    std::vector<fs::path> planned;
+    if (!out_dir.empty()) {
+        for (const auto& tag : tags) {
+            planned.push_back(stem + "_" + tag + ".csv");
+            planned.push_back(stem + "_" + tag + ".png");
+        }
+        planned.push_back(stem + "_spacetime.png");
+        for (const auto& p : planned)
+            if (const auto why = sph::not_replaceable(p))
+                throw BadInput("--out " + sph::printable(out_dir) + ": " + sph::printable(p.string()) + " " + *why);
+    }
+    if (!csv.empty() && !png.empty() && same_file(csv, png))
+        throw BadInput("--csv " + sph::printable(csv) + " and --png " + sph::printable(png) + ": the same file");
+    for (const auto& [flag, file] : {std::pair<std::string, std::string>{"--csv", csv}, {"--png", png}})
+        for (const auto& p : planned)
+            if (!file.empty() && same_file(file, p))
+                throw BadInput(flag + " " + sph::printable(file) + ": the same file as one of --out's");
     if (!csv.empty()) check_writable_file("--csv", csv);
     if (!png.empty()) check_writable_file("--png", png);
     if (!out_dir.empty()) check_writable_dir("--out", out_dir);
@@ -201,11 +242,12 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
     Progress progress(sc.t_end, !quiet);
     SpaceTime spacetime(sc);
     const bool recording = !out_dir.empty();
-    const std::string stem = (fs::path(out_dir) / sc.name).string();
+    std::size_t output = 0;
     auto at_output = [&](const sph::Run& r) {
+        const std::string tag = tags.at(output++);
         if (out_dir.empty()) return;
-        sph::write_snapshot_csv(stem + "_" + time_tag(r.t) + ".csv", r.p, r.v, ex, r.t);
-        four_panels(sc, r, ex, stem + "_" + time_tag(r.t) + ".png", "");
+        sph::write_snapshot_csv(stem + "_" + tag + ".csv", r.p, r.v, ex, r.t);
+        four_panels(sc, r, ex, stem + "_" + tag + ".png", "");
     };
     auto after_step = [&](const sph::Particles& p, double t) {
         progress.update(t);
@@ -217,8 +259,9 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
 
     const std::string note = run.stopped ? " (last good state)" : "";
     if (run.stopped && !out_dir.empty()) {
-        sph::write_snapshot_csv(stem + "_" + time_tag(run.t) + "_last_good.csv", run.p, run.v, ex, run.t);
-        four_panels(sc, run, ex, stem + "_" + time_tag(run.t) + "_last_good.png", note);
+        const std::string tag = sph::printf_string("t%.9g", run.t);
+        sph::write_snapshot_csv(stem + "_" + tag + "_last_good.csv", run.p, run.v, ex, run.t);
+        four_panels(sc, run, ex, stem + "_" + tag + "_last_good.png", note);
     }
     if (!csv.empty()) sph::write_snapshot_csv(csv, run.p, run.v, ex, run.t);
     if (!png.empty()) four_panels(sc, run, ex, png, note);
@@ -231,19 +274,19 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
     }
 
     const long boundary = long(run.p.size() - run.p.real_count());
-    char line[400];
-    int k = std::snprintf(line, sizeof line, "sph: %s: %ld particles modelled (%ld real + %ld %s), %ld steps, %.3f s",
-                          sc.name.c_str(), long(run.p.size()), long(run.p.real_count()), boundary,
-                          sc.model.boundary == sph::Boundary::fixed ? "boundary" : "ghost", run.steps, run.seconds);
+    std::string line = sph::printf_string(
+        "sph: %s: %ld particles modelled (%ld real + %ld %s), %ld steps, %.3f s", sc.name.c_str(), long(run.p.size()),
+        long(run.p.real_count()), boundary, sc.model.boundary == sph::Boundary::fixed ? "boundary" : "ghost", run.steps,
+        run.seconds);
     if (ex) {
         const auto [lo, hi] = sph::error_window(sc, run.t);
-        k += std::snprintf(line + k, sizeof line - k, ", L1(rho) = %.4g on [%.4g, %.4g], %.4g over the tube",
-                           sph::l1_density_error(run.p, *ex, run.t, lo, hi), lo, hi,
-                           sph::l1_density_error(run.p, *ex, run.t, -1e300, 1e300));
+        line += sph::printf_string(", L1(rho) = %.4g on [%.4g, %.4g], %.4g over the tube",
+                                   sph::l1_density_error(run.p, *ex, run.t, lo, hi), lo, hi,
+                                   sph::l1_density_error(run.p, *ex, run.t, -1e300, 1e300));
     } else {
-        k += std::snprintf(line + k, sizeof line - k, ", no exact solution");
+        line += ", no exact solution";
     }
-    std::printf("%s\n", line);
+    std::printf("%s\n", line.c_str());
     if (run.stopped) {
         std::fprintf(stderr, "sph: %s: %s\n", sc.name.c_str(), run.stopped->c_str());
         return 3;
@@ -251,9 +294,13 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
     return 0;
 }
 
+
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace sph_cli {
+
+int sph_main(int argc, char** argv) {
+    sph::remove_temporaries_on_signals();
     CLI::App app{"sph: a shock tube of your choice, solved with smoothed particle hydrodynamics.\n"
                  "A scene is a preset name (see `sph list`) or a TOML file; scenes/README.md documents its keys.\n"
                  "Examples:\n"
@@ -317,7 +364,8 @@ int main(int argc, char** argv) {
             return sph_cli::bench(quick, bench_out);
         });
     if (list->parsed()) {
-        for (const auto& [name, description] : sph::list_presets()) std::printf("%-22s %s\n", name.c_str(), description.c_str());
+        for (const auto& [name, description] : sph::list_presets())
+            std::printf("%-22s %s\n", sph::printable(name).c_str(), sph::printable(description).c_str());
         return 0;
     }
     return exit_status_of([&] {
@@ -328,3 +376,5 @@ int main(int argc, char** argv) {
         return run_command(scene, overrides, out_dir, csv, png, quiet, threads);
     });
 }
+
+}  // namespace sph_cli
