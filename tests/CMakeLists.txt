@@ -39,21 +39,30 @@ foreach(source IN LISTS test_sources)
       FAIL_REGULAR_EXPRESSION "${no_case_ran}")
 endforeach()
 
+# How many mutated inputs the fuzz test tries (the sanitizer build of
+# .ci/setup, where each costs ten times as much, tries fewer).
+set(SPH_FUZZ_CASES 10000 CACHE STRING "Cases of the fuzz test")
+
 # Suites beyond the lessons: tests/test_topic.cpp -> test_topic, label topic
-# (scenes: the presets and the stability contract; cli: the sph command).
+# (scenes: the presets and the stability contract; cli: the sph command;
+# hostile: bad input and faults; fuzz: mutated input).
 file(GLOB other_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS test_[a-z]*.cpp)
+list(REMOVE_ITEM other_sources test_main.cpp)   # doctest's main, in test_support
 list(SORT other_sources)
 foreach(source IN LISTS other_sources)
   string(REGEX REPLACE "^test_([a-z_]+)\\.cpp$" "\\1" topic ${source})
   add_executable(test_${topic} ${source})
   target_link_libraries(test_${topic} PRIVATE test_support sph_scene sph_course)
+  if(topic STREQUAL "fuzz")
+    target_link_libraries(test_${topic} PRIVATE sph_cli)   # it runs the command in one process
+  endif()
   add_dependencies(test_${topic} sph_command)
   target_compile_definitions(test_${topic} PRIVATE SPH_COMMAND="$<TARGET_FILE:sph_command>"
     SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   doctest_discover_tests(test_${topic}
     TEST_PREFIX "${topic}: "
-    PROPERTIES LABELS ${topic} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true"
-      FAIL_REGULAR_EXPRESSION "${no_case_ran}")
+    PROPERTIES LABELS ${topic} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;SPH_FUZZ_CASES=${SPH_FUZZ_CASES}"
+      FAIL_REGULAR_EXPRESSION "${no_case_ran}" TIMEOUT 1200)
 endforeach()
 
 # The layers hold (label "layers"): code built against the plotting layer
@@ -69,5 +78,9 @@ set_tests_properties("layers: plot_includes_solver" PROPERTIES LABELS layers
 set_tests_properties("layers: plot_alone" PROPERTIES LABELS layers)
 
 # The checks must be able to fail: the same tests against a deliberately
-# broken solver (label "perturbed").
-include(perturbations.cmake)
+# broken solver (label "perturbed"). The sanitizer build of .ci/setup leaves
+# them out: they test the tests, not the code.
+option(SPH_PERTURBED_TESTS "Build the perturbed copies of the lessons and their tests" ON)
+if(SPH_PERTURBED_TESTS)
+  include(perturbations.cmake)
+endif()

@@ -173,6 +173,13 @@ std::string type_name(const toml::node& n) {
     return out.str();
 }
 
+// A number node's value as a double: a float as it is, an integer converted
+// (toml++ will not convert one that a double cannot hold exactly).
+double to_double(const toml::node& n) {
+    if (const auto* i = n.as_integer()) return double(i->get());
+    return n.as_floating_point()->get();
+}
+
 double number(const Source& s, const std::string& key, const std::optional<double>& fallback = std::nullopt) {
     const toml::node* n = s.get(key);
     if (!n) {
@@ -180,7 +187,7 @@ double number(const Source& s, const std::string& key, const std::optional<doubl
         s.fail(key, "missing: expected a number");
     }
     if (!n->is_number()) s.fail(key, "expected a number, got " + type_name(*n));
-    const double v = n->value<double>().value();
+    const double v = to_double(*n);
     if (!std::isfinite(v)) s.fail(key, "expected a finite number, got " + shortest(v));
     return v;
 }
@@ -335,8 +342,8 @@ bool read_tube(const Source& s, double gamma, Scene& sc) {
         if (text(s, "domain") != "auto") s.fail("domain", "expected [x_min, x_max] or \"auto\"");
         auto_domain = true;
     } else if (const toml::array* a = domain->as_array(); a && a->size() == 2 && (*a)[0].is_number() && (*a)[1].is_number()) {
-        sc.x_min = (*a)[0].value<double>().value();
-        sc.x_max = (*a)[1].value<double>().value();
+        sc.x_min = to_double((*a)[0]);
+        sc.x_max = to_double((*a)[1]);
         if (!std::isfinite(sc.x_min) || !std::isfinite(sc.x_max)) s.fail("domain", "expected finite numbers");
         if (!(sc.x_min < sc.x_max)) s.fail("domain", "x_min must be < x_max");
         if (!(std::abs(sc.x_min) <= x_max_size && std::abs(sc.x_max) <= x_max_size))
@@ -421,7 +428,7 @@ void read_outputs(const Source& s, const SceneOverrides& overrides, Scene& sc) {
         if (!a) s.fail("outputs", "expected an array of times, e.g. [0.1, 0.2]");
         for (const auto& node : *a) {
             if (!node.is_number()) s.fail("outputs", "expected numbers");
-            const double t = node.value<double>().value();
+            const double t = to_double(node);
             if (!std::isfinite(t)) s.fail("outputs", "expected finite numbers");
             if (overrides.t_end && t > sc.t_end) continue;   // cut short by --t-end
             if (!(t > 0.0 && t <= sc.t_end))
