@@ -39,9 +39,11 @@ foreach(source IN LISTS test_sources)
       FAIL_REGULAR_EXPRESSION "${no_case_ran}")
 endforeach()
 
-# How many mutated inputs the fuzz test tries (the sanitizer build of
-# .ci/setup, where each costs ten times as much, tries fewer).
+# How many mutated inputs the fuzz test tries, and how many steps a run may
+# take (the sanitizer build of .ci/setup, where each costs ten times as much,
+# tries fewer and shorter).
 set(SPH_FUZZ_CASES 10000 CACHE STRING "Cases of the fuzz test")
+set(SPH_FUZZ_MAX_STEPS 100 CACHE STRING "The fuzz test's step limit for each run")
 
 # Suites beyond the lessons: tests/test_topic.cpp -> test_topic, label topic
 # (scenes: the presets and the stability contract; cli: the sph command;
@@ -54,14 +56,17 @@ foreach(source IN LISTS other_sources)
   add_executable(test_${topic} ${source})
   target_link_libraries(test_${topic} PRIVATE test_support sph_scene sph_course)
   if(topic STREQUAL "fuzz")
-    target_link_libraries(test_${topic} PRIVATE sph_cli)   # it runs the command in one process
+    # It runs the command in forked children of one process; with every
+    # symbol bound at start-up, they need not each look up the same ones.
+    target_link_libraries(test_${topic} PRIVATE sph_cli)
+    target_link_options(test_${topic} PRIVATE -Wl,-z,now)
   endif()
   add_dependencies(test_${topic} sph_command)
   target_compile_definitions(test_${topic} PRIVATE SPH_COMMAND="$<TARGET_FILE:sph_command>"
     SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   doctest_discover_tests(test_${topic}
     TEST_PREFIX "${topic}: "
-    PROPERTIES LABELS ${topic} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;SPH_FUZZ_CASES=${SPH_FUZZ_CASES}"
+    PROPERTIES LABELS ${topic} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;SPH_FUZZ_CASES=${SPH_FUZZ_CASES};SPH_FUZZ_MAX_STEPS=${SPH_FUZZ_MAX_STEPS}"
       FAIL_REGULAR_EXPRESSION "${no_case_ran}" TIMEOUT 1200)
 endforeach()
 

@@ -31,10 +31,17 @@ function(sph_perturbation name header from to times)
   sph_solver_library(sph_solver_${name})
   target_include_directories(sph_solver_${name} BEFORE PUBLIC ${root})
   sph_course_library(sph_course_${name} sph_solver_${name})
+  set(targets sph_solver_${name} sph_course_${name})
   foreach(dir IN LISTS SPH_LESSON_DIRS)
     sph_lesson(lesson${dir}_${name} ${dir} sph_solver_${name} sph_course_${name})
     string(SUBSTRING ${dir} 0 2 number)
     sph_lesson_test(test_lesson${number}_${name} test_${dir}.cpp sph_course_${name} lesson${dir}_${name})
+    list(APPEND targets lesson${dir}_${name} test_lesson${number}_${name})
+  endforeach()
+  # Built for what they show, not for speed: -O1 compiles in half the time,
+  # and the perturbation outweighs any round-off it changes.
+  foreach(target IN LISTS targets)
+    target_compile_options(${target} PRIVATE -O1)
   endforeach()
 endfunction()
 

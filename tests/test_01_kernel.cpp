@@ -116,7 +116,7 @@ TEST_CASE("renderer: an impossible GL version gives a clear error, not a crash")
         plot::Canvas::create(9, 9);
         FAIL("a 9.9 core profile context was made");
     } catch (const std::runtime_error& e) {
-        CHECK(std::string(e.what()).find("cannot create an OSMesa context") != std::string::npos);
+        CHECK(std::string(e.what()).find("cannot create an OpenGL 9.9 core profile context") != std::string::npos);
     }
 }
 

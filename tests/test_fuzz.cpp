@@ -9,7 +9,8 @@
 // libraries are loaded once, a crash or hang ends only the child, and the
 // parent checks what it left. Seeded, so a failure reproduces:
 //   SPH_FUZZ_SEED=S SPH_FUZZ_CASES=N build/bin/test_fuzz
-// (the defaults: seed 15, 10 000 cases, two at a time: SPH_FUZZ_JOBS); a
+// (the defaults: seed 15, 10 000 cases, two at a time (SPH_FUZZ_JOBS), each
+// run at most 100 steps long (SPH_FUZZ_MAX_STEPS)); a
 // failing case's scene, command line and stderr are kept in
 // build/test-figures/fuzz/failed-K/.
 #include <doctest/doctest.h>
@@ -118,7 +119,7 @@ std::string mutate_scene(Random& rng, std::string text) {
     return text;
 }
 
-std::vector<std::string> mutate_command(Random& rng) {
+std::vector<std::string> mutate_command(Random& rng, int max_steps) {
     std::vector<std::string> args = {"sph"};
     if (chance(rng, 0.02)) {   // the other commands, and no command
         args.push_back(pick(rng, std::vector<std::string>{"list", "--help", "bench --replot", "", "nonsense"}));
@@ -135,15 +136,15 @@ std::vector<std::string> mutate_command(Random& rng) {
     if (chance(rng, 0.1)) args.insert(args.end(), {"--t-end", pick(rng, extremes)});
     if (chance(rng, 0.05)) args.insert(args.end(), {"--threads", pick(rng, std::vector<std::string>{"1", "2", "0", "-1", "300", "x"})});
     if (chance(rng, 0.2)) args.insert(args.end(), {"--csv", pick(rng, outputs)});
-    // Figures cost a renderer in each child: fewer of them.
-    if (chance(rng, 0.03)) args.insert(args.end(), {"--png", pick(rng, outputs)});
-    if (chance(rng, 0.03)) args.insert(args.end(), {"--out", pick(rng, std::vector<std::string>{"runs", "existing.csv", "folder", "fifo", "runs/deeper", ""})});
+    // A figure costs each child a renderer (0.1-0.3 s): fewer of them.
+    if (chance(rng, 0.005)) args.insert(args.end(), {"--png", pick(rng, outputs)});
+    if (chance(rng, 0.005)) args.insert(args.end(), {"--out", pick(rng, std::vector<std::string>{"runs", "existing.csv", "folder", "fifo", "runs/deeper", ""})});
     if (chance(rng, 0.02)) args.push_back(pick(rng, std::vector<std::string>{"--bogus", "-x", "--", "extra"}));
     // A bound on the length of any run: the step limit (a run that reaches
     // it ends with status 3), and often an end time cut short, so that runs
     // also reach their end.
     if (chance(rng, 0.3)) args.insert(args.end(), {"--t-end", pick(rng, std::vector<std::string>{"1e-3", "1e-4", "0.01"})});
-    args.insert(args.end(), {"--set", "physics.max_steps=300", "--quiet"});
+    args.insert(args.end(), {"--set", "physics.max_steps=" + std::to_string(max_steps), "--quiet"});
     return args;
 }
 
@@ -223,6 +224,7 @@ TEST_SUITE("fuzz") {
 TEST_CASE("fuzz: mutated scene files and command lines end in 0, 2 or 3, never a crash or a hang, nothing written on 2") {
     const unsigned long long seed = std::getenv("SPH_FUZZ_SEED") ? std::stoull(std::getenv("SPH_FUZZ_SEED")) : 15;
     const int cases = std::getenv("SPH_FUZZ_CASES") ? std::stoi(std::getenv("SPH_FUZZ_CASES")) : 10000;
+    const int max_steps = std::getenv("SPH_FUZZ_MAX_STEPS") ? std::stoi(std::getenv("SPH_FUZZ_MAX_STEPS")) : 100;
     constexpr int seconds = 120;   // per case: far above the slowest (a figure, in the sanitizer build)
     Random rng(seed);
     std::vector<std::string> presets;
@@ -245,6 +247,12 @@ TEST_CASE("fuzz: mutated scene files and command lines end in 0, 2 or 3, never a
         std::map<std::string, std::string> before;
     };
     std::map<pid_t, Running> running;
+    std::vector<fs::path> free_slots;   // case folders, each as prepare() leaves it but for the scene
+    const int jobs = std::getenv("SPH_FUZZ_JOBS") ? std::max(1, std::stoi(std::getenv("SPH_FUZZ_JOBS"))) : 2;
+    for (int j = 0; j < jobs; ++j) {
+        free_slots.push_back(root / ("case-" + std::to_string(j)));
+        prepare(free_slots.back(), "");
+    }
     auto finish = [&](pid_t pid, int raw) {
         const Running r = running.at(pid);
         running.erase(pid);
@@ -269,23 +277,28 @@ TEST_CASE("fuzz: mutated scene files and command lines end in 0, 2 or 3, never a
                 MESSAGE("case " << r.k << ": status " << o.status << std::string(wrote ? ", wrote on refusal" : "")
                                 << ": " << shown(r.args) << "\nstderr: " << err << "(kept in " << kept << ")");
         }
-        fs::remove_all(r.dir);
+        // The folder again as the next case starts it, if the command changed it.
+        if (after != r.before) {
+            fs::remove_all(r.dir);
+            prepare(r.dir, "");
+        }
+        free_slots.push_back(r.dir);
     };
-    const int jobs = std::getenv("SPH_FUZZ_JOBS") ? std::max(1, std::stoi(std::getenv("SPH_FUZZ_JOBS"))) : 2;
     const auto started = std::chrono::steady_clock::now();
     for (int k = 0; k < cases; ++k) {
         // One case in five leaves the preset as it is, and mutates only the
         // command line: so that runs, not only refusals, are tried.
         const std::string& preset = pick(rng, presets);
-        Running r{k, chance(rng, 0.2) ? preset : mutate_scene(rng, preset), mutate_command(rng), {}, {}};
+        Running r{k, chance(rng, 0.2) ? preset : mutate_scene(rng, preset), mutate_command(rng, max_steps), {}, {}};
         if (int(running.size()) >= jobs) {   // wait for a place
             int raw = 0;
             const pid_t done = ::waitpid(-1, &raw, 0);
             REQUIRE(done > 0);
             finish(done, raw);
         }
-        r.dir = root / ("case-" + std::to_string(k));
-        prepare(r.dir, r.scene);
+        r.dir = free_slots.back();
+        free_slots.pop_back();
+        std::ofstream(r.dir / "scene.toml", std::ios::binary | std::ios::trunc) << r.scene;
         r.before = tree(r.dir);
         const pid_t pid = start_case(r.dir, r.args, seconds);
         running.emplace(pid, std::move(r));

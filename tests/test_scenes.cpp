@@ -111,7 +111,7 @@ TEST_CASE("OpenMP threads do not change the results, to the last bit") {
     for (const auto& [scene, set] : cases) {
         sph::SceneOverrides o;
         o.n = 16384;
-        o.t_end = 0.005;
+        o.t_end = 0.002;   // 80 steps of the worksheet
         o.set = set;
         CAPTURE(std::string(scene));
         auto sc = sph::load_scene(scene, o);

@@ -1,10 +1,7 @@
 #include "plot/canvas.hpp"
 
-// Core-profile entry points are called directly: libOSMesa exports them all.
-// Only OSMesa is linked; libGL beside it would take over the gl* symbols.
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
-#include <GL/glext.h>
+#include "plot/gl.hpp"
+#include "plot/gl_context.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -65,8 +62,7 @@ GLuint compile(GLenum kind, const char* source) {
 }  // namespace
 
 struct Canvas::Impl {
-    OSMesaContext context = nullptr;
-    std::vector<unsigned char> buffer;  // RGBA, rows bottom-up as OSMesa writes them
+    std::unique_ptr<GlContext> context;
     int width = 0, height = 0;
     GLuint program = 0, vao = 0, vbo = 0;
     GLint u_viewport = -1, u_colour = -1, u_round = -1, u_size = -1, u_half_width = -1;
@@ -85,30 +81,13 @@ std::unique_ptr<Canvas> Canvas::create(int major, int minor) {
 }
 
 Canvas::Canvas(int major, int minor) : impl_(new Impl) {
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA,
-                              OSMESA_DEPTH_BITS, 0,
-                              OSMESA_STENCIL_BITS, 0,
-                              OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION, major,
-                              OSMESA_CONTEXT_MINOR_VERSION, minor,
-                              0};
-    impl_->context = OSMesaCreateContextAttribs(attributes, nullptr);
-    if (!impl_->context)
-        throw std::runtime_error("figure renderer: cannot create an OSMesa context with OpenGL " +
-                                 std::to_string(major) + "." + std::to_string(minor) +
-                                 " core profile (is libosmesa6 installed, and GALLIUM_DRIVER unset or llvmpipe?)");
-    // A 1x1 buffer makes the context current so that the shaders can compile.
-    impl_->buffer.assign(4, 0);
-    if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, 1, 1)) {
-        OSMesaDestroyContext(impl_->context);
-        throw std::runtime_error("figure renderer: cannot make the OSMesa context current");
-    }
+    impl_->context = std::make_unique<GlContext>(major, minor);
     impl_->width = impl_->height = 1;
     const auto gl_string = [](GLenum name) {
         const GLubyte* s = glGetString(name);
         return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
     };
-    impl_->renderer = "OSMesa; " + gl_string(GL_RENDERER) + "; " + gl_string(GL_VERSION);
+    impl_->renderer = impl_->context->backend() + "; " + gl_string(GL_RENDERER) + "; " + gl_string(GL_VERSION);
     GLuint vs = compile(GL_VERTEX_SHADER, vertex_source);
     GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_source);
     impl_->program = glCreateProgram();
@@ -142,15 +121,10 @@ Canvas::Canvas(int major, int minor) : impl_(new Impl) {
     glEnable(GL_PROGRAM_POINT_SIZE);
 }
 
-Canvas::~Canvas() {
-    if (impl_ && impl_->context) OSMesaDestroyContext(impl_->context);
-}
+Canvas::~Canvas() = default;
 
 void Canvas::begin(int width, int height, Rgba background) {
-    impl_->buffer.assign(std::size_t(width) * height * 4, 0);
-    if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width, height))
-        throw std::runtime_error("figure renderer: cannot bind a " + std::to_string(width) + "x" +
-                                 std::to_string(height) + " buffer");
+    impl_->context->begin(width, height);
     impl_->width = width;
     impl_->height = height;
     glViewport(0, 0, width, height);
@@ -261,10 +235,10 @@ void Canvas::markers(const std::vector<float>& xy, float size, Rgba colour, Rect
 }
 
 Image Canvas::finish() {
-    glFinish();  // OSMesa has drawn into our buffer only once this returns
+    const std::vector<unsigned char>& buffer = impl_->context->read();   // RGBA, rows bottom-up
     Image image(impl_->width, impl_->height);
     for (int y = 0; y < impl_->height; ++y) {
-        const unsigned char* row = &impl_->buffer[std::size_t(impl_->height - 1 - y) * impl_->width * 4];
+        const unsigned char* row = &buffer[std::size_t(impl_->height - 1 - y) * impl_->width * 4];
         for (int x = 0; x < impl_->width; ++x) {
             std::uint8_t* d = image.at(x, y);
             d[0] = row[4 * x];

@@ -1,6 +1,6 @@
 // Lesson 01 (support): the off-screen GL canvas that every figure is drawn on.
-// One OSMesa context (OpenGL 3.3 core profile, llvmpipe on the CPU) per
-// process, made on first use and reused for every figure. Coordinates are in
+// One context (OpenGL 3.3 core profile, llvmpipe on the CPU; OSMesa or EGL,
+// gl_context.hpp) per process, made on first use and reused for every figure. Coordinates are in
 // pixels, origin at the top left, y down, as in the finished image.
 #pragma once
 
@@ -20,7 +20,7 @@ struct Rect { int x0, y0, x1, y1; };
 class Canvas {
 public:
     // The process's canvas. Throws std::runtime_error, with what to try, when
-    // no OSMesa context can be made.
+    // no context can be made.
     static Canvas& get();
 
     // A canvas asking for OpenGL major.minor core profile; for tests of the
