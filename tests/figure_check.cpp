@@ -31,7 +31,11 @@ FigureDifference compare_with_expected(const std::string& new_dir, const std::st
     const plot::Image expected = plot::read_png(expected_path, &expected_text);
     const plot::Image got = plot::read_png(new_path, &got_text);
     const std::string drew_expected = expected_text["Renderer"], drew_got = got_text["Renderer"];
-    const bool same = !drew_expected.empty() && drew_expected == drew_got;
+    // The rasteriser is GL_RENDERER and GL_VERSION, after the back end that
+    // made the context ("OSMesa; ..." or "EGL, ...; ..."): OSMesa and EGL on
+    // the same llvmpipe draw the same pixels but for a few at line edges.
+    const auto rasteriser = [](const std::string& r) { return r.substr(std::min(r.size(), r.find("; "))); };
+    const bool same = !drew_expected.empty() && rasteriser(drew_expected) == rasteriser(drew_got);
     FigureDifference d{name, 1.0, same ? same_renderer : other_renderer,
                        same ? "both drawn by " + drew_got
                             : "expected drawn by " + (drew_expected.empty() ? std::string("(not recorded)") : drew_expected) +

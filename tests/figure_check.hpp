@@ -7,9 +7,13 @@
 // the new figure (differing pixels red over a faded copy of the expected
 // figure) and reports the fraction and the renderers that drew both.
 //
-// How strict depends on who drew the expected figure (its "Renderer" text):
+// How strict depends on who drew the expected figure (its "Renderer" text:
+// the back end, then GL_RENDERER and GL_VERSION):
 //
-//   the same renderer: llvmpipe is deterministic, so what differs is the
+//   the same rasteriser (the same GL_RENDERER and GL_VERSION, whichever back
+//     end made the context: OSMesa and EGL on Mesa 22.3.6's llvmpipe differ
+//     in under 0.01 % of a figure's pixels, by at most 4 levels): llvmpipe
+//     is deterministic, so what differs is the
 //     data. Round-off does not move a marker by a visible amount, but one
 //     whose centre sits exactly on a pixel edge can flip to the next pixel:
 //     measured against a build for the x86-64 baseline (no FMA, SSE2 instead
