@@ -60,13 +60,15 @@ foreach(source IN LISTS other_sources)
     # symbol bound at start-up, they need not each look up the same ones.
     target_link_libraries(test_${topic} PRIVATE sph_cli)
     target_link_options(test_${topic} PRIVATE -Wl,-z,now)
+    target_compile_definitions(test_${topic} PRIVATE SPH_FUZZ_DEFAULT_CASES=${SPH_FUZZ_CASES}
+                                                     SPH_FUZZ_DEFAULT_MAX_STEPS=${SPH_FUZZ_MAX_STEPS})
   endif()
   add_dependencies(test_${topic} sph_command)
   target_compile_definitions(test_${topic} PRIVATE SPH_COMMAND="$<TARGET_FILE:sph_command>"
     SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   doctest_discover_tests(test_${topic}
     TEST_PREFIX "${topic}: "
-    PROPERTIES LABELS ${topic} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;SPH_FUZZ_CASES=${SPH_FUZZ_CASES};SPH_FUZZ_MAX_STEPS=${SPH_FUZZ_MAX_STEPS}"
+    PROPERTIES LABELS ${topic} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true"
       FAIL_REGULAR_EXPRESSION "${no_case_ran}" TIMEOUT 1200)
 endforeach()
 

@@ -10,7 +10,8 @@
 // parent checks what it left. Seeded, so a failure reproduces:
 //   SPH_FUZZ_SEED=S SPH_FUZZ_CASES=N build/bin/test_fuzz
 // (the defaults: seed 15, 10 000 cases, two at a time (SPH_FUZZ_JOBS), each
-// run at most 100 steps long (SPH_FUZZ_MAX_STEPS)); a
+// run at most 100 steps long (SPH_FUZZ_MAX_STEPS); the build's cache
+// variables SPH_FUZZ_CASES and SPH_FUZZ_MAX_STEPS set the defaults); a
 // failing case's scene, command line and stderr are kept in
 // build/test-figures/fuzz/failed-K/.
 #include <doctest/doctest.h>
@@ -223,8 +224,9 @@ TEST_SUITE("fuzz") {
 
 TEST_CASE("fuzz: mutated scene files and command lines end in 0, 2 or 3, never a crash or a hang, nothing written on 2") {
     const unsigned long long seed = std::getenv("SPH_FUZZ_SEED") ? std::stoull(std::getenv("SPH_FUZZ_SEED")) : 15;
-    const int cases = std::getenv("SPH_FUZZ_CASES") ? std::stoi(std::getenv("SPH_FUZZ_CASES")) : 10000;
-    const int max_steps = std::getenv("SPH_FUZZ_MAX_STEPS") ? std::stoi(std::getenv("SPH_FUZZ_MAX_STEPS")) : 100;
+    const int cases = std::getenv("SPH_FUZZ_CASES") ? std::stoi(std::getenv("SPH_FUZZ_CASES")) : SPH_FUZZ_DEFAULT_CASES;
+    const int max_steps =
+        std::getenv("SPH_FUZZ_MAX_STEPS") ? std::stoi(std::getenv("SPH_FUZZ_MAX_STEPS")) : SPH_FUZZ_DEFAULT_MAX_STEPS;
     constexpr int seconds = 120;   // per case: far above the slowest (a figure, in the sanitizer build)
     Random rng(seed);
     std::vector<std::string> presets;
