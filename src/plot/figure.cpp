@@ -74,6 +74,10 @@ std::string label_of(double v, const std::vector<double>& ticks, bool log) {
     return log ? log_tick_label(v) : tick_label(v, tick_step(ticks));
 }
 
+struct LegendBox { Rect box; int row_h; };
+LegendBox legend_box(const Panel& p, const Layout& L);
+std::size_t hidden_by(const Panel& p, const Layout& L, const Rect& b);
+
 Layout lay_out(const Panel& p, Rect cell) {
     Layout L;
     L.xr = axis_range(p, p.x, true);
@@ -91,6 +95,19 @@ Layout lay_out(const Panel& p, Rect cell) {
     L.plot.x1 = cell.x1 - (p.heatmap ? 150 : 28);   // room for the colour bar
     L.plot.y0 = cell.y0 + 12 + title_h + 10;
     L.plot.y1 = cell.y1 - 12 - label_h - 6 - text_h - tick_length - 4;
+    // Where every corner's legend would hide data, raise the top of the y
+    // axis (in log units on a log axis) by the legend's height (and its inset), so that a top corner is
+    // clear; then the ticks again.
+    if (p.legend_room && p.legend == Corner::best && !p.y.max && !p.heatmap) {
+        const LegendBox lb = legend_box(p, L);
+        if (lb.row_h > 0 && hidden_by(p, L, lb.box) > 0) {
+            const double plot_h = L.plot.y1 - L.plot.y0, band = (lb.box.y1 - lb.box.y0) + 2 * 12 + 8;
+            if (band < 0.6 * plot_h) {
+                L.yr.hi = L.yr.lo + (L.yr.hi - L.yr.lo) * plot_h / (plot_h - band);
+                L.yt = L.ylog ? log_ticks(std::pow(10.0, L.yr.lo), std::pow(10.0, L.yr.hi)) : nice_ticks(L.yr.lo, L.yr.hi, 6);
+            }
+        }
+    }
     return L;
 }
 
@@ -105,7 +122,16 @@ std::vector<float> to_pixels(const Layout& L, const std::vector<double>& x, cons
     return xy;
 }
 
-struct LegendBox { Rect box; int row_h; };
+// How many data points (and line samples) the box would hide.
+std::size_t hidden_by(const Panel& p, const Layout& L, const Rect& b) {
+    std::size_t hidden = 0;
+    for (const auto& s : p.series)
+        for (std::size_t k = 0; k < s.x.size(); ++k) {
+            const double px = L.px(s.x[k]), py = L.py(s.y[k]);
+            if (px >= b.x0 - 4 && px < b.x1 + 4 && py >= b.y0 - 4 && py < b.y1 + 4) ++hidden;
+        }
+    return hidden;
+}
 
 LegendBox legend_box(const Panel& p, const Layout& L) {
     int widest = 0, rows = 0;
@@ -126,13 +152,7 @@ LegendBox legend_box(const Panel& p, const Layout& L) {
         // Count the data points (and line samples) each candidate box would hide.
         std::size_t fewest = std::numeric_limits<std::size_t>::max();
         for (Corner c : {Corner::top_right, Corner::top_left, Corner::bottom_right, Corner::bottom_left}) {
-            const Rect b = box_at(c);
-            std::size_t hidden = 0;
-            for (const auto& s : p.series)
-                for (std::size_t k = 0; k < s.x.size(); ++k) {
-                    const double px = L.px(s.x[k]), py = L.py(s.y[k]);
-                    if (px >= b.x0 - 4 && px < b.x1 + 4 && py >= b.y0 - 4 && py < b.y1 + 4) ++hidden;
-                }
+            const std::size_t hidden = hidden_by(p, L, box_at(c));
             if (hidden < fewest) { fewest = hidden; corner = c; }
         }
     }

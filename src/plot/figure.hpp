@@ -72,6 +72,9 @@ struct Panel {
     Axis x, y;
     std::vector<Series> series;
     Corner legend = Corner::top_right;
+    // With Corner::best: where every corner would hide data, raise the top of
+    // the y axis to leave the legend a clear band.
+    bool legend_room = false;
     std::optional<Heatmap> heatmap;   // drawn under the series, fills the plot area
 
     Panel& add(Series s) { series.push_back(std::move(s)); return *this; }
