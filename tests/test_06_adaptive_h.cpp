@@ -10,6 +10,7 @@
 #include "sph/conserved.hpp"
 #include "sph/errors.hpp"
 #include "sph/integrate.hpp"
+#include "sph/neighbours.hpp"
 #include "sph/riemann.hpp"
 #include "sph/smoothing_length.hpp"
 
@@ -69,6 +70,30 @@ TEST_CASE("from a start 30 times too large or too small, the solve finds the sam
         // within about 1e-6 / Omega in h; two solves from different starts
         // agree to twice that, and Omega is at least 0.5 here: 1e-5.
         for (sph::Index i = p.first; i < p.last; ++i) REQUIRE_RELATIVE(p.h[i], good.h[i], 1e-5);
+    }
+}
+
+TEST_CASE("the fast solve (first sums in the pair loops) finds the plain solve's h, rho and Omega") {
+    // From the solved state with every h 30 % off, up and down, so that each
+    // particle needs Newton steps after its first sum. The two make the same
+    // sums in another order, so they agree to round-off: 1e-12 of each value
+    // (a wrong pair, or a wrong drho/dh, would be off by 1e-3 or more).
+    const sph::Particles good = solved_start();
+    for (double factor : {1.3, 1.0 / 1.3}) {
+        sph::Particles plain = good;
+        plain.h.segment(plain.first, plain.real_count()) *= factor;
+        sph::Particles fast = plain;
+        const auto s_plain = sph::solve_smoothing_lengths(plain, sph::grad_h_model());
+        sph::Pairs pairs;
+        sph::find_pairs(fast.x, fast.h, pairs, 1);
+        const auto s_fast = sph::solve_smoothing_lengths(fast, sph::grad_h_model(), pairs);
+        CHECK(s_fast.sums == s_plain.sums);
+        CHECK(s_plain.sums > 2 * plain.real_count());   // Newton steps were needed
+        for (sph::Index i = plain.first; i < plain.last; ++i) {
+            REQUIRE_RELATIVE(fast.h[i], plain.h[i], 1e-12);
+            REQUIRE_RELATIVE(fast.rho[i], plain.rho[i], 1e-12);
+            REQUIRE_RELATIVE(fast.Omega[i], plain.Omega[i], 1e-12);
+        }
     }
 }
 

@@ -33,7 +33,8 @@ void update_density(Particles& p, const Model& model, Pairs& pairs) {
     // the real particles' is solved.)
     if (model.smoothing == Smoothing::grad_h) {
         rebuild_ghosts(p, model.boundary);
-        solve_smoothing_lengths(p, model);
+        find_pairs(p.x, p.h, pairs, model.threads);   // with the h before the solve: its first sums
+        solve_smoothing_lengths(p, model, pairs);
         rebuild_ghosts(p, model.boundary);
         find_pairs(p.x, p.h, pairs, model.threads);
         apply_equation_of_state(p, model.gamma);

@@ -17,6 +17,7 @@
 #pragma once
 
 #include "sph/model.hpp"
+#include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
 
 namespace sph {
@@ -47,5 +48,13 @@ struct SmoothingStats {
 // ghosts keep theirs. Throws std::runtime_error naming the particle if no
 // root is found.
 SmoothingStats solve_smoothing_lengths(Particles& p, const Model& model);
+
+// The same, the fast way: the first sum of every particle, at its current h,
+// in the pair loops of `pairs` (found with those h, so every neighbour
+// within 2h is among them); Newton goes on from there particle by particle
+// only where that sum is not yet within tolerance. The lesson 06 tests hold
+// it to the plain solve above (round-off apart, the sums being made in
+// another order).
+SmoothingStats solve_smoothing_lengths(Particles& p, const Model& model, Pairs& pairs);
 
 }  // namespace sph
