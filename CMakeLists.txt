@@ -142,7 +142,7 @@ sph_solver_library(sph_solver)
 add_library(sph_io src/io/atomic_file.cpp src/io/csv.cpp src/io/text.cpp)
 sph_layer(sph_io io)
 
-add_library(sph_scene src/scene/scene.cpp src/scene/scene_run.cpp)
+add_library(sph_scene src/scene/scene.cpp src/scene/scene_run.cpp src/scene/measures.cpp)
 sph_layer(sph_scene scene)
 target_compile_definitions(sph_scene PRIVATE SPH_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
 target_link_libraries(sph_scene PUBLIC sph_solver sph_io PRIVATE tomlplusplus::tomlplusplus)
@@ -164,7 +164,7 @@ sph_course_library(sph_course sph_solver)
 
 # The `sph` command: scenes from TOML files (scenes/), run from the command line.
 # (The command as a library too, for the fuzz test that runs it in one process.)
-add_library(sph_cli src/cli/sph_main.cpp src/cli/bench.cpp)
+add_library(sph_cli src/cli/sph_main.cpp src/cli/bench.cpp src/cli/report.cpp)
 target_include_directories(sph_cli PUBLIC src/cli)
 target_link_libraries(sph_cli PUBLIC sph_scene sph_course PRIVATE CLI11::CLI11)
 target_compile_definitions(sph_cli PRIVATE SPH_BENCH_DIR="${SPH_BENCH_DIR}")

@@ -204,6 +204,25 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
                 << fmt("%.1f", per_step[1]) << " ns per particle-step (median of 3, " << fmt("%.1f", per_step[0])
                 << " to " << fmt("%.1f", per_step[2]) << ").\n";
     }
+    // The default physics of a scene (grad-h h = m/rho, conductivity: what the
+    // hard cases run with) on the same tube, N and end time, against the
+    // worksheet's scheme per particle-step (the target: at most 2.5 times).
+    {
+        sph::Scene dflt = sph::load_scene("worksheet", {.n = 100000, .t_end = 0.002, .set = {"physics={}"}});
+        big.model.threads = 1;
+        std::vector<double> ratio, per_step;
+        for (int k = 0; k < 3; ++k) {
+            const auto a = sph::run_scene(big), b = sph::run_scene(dflt);
+            const double ns_a = 1e9 * a.seconds / (double(a.steps) * 100000), ns_b = 1e9 * b.seconds / (double(b.steps) * 100000);
+            per_step.push_back(ns_b);
+            ratio.push_back(ns_b / ns_a);
+        }
+        std::sort(per_step.begin(), per_step.end());
+        std::sort(ratio.begin(), ratio.end());
+        summary << "N = 1e5, the default physics of a scene (grad-h, h = m/ρ, conductivity 0.3), 1 thread: "
+                << fmt("%.1f", per_step[1]) << " ns per particle-step, " << fmt("%.2f", ratio[1])
+                << " times the worksheet scheme's (medians of 3, alternated).\n";
+    }
     // The two wall-time targets: the worksheet at N = 1000, and the
     // quickest run of any variant that reaches L1 <= 2e-3.
     for (const auto& r : rows)

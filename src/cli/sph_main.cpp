@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "bench.hpp"
+#include "report.hpp"
 #include "sph_main.hpp"
 #include "plot/figure.hpp"
 #include "course/figures.hpp"
@@ -173,6 +174,14 @@ void four_panels(const sph::Scene& sc, const sph::Run& run, const sph::ExactRiem
         panel.series.back().size = run.p.real_count() > 2000 ? 3.0f : 4.0f;
         if (!exact) panel.series.back().label.clear();   // one kind of data: no legend needed
         panel.legend = plot::Corner::best;
+        // A low state that would vanish on a linear axis (LeBlanc's rho =
+        // 1e-3, the strong shock's P = 0.01): a log axis where every value is
+        // positive and they span more than 100 times.
+        double lo_y = INFINITY, hi_y = -INFINITY;
+        for (const auto& series : panel.series)
+            for (double y : series.y) lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
+        panel.y.log = lo_y > 0 && hi_y > 100 * lo_y;
+        panel.legend_room = true;
     }
     plot::save_png(fig, png);
 }
@@ -343,6 +352,14 @@ int sph_main(int argc, char** argv) {
     bool replot = false;
     bench->add_flag("--replot", replot, "only redraw speed_vs_error.png from the CSV in --out (no measuring)");
 
+    auto* hard = app.add_subcommand("report", "the hard cases: every preset with the default physics and the worksheet's scheme (writes hard_cases.*)");
+    std::string report_out = SPH_BENCH_DIR;
+    hard->add_option("--out", report_out,
+                     "folder for hard_cases.{md,csv,png} (default: build/bench; the committed report: --out figures)");
+    std::vector<std::string> report_sets;
+    hard->add_option("--set", report_sets,
+                     "change the default physics' column, e.g. --set physics.conductivity=0 (repeatable)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -362,6 +379,12 @@ int sph_main(int argc, char** argv) {
             }
             fs::create_directories(bench_out);
             return sph_cli::bench(quick, bench_out);
+        });
+    if (hard->parsed())
+        return exit_status_of([&] {
+            check_writable_dir("--out", report_out);
+            fs::create_directories(report_out);
+            return sph_cli::report(report_out, report_sets);
         });
     if (list->parsed()) {
         for (const auto& [name, description] : sph::list_presets())
