@@ -14,6 +14,7 @@
 #include "sph/integrate.hpp"
 #include "sph/leapfrog.hpp"
 #include "sph/parallel.hpp"
+#include "scene/measures.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_run.hpp"
 
@@ -51,24 +52,119 @@ void check_contract(const Outcome& o) {
 
 TEST_SUITE("scenes") {
 
-// Bounds: the L1 density error measured at n = 200 plus 25 % (round-off and
-// compiler differences move it by far less; a change of method by far more).
-// Measured: worksheet 1.12e-2, sod 5.38e-3, strong_shock 0.123 (rho* = 6, so
-// 2 %), near_vacuum 2.85e-3, colliding_shocks 0.699 (rho up to 31: 3 %),
-// colliding_flows 0.166 (rho* = 4, the wall-heating dip), leblanc 4.83e-3,
-// stationary_contact 5.64e-3, worksheet_accurate 4.26e-3.
-TEST_CASE("worksheet") { const auto o = run_preset("worksheet"); check_contract(o); CHECK(o.L1 < 0.014); }
-TEST_CASE("sod") { const auto o = run_preset("sod"); check_contract(o); CHECK(o.L1 < 0.0068); }
-TEST_CASE("strong_shock") { const auto o = run_preset("strong_shock"); check_contract(o); CHECK(o.L1 < 0.155); }
-TEST_CASE("near_vacuum") { const auto o = run_preset("near_vacuum"); check_contract(o); CHECK(o.L1 < 0.0036); }
-TEST_CASE("colliding_shocks") { const auto o = run_preset("colliding_shocks"); check_contract(o); CHECK(o.L1 < 0.87); }
-TEST_CASE("worksheet_accurate") { const auto o = run_preset("worksheet_accurate"); check_contract(o); CHECK(o.L1 < 0.0053); }
-TEST_CASE("colliding_flows") { const auto o = run_preset("colliding_flows"); check_contract(o); CHECK(o.L1 < 0.21); }
-TEST_CASE("leblanc") { const auto o = run_preset("leblanc"); check_contract(o); CHECK(o.L1 < 0.006); }
-TEST_CASE("stationary_contact") {
+// Each preset at n = 200 with the physics it loads with (every preset but
+// the two worksheet ones has no [physics] table: sph::scene_default_model).
+// The measures are those of the hard-case report (scene/measures.hpp).
+// Bounds: the value measured at n = 200 (beside each case) plus 25 % of it:
+// round-off and compilers move these by far less, a change of method by far
+// more (the shipped adaptive h = 2 m/rho gave a Sod blip of 13 %, the strong
+// shock's 190 %).
+struct Bounds {
+    double L1;                  // L1 over the middle 80 %, over the mean exact density
+    double blip = NAN;          // the contact blip, where there is a contact
+    double shock = NAN;         // |shock position error|, as a share of the distance run
+    double eps_centre = NAN;    // |eps at the centre - eps*| / eps*, where eps is level there
+    bool gap_checked = true;
+};
+
+void check_bounds(const Outcome& o, const Bounds& b) {
+    const auto exact = sph::exact_solution(o.scene);
+    REQUIRE(exact.has_value());
+    const sph::Measures m = sph::measure(o.scene, o.run, *exact);
+    INFO(o.scene.name << ": L1 " << m.L1_window << ", blip " << m.blip << ", shock " << m.shock_error
+                      << ", eps centre " << m.eps_overshoot << ", gap " << m.min_gap);
+    CHECK(m.L1_window < b.L1);
+    if (std::isfinite(b.blip)) CHECK(m.blip < b.blip);
+    if (std::isfinite(b.shock)) CHECK(std::abs(m.shock_error) < b.shock);
+    if (std::isfinite(b.eps_centre)) CHECK(std::abs(m.eps_overshoot) < b.eps_centre);
+    // No particles paired up: the smallest gap over the spacing, 0.99 or more
+    // in every case here. A paired lattice (the hot side of a strong shock
+    // at h = 2 m/rho) gives 0.3; the worksheet's own scheme pairs too (0.17:
+    // fixed h = 2 dx in gas compressed to 2 dx / 1.7), so it is not checked.
+    if (b.gap_checked) CHECK(m.min_gap > 0.5);
+}
+
+// Measured at n = 200: L1, blip, shock, eps at the centre.
+TEST_CASE("worksheet") {   // 1.795e-2, 14.9 %, +0.80 %; its own scheme
+    const auto o = run_preset("worksheet");
+    check_contract(o);
+    check_bounds(o, {.L1 = 0.0224, .blip = 0.186, .shock = 0.0100, .gap_checked = false});
+}
+TEST_CASE("sod") {   // 8.77e-3, 3.57 %, +0.44 %
+    const auto o = run_preset("sod");
+    check_contract(o);
+    check_bounds(o, {.L1 = 0.0110, .blip = 0.0446, .shock = 0.0055});
+}
+TEST_CASE("strong_shock") {   // 9.66e-2, 13.1 %, +0.20 %
+    const auto o = run_preset("strong_shock");
+    check_contract(o);
+    check_bounds(o, {.L1 = 0.121, .blip = 0.164, .shock = 0.00246});
+}
+TEST_CASE("near_vacuum") {   // 3.99e-3; eps at the centre +2.35 %
+    const auto o = run_preset("near_vacuum");
+    check_contract(o);
+    check_bounds(o, {.L1 = 0.0050, .eps_centre = 0.0294});
+}
+TEST_CASE("colliding_shocks") {   // 2.91e-2, 3.78 %, +1.08 %
+    const auto o = run_preset("colliding_shocks");
+    check_contract(o);
+    check_bounds(o, {.L1 = 0.0364, .blip = 0.0472, .shock = 0.0135});
+}
+TEST_CASE("worksheet_accurate") {   // 6.80e-3, 0.94 %, +0.45 %
+    const auto o = run_preset("worksheet_accurate");
+    check_contract(o);
+    check_bounds(o, {.L1 = 0.0085, .blip = 0.0117, .shock = 0.0056});
+}
+TEST_CASE("colliding_flows") {   // 2.52e-2, shocks +1.27 %, wall heating +33 %
+    const auto o = run_preset("colliding_flows");
+    check_contract(o);
+    check_bounds(o, {.L1 = 0.0315, .shock = 0.0159, .eps_centre = 0.412});
+}
+TEST_CASE("leblanc") {   // 6.17e-2, shock -14.6 % (it lags: at its own n = 500, -4.2 %)
+    const auto o = run_preset("leblanc");
+    check_contract(o);
+    check_bounds(o, {.L1 = 0.0771, .shock = 0.183});
+}
+TEST_CASE("stationary_contact") {   // 1.41e-2, 7.78 %
     const auto o = run_preset("stationary_contact");
     check_contract(o);
-    CHECK(o.L1 < 0.007);
+    check_bounds(o, {.L1 = 0.0177, .blip = 0.0973});
+}
+
+TEST_CASE("conductivity and the switch never break a run: lattices, density and pressure ratios") {
+    // Two-state tubes at n = 100 (domain "auto", t = 0.1): both lattices,
+    // the right state's density 1 to 1e-3 and pressure 1 to 1e-5 of the
+    // left's, with the default physics alone, with the viscosity switch,
+    // with conductivity 1 (Price's value) and with both. Every run reaches
+    // t_end with finite values, rho > 0, eps >= 0 and its particles in order.
+    // (With h = 2 m/rho or fixed h = 2 dx instead of the default's grad-h
+    // h = m/rho, 37 of these 128 runs break down, with or without the
+    // options: particles cross at the 100:1 and 1000:1 mass jumps.)
+    int runs = 0;
+    for (const char* layout : {"equal_spacing", "equal_mass"})
+        for (const char* rho_R : {"1.0", "0.25", "0.01", "0.001"})
+            for (const char* P_R : {"1.0", "0.1", "0.001", "0.00001"})
+                for (int option = 0; option < 4; ++option) {
+                    sph::SceneOverrides o;
+                    o.n = 100;
+                    o.t_end = 0.1;
+                    o.set = {std::string("layout=\"") + layout + "\"",
+                             std::string("right={rho=") + rho_R + ",P=" + P_R + "}"};
+                    sph::Scene sc = sph::load_scene("sod", o);
+                    sc.model.viscosity_switch.on = option & 1;
+                    if (option & 2) sc.model.conductivity.alpha_u = 1.0;
+                    CAPTURE(layout);
+                    CAPTURE(rho_R);
+                    CAPTURE(P_R);
+                    CAPTURE(option);
+                    const auto run = sph::run_scene(sc);
+                    INFO(run.stopped.value_or("reached t_end"));
+                    CHECK_FALSE(run.stopped.has_value());
+                    CHECK(run.t == sc.t_end);
+                    CHECK_FALSE(sph::breakdown(run.p).has_value());
+                    ++runs;
+                }
+    CHECK(runs == 128);
 }
 
 TEST_CASE("blast_waves: reflecting walls keep the mass and stop the gas at the walls") {

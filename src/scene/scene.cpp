@@ -448,7 +448,16 @@ Model scene_default_model() {
     m.viscosity = {.alpha = 1.0, .beta = 2.0};
     m.time_step = TimeStep::signal;
     m.energy = EnergyEquation::pdv;
-    m.smoothing = Smoothing::adaptive;
+    // h = m/rho with its grad-h terms (lesson 06; Springel & Hernquist 2002,
+    // MNRAS 333, 649; Price 2012, J. Comput. Phys. 231, 759): at h_over_dx 1 an M4 particle sees two
+    // neighbours a side, and the grad-h terms keep the force conservative as h
+    // follows the density. At 2 the hot side of a strong shock pairs up.
+    m.smoothing = Smoothing::grad_h;
+    m.h_over_dx = 1.0;
+    // Price's conductivity (lesson 07; Price 2008, J. Comput. Phys. 227, 10040)
+    // at 0.3: it smooths the pressure blip a contact leaves (Sod 12.8 % -> 2.0 %)
+    // while it spreads the contact's density less than 1.0 does.
+    m.conductivity.alpha_u = 0.3;
     return m;
 }
 

@@ -43,7 +43,8 @@ struct Scene {
 
 // What a scene runs with where its [physics] table is silent: the choices
 // the hard cases need (scenes/README.md says why each): Monaghan's viscosity,
-// h that follows the density, the signal-speed step and the P dV energy.
+// h = m/rho with grad-h terms, conductivity 0.3, the signal-speed step and
+// the P dV energy. One set for every scene: no preset carries a crutch.
 Model scene_default_model();
 
 constexpr int max_particles = 1'000'000;
