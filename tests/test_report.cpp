@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/wait.h>
+
 #include "checks.hpp"
 #include "scene/measures.hpp"
 #include "scene/scene.hpp"
@@ -122,10 +124,12 @@ TEST_CASE("eps at the centre of a near vacuum, and the gap of a paired lattice")
     CHECK_RELATIVE(sph::smallest_gap(start), 0.5, 1e-12);
 }
 
-TEST_CASE("sph report: every preset with both schemes, the default completing every one") {
+TEST_CASE("sph report --n 100: every preset with both schemes, the default completing every one") {
+    // At n = 100 (the committed report, at each preset's own N, takes 12 s
+    // here and ten times that in the sanitizer build).
     const auto dir = std::filesystem::temp_directory_path() / "sph_test_report";
     std::filesystem::remove_all(dir);
-    const std::string command = std::string(SPH_COMMAND) + " report --out " + dir.string() + " > /dev/null";
+    const std::string command = std::string(SPH_COMMAND) + " report --n 100 --out " + dir.string() + " > /dev/null";
     REQUIRE(std::system(command.c_str()) == 0);
     std::ifstream csv(dir / "hard_cases.csv");
     std::string line;
@@ -154,12 +158,18 @@ TEST_CASE("sph report: every preset with both schemes, the default completing ev
     REQUIRE(defaults.size() == presets.size());
     CHECK(worksheets.size() == presets.size());
     for (std::size_t k = 0; k < presets.size(); ++k) CHECK(defaults[k] == presets[k].first);
-    // The table quotes ndspmhd where it was measured.
+    // ndspmhd's figures were measured at the presets' own N: not quoted for
+    // another (the committed report, at those N, quotes them).
     std::ifstream md(dir / "hard_cases.md");
     std::stringstream text;
     text << md.rdbuf();
-    CHECK(text.str().find("| sod | default |") != std::string::npos);
-    CHECK(text.str().find("2.84e-03 / 3.0 %") != std::string::npos);
+    CHECK(text.str().find("| sod | default | 100 |") != std::string::npos);
+    CHECK(text.str().find("2.84e-03") == std::string::npos);
+    std::ifstream committed(std::filesystem::path(SPH_SOURCE_DIR) / "figures" / "hard_cases.md");
+    std::stringstream quoted;
+    quoted << committed.rdbuf();
+    CHECK(quoted.str().find("| sod | default | 800 |") != std::string::npos);
+    CHECK(quoted.str().find("2.84e-03 / 3.0 %") != std::string::npos);
     // A PNG of the report's size: its signature, then IHDR's width and height.
     std::ifstream png(dir / "hard_cases.png", std::ios::binary);
     unsigned char head[24] = {};
@@ -170,6 +180,24 @@ TEST_CASE("sph report: every preset with both schemes, the default completing ev
     CHECK(be32(16) == 1800);
     CHECK(be32(20) == 2300);
     std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("sph report with a bad --set: exit 2, one line naming the key, nothing created") {
+    const auto dir = std::filesystem::temp_directory_path() / "sph_test_report_bad";
+    std::filesystem::remove_all(dir);
+    const auto err = std::filesystem::temp_directory_path() / "sph_test_report_bad.err";
+    const std::string command = std::string(SPH_COMMAND) + " report --set physics.alpha=-1 --out " + dir.string() +
+                                " > /dev/null 2> " + err.string();
+    const int status = std::system(command.c_str());
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 2);
+    CHECK_FALSE(std::filesystem::exists(dir));
+    std::ifstream in(err);
+    std::string line, more;
+    std::getline(in, line);
+    CHECK(line.find("physics.alpha") != std::string::npos);
+    CHECK_FALSE(std::getline(in, more));   // one line
+    std::filesystem::remove(err);
 }
 
 }  // TEST_SUITE

@@ -55,12 +55,17 @@ struct Row {
 const char* const default_scheme = "default";
 const char* const worksheet_scheme = "worksheet";
 
-Row run_row(const std::string& preset, const char* scheme, const sph::Model& worksheet_model,
-            const std::vector<std::string>& sets) {
-    // The default: the preset with an empty [physics] table, then the sets.
+// The default physics' scene: the preset with an empty [physics] table,
+// then the sets.
+sph::Scene default_scene(const std::string& preset, const std::vector<std::string>& sets, std::optional<int> n) {
     std::vector<std::string> set = {"physics={}"};
     set.insert(set.end(), sets.begin(), sets.end());
-    sph::Scene sc = sph::load_scene(preset, {.set = set});
+    return sph::load_scene(preset, {.n = n, .set = set});
+}
+
+Row run_row(const std::string& preset, const char* scheme, const sph::Model& worksheet_model,
+            const std::vector<std::string>& sets, std::optional<int> n) {
+    sph::Scene sc = default_scene(preset, sets, n);
     if (scheme == worksheet_scheme) {
         sph::Model m = worksheet_model;
         m.gamma = sc.model.gamma;
@@ -97,15 +102,18 @@ std::string percent(double v) { return std::isfinite(v) ? sph::printf_string("%+
 
 }  // namespace
 
-int report(const std::filesystem::path& out_dir, const std::vector<std::string>& sets) {
+int report(const std::filesystem::path& out_dir, const std::vector<std::string>& sets, std::optional<int> n) {
     const sph::Model worksheet_model = sph::load_scene("worksheet", {}).model;
+    // Every scene loads (a bad --set is refused here) before anything is created.
+    for (const auto& [preset, description] : sph::list_presets()) default_scene(preset, sets, n);
+    std::filesystem::create_directories(out_dir);
     std::vector<Row> rows;
     std::printf("%-20s %-9s %6s %7s %8s %10s %10s %8s %8s %8s %8s %10s %6s  %s\n", "preset", "scheme", "N", "steps",
                 "wall s", "L1 window", "L1 tube", "shock", "blip", "eps ctr", "eps post", "energy", "gap", "completed");
     double total = 0;
     for (const auto& [preset, description] : sph::list_presets()) {
         for (const char* scheme : {default_scheme, worksheet_scheme}) {
-            const Row r = run_row(preset, scheme, worksheet_model, sets);
+            const Row r = run_row(preset, scheme, worksheet_model, sets, n);
             total += r.seconds;
             const auto& m = r.m;
             std::printf("%-20s %-9s %6d %7ld %8.3f %10s %10s %8s %8s %8s %8s %10s %6s  %s\n", preset.c_str(),
@@ -113,7 +121,7 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
                         m ? num("%.3e", m->L1_tube).c_str() : "", m ? percent(m->shock_error).c_str() : "",
                         m ? percent(m->blip).c_str() : "", m ? percent(m->eps_overshoot).c_str() : "",
                         m ? percent(m->eps_post_shock).c_str() : "", num("%.2e", r.energy).c_str(), num("%.3f", r.gap).c_str(),
-                        r.stopped ? sph::printf_string("no, at t = %.4g", r.stopped_at).c_str() : "yes");
+                        r.stopped ? sph::printf_string("no, last good t = %.4g", r.stopped_at).c_str() : "yes");
             std::fflush(stdout);
             rows.push_back(r);
         }
@@ -122,12 +130,12 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
 
     // The data.
     sph::write_file_atomically(out_dir / "hard_cases.csv", [&](std::ostream& out) {
-        out << "preset,scheme,N,steps,wall_s,completed,stopped_at,L1_window,L1_tube,shock_error,blip,eps_overshoot,"
+        out << "preset,scheme,N,steps,wall_s,completed,last_good_t,L1_window,L1_tube,shock_error,blip,eps_overshoot,"
                "eps_post_shock,energy_error,min_gap,ndspmhd_L1,ndspmhd_blip\n";
         for (const auto& r : rows) {
             const auto& m = r.m;
             const auto ref = ndspmhd.find(r.preset);
-            const bool with_ref = r.scheme == default_scheme && ref != ndspmhd.end();
+            const bool with_ref = r.scheme == default_scheme && ref != ndspmhd.end() && !n;   // measured at the presets' own N
             out << r.preset << ',' << r.scheme << ',' << r.N << ',' << r.steps << ',' << num("%.4f", r.seconds) << ','
                 << (r.stopped ? "no" : "yes") << ',' << (r.stopped ? num("%.6g", r.stopped_at) : "") << ','
                 << (m ? num("%.6e", m->L1_window) : "") << ',' << (m ? num("%.6e", m->L1_tube) : "") << ','
@@ -147,14 +155,14 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
         for (const auto& r : rows) {
             const auto& m = r.m;
             std::string ref_cell;
-            if (const auto ref = ndspmhd.find(r.preset); r.scheme == default_scheme && ref != ndspmhd.end()) {
+            if (const auto ref = ndspmhd.find(r.preset); r.scheme == default_scheme && ref != ndspmhd.end() && !n) {
                 ref_cell = num("%.2e", ref->second.L1);
                 if (std::isfinite(ref->second.blip)) ref_cell += " / " + num("%.1f %%", 100 * ref->second.blip);
                 if (*ref->second.note) ref_cell += std::string(ref_cell.empty() ? "" : "; ") + ref->second.note;
             }
             out << "| " << r.preset << " | " << r.scheme << " | " << r.N << " | " << r.steps << " | "
                 << num("%.2f s", r.seconds) << " | "
-                << (r.stopped ? sph::printf_string("no, at t = %.4g", r.stopped_at) : std::string("yes")) << " | "
+                << (r.stopped ? sph::printf_string("no, last good t = %.4g", r.stopped_at) : std::string("yes")) << " | "
                 << (m ? num("%.3e", m->L1_window) : "") << " | " << (m ? num("%.3e", m->L1_tube) : "") << " | "
                 << (m ? percent(m->shock_error) : "") << " | " << (m ? (std::isfinite(m->blip) ? sph::printf_string("%.1f %%", 100 * m->blip) : std::string()) : "") << " | "
                 << (m ? percent(m->eps_overshoot) : "") << " | " << (m ? percent(m->eps_post_shock) : "") << " | "
@@ -162,7 +170,8 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
         }
         std::string command = "build/bin/sph report";
         for (const auto& set : sets) command += " --set '" + set + "'";
-        if (sets.empty()) command += " --out figures";   // the committed report
+        if (n) command += " --n " + std::to_string(*n);
+        if (sets.empty() && !n) command += " --out figures";   // the committed report
         out << "\nMade by `" << command << "` (" << sph::printf_string("%.0f", total)
             << " s of runs on the machine that made it). Each preset at its own N, with the physics of a scene\n"
                "whose [physics] table is empty (`default`) and with the worksheet's scheme (`worksheet`: fixed\n"
@@ -185,7 +194,7 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
     for (std::size_t k = 0; k + 1 < rows.size(); k += 2) {
         const Row& dflt = rows[k];
         const Row& ws = rows[k + 1];
-        const sph::Scene sc = sph::load_scene(dflt.preset, {});
+        const sph::Scene sc = default_scene(dflt.preset, sets, n);
         // A scheme that broke down is named in the title (the table says when),
         // not drawn: its last good state belongs to another time.
         std::string title = dflt.preset + " at t = " + sph::printf_string("%.4g", sc.t_end);

@@ -359,6 +359,8 @@ int sph_main(int argc, char** argv) {
     std::vector<std::string> report_sets;
     hard->add_option("--set", report_sets,
                      "change the default physics' column, e.g. --set physics.conductivity=0 (repeatable)");
+    int report_n = 0;
+    auto* report_n_opt = hard->add_option("--n", report_n, "particles for every preset instead of its own N (a quick look)");
 
     try {
         app.parse(argc, argv);
@@ -383,8 +385,8 @@ int sph_main(int argc, char** argv) {
     if (hard->parsed())
         return exit_status_of([&] {
             check_writable_dir("--out", report_out);
-            fs::create_directories(report_out);
-            return sph_cli::report(report_out, report_sets);
+            return sph_cli::report(report_out, report_sets,   // creates the folder once the scenes load
+                                   *report_n_opt ? std::optional<int>(report_n) : std::nullopt);
         });
     if (list->parsed()) {
         for (const auto& [name, description] : sph::list_presets())
