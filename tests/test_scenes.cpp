@@ -132,21 +132,26 @@ TEST_CASE("stationary_contact") {   // 1.41e-2, 7.78 %
 }
 
 TEST_CASE("conductivity and the switch never break a run: lattices, density and pressure ratios") {
-    // Two-state tubes at n = 100 (domain "auto", t = 0.1): both lattices,
-    // the right state's density 1 to 1e-3 and pressure 1 to 1e-5 of the
-    // left's, with the default physics alone, with the viscosity switch,
-    // with conductivity 1 (Price's value) and with both. Every run reaches
-    // t_end with finite values, rho > 0, eps >= 0 and its particles in order.
+    // Two-state tubes (domain "auto", t = 0.1): both lattices, the right
+    // state's density 1 to 1e-3 and pressure 1 to 1e-5 of the left's, with
+    // the default physics alone, with the viscosity switch, with
+    // conductivity 1 (Price's value) and with both. Every run reaches t_end
+    // with finite values, rho > 0, eps >= 0 and its particles in order.
+    // n = 100 on equal spacing; 500 with equal masses, where the thin state
+    // at a density ratio of 100 needs up to 446 for its 8 particles (a
+    // scene's least). At 1000 it would need several thousand, so that corner
+    // is run on equal spacing only, where it is a mass ratio of 1000.
     // (With h = 2 m/rho or fixed h = 2 dx instead of the default's grad-h
-    // h = m/rho, 37 of these 128 runs break down, with or without the
-    // options: particles cross at the 100:1 and 1000:1 mass jumps.)
+    // h = m/rho, runs of this grid break down at the 100:1 and 1000:1 mass
+    // jumps, with or without the options: particles cross.)
     int runs = 0;
     for (const char* layout : {"equal_spacing", "equal_mass"})
         for (const char* rho_R : {"1.0", "0.25", "0.01", "0.001"})
             for (const char* P_R : {"1.0", "0.1", "0.001", "0.00001"})
                 for (int option = 0; option < 4; ++option) {
+                    if (std::string(layout) == "equal_mass" && std::string(rho_R) == "0.001") continue;
                     sph::SceneOverrides o;
-                    o.n = 100;
+                    o.n = std::string(layout) == "equal_mass" ? 500 : 100;
                     o.t_end = 0.1;
                     o.set = {std::string("layout=\"") + layout + "\"",
                              std::string("right={rho=") + rho_R + ",P=" + P_R + "}"};
@@ -164,7 +169,26 @@ TEST_CASE("conductivity and the switch never break a run: lattices, density and 
                     CHECK_FALSE(sph::breakdown(run.p).has_value());
                     ++runs;
                 }
-    CHECK(runs == 128);
+    CHECK(runs == 112);
+}
+
+TEST_CASE("a state with fewer than 8 particles is refused, with the n that gives it 8") {
+    // Sod with equal masses puts 1/9 of them in the right state (density
+    // 0.125 against 1, over a longer stretch): at n = 16 that is 2.
+    std::string message;
+    try {
+        sph::load_scene("sod", {.n = 16});
+    } catch (const sph::SceneError& e) {
+        message = e.what();
+    }
+    INFO(message);
+    CHECK(message.rfind("--n: the right state gets ", 0) == 0);
+    CHECK(message.find("needs at least 8") != std::string::npos);
+    const auto at = message.find("raise n to ");
+    REQUIRE(at != std::string::npos);
+    const int suggested = std::stoi(message.substr(at + 11));
+    CHECK_NOTHROW(sph::load_scene("sod", {.n = suggested}));   // enough (it rounds the share up)
+    CHECK_THROWS_AS(sph::load_scene("sod", {.n = suggested / 2}), sph::SceneError);   // and it is not far above
 }
 
 TEST_CASE("blast_waves: reflecting walls keep the mass and stop the gas at the walls") {

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "io/text.hpp"
+#include "sph/particles.hpp"
 #include "sph/riemann.hpp"
 
 namespace sph {
@@ -324,6 +325,43 @@ int read_n(const Source& s, const SceneOverrides& overrides) {
     return int(n);
 }
 
+// A state needs particles enough to be itself: with fewer than 8, none of
+// its particles has a kernel (2h: 2 to 4 spacings at the default and the
+// worksheet's h) that lies within it, and the run follows a handful of
+// particles instead of the gas (at a density ratio of 750 with equal-mass
+// particles, n = 100 gives one state a single particle, and a run of ten
+// million steps).
+constexpr int min_particles_per_state = 8;
+
+void check_particles_per_state(const Source& s, const Scene& sc, const SceneOverrides& overrides) {
+    struct Stretch { const char* name; double lo, hi; GasState state; };
+    std::vector<Stretch> stretches;
+    if (sc.middle)
+        stretches = {{"left", sc.x_min, sc.x0, sc.left}, {"middle", sc.x0, *sc.x1, *sc.middle}, {"right", *sc.x1, sc.x_max, sc.right}};
+    else
+        stretches = {{"left", sc.x_min, sc.x0, sc.left}, {"right", sc.x0, sc.x_max, sc.right}};
+    std::vector<Region> regions;
+    double total = 0;   // length or mass, as the layout shares out the particles
+    for (const auto& r : stretches) {
+        regions.push_back({r.lo, r.hi, r.state});
+        total += (sc.layout == Layout::equal_mass ? r.state.rho : 1.0) * (r.hi - r.lo);
+    }
+    const Lattice lattice = sph::lattice(regions, sc.n, sc.layout);
+    for (const auto& r : stretches) {
+        const long count = std::count_if(lattice.x.begin(), lattice.x.end(), [&](double x) { return x > r.lo && x <= r.hi; });
+        if (count >= min_particles_per_state) continue;
+        const double share = (sc.layout == Layout::equal_mass ? r.state.rho : 1.0) * (r.hi - r.lo) / total;
+        const double needed = std::ceil(min_particles_per_state / share);
+        const std::string layout = sc.layout == Layout::equal_mass ? "equal_mass" : "equal_spacing";
+        const std::string other = sc.layout == Layout::equal_mass ? "equal_spacing" : "equal_mass";
+        throw SceneError((overrides.n ? std::string("--n") : s.where("n") + ": n") + ": the " + r.name +
+                         " state gets " + std::to_string(count) + " of " + std::to_string(sc.n) + " particles (layout " +
+                         layout + "), and a state needs at least " + std::to_string(min_particles_per_state) +
+                         ": raise n to " + (needed <= max_particles ? shortest(needed) : "more than allowed") +
+                         ", or try layout = \"" + other + "\"");
+    }
+}
+
 // The states, the interfaces, the domain (or "auto") and the layout.
 // Returns whether the domain is to be sized from the waves.
 bool read_tube(const Source& s, double gamma, Scene& sc) {
@@ -517,6 +555,7 @@ Scene load_scene(const std::string& name_or_path, const SceneOverrides& override
         s.fail("domain", "too narrow for " + std::to_string(sc.n) + " particles: their spacing would be " +
                              shortest((sc.x_max - sc.x_min) / sc.n) + ", below 1e-9 of the positions' size " +
                              shortest(size));
+    check_particles_per_state(s, sc, overrides);
     // The exact solution of two states is part of the run (its error and its
     // figure): states for which it cannot be found are refused here.
     if (sc.has_exact_solution()) {

@@ -14,13 +14,13 @@ std::vector<Region> regions(const Scene& sc) {
 
 // A likely remedy for each kind of breakdown, for the diagnosis.
 std::string remedy(const std::string& why) {
+    if (why.find("step limit") != std::string::npos) return " (too many steps: try fewer particles with --n)";   // before "eps": "steps" holds it
     if (why.find("crossed") != std::string::npos)
         return " (particles interpenetrated: try more viscosity, e.g. --set physics.beta=3, or a smaller --set physics.cfl)";
     if (why.find("eps") != std::string::npos)
         return " (try a smaller --set physics.cfl)";
     if (why.find("time step") != std::string::npos)
         return " (the flow became too violent to follow: try more particles or a smaller --set physics.cfl)";
-    if (why.find("step limit") != std::string::npos) return " (too many steps: try fewer particles with --n)";
     return " (try a smaller --set physics.cfl)";
 }
 
