@@ -202,10 +202,8 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
             if (r->stopped)
                 title += r == &dflt ? " (default physics broke down)" : " (worksheet's scheme broke down)";
         auto& panel = fig.add_panel(title, "x", "ρ");
-        double lo = INFINITY, hi = -INFINITY;
         for (const Row* r : {&ws, &dflt}) {
             if (r->stopped) continue;
-            for (double v : r->rho) lo = std::min(lo, v), hi = std::max(hi, v);
             panel.add(plot::markers(r == &dflt ? "default physics" : "worksheet's scheme", r->x, r->rho,
                                     r == &ws ? plot::vermilion : plot::blue, r == &ws ? 5.0f : 4.0f));
             panel.series.back().opacity = 0.6f;
@@ -219,7 +217,7 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
             }
             panel.add(plot::line("exact", xe, re, plot::black, 1.2f));
         }
-        panel.y.log = lo > 0 && hi > 100 * lo;
+        panel.log_y_if_wide();
         panel.legend = plot::Corner::best;
         panel.legend_room = true;
     }

@@ -174,13 +174,7 @@ void four_panels(const sph::Scene& sc, const sph::Run& run, const sph::ExactRiem
         panel.series.back().size = run.p.real_count() > 2000 ? 3.0f : 4.0f;
         if (!exact) panel.series.back().label.clear();   // one kind of data: no legend needed
         panel.legend = plot::Corner::best;
-        // A low state that would vanish on a linear axis (LeBlanc's rho =
-        // 1e-3, the strong shock's P = 0.01): a log axis where every value is
-        // positive and they span more than 100 times.
-        double lo_y = INFINITY, hi_y = -INFINITY;
-        for (const auto& series : panel.series)
-            for (double y : series.y) lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
-        panel.y.log = lo_y > 0 && hi_y > 100 * lo_y;
+        panel.log_y_if_wide();   // LeBlanc's rho = 1e-3, the strong shock's P = 0.01
         panel.legend_room = true;
     }
     plot::save_png(fig, png);

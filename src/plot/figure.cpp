@@ -367,6 +367,13 @@ Series markers(std::string label, std::vector<double> x, std::vector<double> y, 
     return {std::move(label), std::move(x), std::move(y), Series::Style::markers, colour, diameter, 1.0f, {}};
 }
 
+void Panel::log_y_if_wide(double ratio) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& s : series)
+        for (double v : s.y) lo = std::min(lo, v), hi = std::max(hi, v);
+    y.log = lo > 0.0 && hi > ratio * lo;
+}
+
 Panel& Figure::add_panel(std::string title, std::string x_label, std::string y_label) {
     Panel p;
     p.title = std::move(title);

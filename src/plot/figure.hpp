@@ -78,6 +78,10 @@ struct Panel {
     std::optional<Heatmap> heatmap;   // drawn under the series, fills the plot area
 
     Panel& add(Series s) { series.push_back(std::move(s)); return *this; }
+    // A log y axis where every value of every series is positive and they
+    // span more than `ratio` times (a low state that would vanish on a
+    // linear axis), a linear one otherwise.
+    void log_y_if_wide(double ratio = 100.0);
 };
 
 struct Figure {
