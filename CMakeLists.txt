@@ -116,12 +116,14 @@ set(SPH_BENCH_DIR ${CMAKE_BINARY_DIR}/bench)
 set(SPH_SOLVER_SOURCES
   src/sph/density.cpp
   src/sph/forces.cpp
+  src/sph/godunov.cpp
   src/sph/ghosts.cpp
   src/sph/integrate.cpp
   src/sph/leapfrog.cpp
   src/sph/neighbours.cpp
   src/sph/particles.cpp
   src/sph/riemann.cpp
+  src/sph/riemann_solvers.cpp
   src/sph/smoothing_length.cpp
   src/sph/viscosity_switch.cpp
 )

@@ -6,6 +6,7 @@
 
 #include "sph/conductivity.hpp"
 #include "sph/ghosts.hpp"
+#include "sph/godunov.hpp"
 #include "sph/kernels.hpp"
 #include "sph/parallel.hpp"
 #include "sph/viscosity.hpp"
@@ -31,6 +32,11 @@ void hold_boundary_particles(Particles& p, const Model& model) {
 // book write them, with what later lessons add marked where it enters.
 
 void compute_forces_reference(Particles& p, const Model& model, const Array& v_n) {
+    if (model.scheme == Scheme::gsph) {   // lesson 10
+        compute_godunov_forces_reference(p, model, v_n);
+        hold_boundary_particles(p, model);
+        return;
+    }
     const Index n = p.size();
     p.a.setZero(n);
     p.deps.setZero(n);
@@ -261,7 +267,9 @@ void compute_general_forces(Particles& p, const Model& model, Pairs& pairs, cons
 }  // namespace
 
 void compute_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v_n) {
-    if (model.smoothing == Smoothing::grad_h || model.conductivity.alpha_u > 0.0 || model.viscosity_switch.on ||
+    if (model.scheme == Scheme::gsph)
+        compute_godunov_forces(p, model, pairs, v_n);
+    else if (model.smoothing == Smoothing::grad_h || model.conductivity.alpha_u > 0.0 || model.viscosity_switch.on ||
         model.kernel != Kernel::m4)
         compute_general_forces(p, model, pairs, v_n);
     else

@@ -59,6 +59,27 @@ struct ViscositySwitch {
     double sigma = 0.1;       // decay: alpha_i relaxes to alpha_min over h_i / (sigma c_i)
 };
 
+// Lesson 10: Godunov SPH (Inutsuka 2002, J. Comput. Phys. 179, 238). Each
+// pair's force and heating take the pressure p* and velocity v* of the
+// Riemann problem between the two particles (sph/godunov.hpp), in place of
+// P_i, P_j and an artificial viscosity; the viscosity, its switch, the
+// conductivity and the energy equation above do not enter.
+enum class Scheme { sph, gsph };
+
+// Who solves the pair's Riemann problem (sph/riemann_solvers.hpp).
+//   exact:           lesson 03's solver, Newton's method on Toro's eq. 4.5;
+//   hllc:            Toro's HLLC estimate, with his pressure-based wave speeds;
+//   two_rarefaction: Toro's two-rarefaction formula, eq. 4.46, exact when
+//                    both waves are rarefactions.
+enum class RiemannSolver { exact, hllc, two_rarefaction };
+
+struct Godunov {
+    RiemannSolver solver = RiemannSolver::exact;
+    // 1: each particle's own state enters the pair's Riemann problem; 2: the
+    // states reconstructed to the pair's midpoint with limited slopes.
+    int order = 2;
+};
+
 struct Model {
     // Lesson 02: h = h_over_dx times the particle spacing, and the ends.
     double h_over_dx = 2.0;
@@ -78,6 +99,9 @@ struct Model {
     Conductivity conductivity{};
     ViscositySwitch viscosity_switch{};
     Kernel kernel = Kernel::m4;
+    // Lesson 10.
+    Scheme scheme = Scheme::sph;
+    Godunov godunov{};
     // Guards: a run stops with a diagnosis rather than crawl or run for ever.
     long max_steps = 10'000'000;
     double dt_min = 0.0;   // a step at or below this counts as collapsed

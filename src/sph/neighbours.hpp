@@ -45,6 +45,8 @@ struct Pairs {
         Array v_sig;         // the signal speed of the time step
         Array dt_limit;      // each particle's own step limit
         Array trial_rho, trial_drho_dh;   // lesson 06's first sums, at each particle's h before the solve
+        std::array<Array, 8> slope_sums;   // lesson 10: each side's sums for the slopes (sph/godunov.cpp)
+        std::array<Array, 3> slopes;       // and the limited slopes of rho, v, P
         // ... and per pair (i, i + k) of one range, at index i:
         Array pair_W;        // W_ij, when one h serves both (density)
         Array pair_force;    // the force factor F_ij: a_i -= m_j F_ij, a_j += m_i F_ij

@@ -1,5 +1,7 @@
 #include "sph/riemann.hpp"
 
+#include "sph/riemann_solvers.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -11,7 +13,61 @@ namespace {
 constexpr double newton_tolerance = 1e-12;   // relative change of p*
 constexpr int newton_limit = 100;
 
+// Toro's f_K (eqs. 4.6, 4.7): the velocity jump across the wave on side K,
+// and its derivative in p if asked for.
+double f_K(double gamma, double p, const Primitive& K, double c, double* derivative) {
+    const double g = gamma;
+    if (p > K.p) {   // shock
+        const double A = 2.0 / ((g + 1.0) * K.rho), B = (g - 1.0) / (g + 1.0) * K.p;
+        const double s = std::sqrt(A / (p + B));
+        if (derivative) *derivative = s * (1.0 - 0.5 * (p - K.p) / (B + p));
+        return (p - K.p) * s;
+    }
+    // rarefaction
+    if (K.p == 0.0) {   // a side at zero pressure: the rarefaction reaches its escape speed
+        if (derivative) *derivative = 0.0;
+        return -2.0 * c / (g - 1.0);
+    }
+    const double ratio = p / K.p;
+    if (derivative) *derivative = std::pow(ratio, -0.5 * (g + 1.0) / g) / (K.rho * c);
+    return 2.0 * c / (g - 1.0) * (std::pow(ratio, 0.5 * (g - 1.0) / g) - 1.0);
+}
+
 }  // namespace
+
+// Lesson 10 calls this for every pair of particles; lesson 03's class below
+// for the curve it draws.
+Star exact_star(double gamma, const Primitive& L, const Primitive& R, int* iterations) {
+    const double cL = std::sqrt(gamma * L.p / L.rho), cR = std::sqrt(gamma * R.p / R.rho);
+    const double du = R.u - L.u;
+    // Pressure positivity (Toro's eq. 4.40): otherwise vacuum forms between
+    // the two rarefactions, and there is no pressure between them.
+    if (2.0 / (gamma - 1.0) * (cL + cR) <= du) {
+        if (iterations) *iterations = 0;
+        return {0.0, 0.5 * (L.u + R.u)};
+    }
+    // First guess: the two-rarefaction approximation (Toro's eq. 4.46), exact
+    // when both waves are rarefactions and never negative.
+    const double z = (gamma - 1.0) / (2.0 * gamma);
+    double p = std::pow((cL + cR - 0.5 * (gamma - 1.0) * du) /
+                            (cL / std::pow(std::max(L.p, 1e-300), z) + cR / std::pow(std::max(R.p, 1e-300), z)),
+                        1.0 / z);
+    p = std::max(p, 1e-300);
+    int k = 1;
+    for (; k <= newton_limit; ++k) {
+        double dfL, dfR;
+        const double fp = f_K(gamma, p, L, cL, &dfL) + f_K(gamma, p, R, cR, &dfR) + du;
+        double next = p - fp / (dfL + dfR);
+        // Keep iterates positive: halve instead of stepping past zero.
+        if (!(next > 0.0)) next = 0.5 * p;
+        const double change = 2.0 * std::abs(next - p) / (next + p);
+        p = next;
+        if (change < newton_tolerance) break;
+    }
+    if (iterations) *iterations = k;
+    const double u = 0.5 * (L.u + R.u) + 0.5 * (f_K(gamma, p, R, cR, nullptr) - f_K(gamma, p, L, cL, nullptr));   // Toro 4.9
+    return {p, u};
+}
 
 ExactRiemann::ExactRiemann(double gamma, Primitive left, Primitive right, double x0)
     : gamma_(gamma), x0_(x0), L_(left), R_(right) {
@@ -27,28 +83,13 @@ ExactRiemann::ExactRiemann(double gamma, Primitive left, Primitive right, double
     if (2.0 / (gamma - 1.0) * (cL_ + cR_) <= du)
         throw std::domain_error("exact Riemann solver: the states generate vacuum (2(c_L + c_R)/(gamma - 1) <= u_R - u_L)");
 
-    // First guess: the two-rarefaction approximation (Toro's eq. 4.46), exact
-    // when both waves are rarefactions and never negative.
-    const double z = (gamma - 1.0) / (2.0 * gamma);
-    double p = std::pow((cL_ + cR_ - 0.5 * (gamma - 1.0) * du) /
-                            (cL_ / std::pow(std::max(L_.p, 1e-300), z) + cR_ / std::pow(std::max(R_.p, 1e-300), z)),
-                        1.0 / z);
-    p = std::max(p, 1e-300);
-    for (iterations_ = 1; iterations_ <= newton_limit; ++iterations_) {
-        double dfL, dfR;
-        const double fp = f(p, L_, cL_, &dfL) + f(p, R_, cR_, &dfR) + du;
-        double next = p - fp / (dfL + dfR);
-        // Keep iterates positive: halve instead of stepping past zero.
-        if (!(next > 0.0)) next = 0.5 * p;
-        const double change = 2.0 * std::abs(next - p) / (next + p);
-        p = next;
-        if (change < newton_tolerance) break;
-    }
+    const Star star = exact_star(gamma, L_, R_, &iterations_);
     if (iterations_ > newton_limit)
         throw std::runtime_error("exact Riemann solver: Newton did not converge in " + std::to_string(newton_limit) +
                                  " iterations");
+    const double p = star.p;
     p_star_ = p;
-    u_star_ = 0.5 * (L_.u + R_.u) + 0.5 * (f(p, R_, cR_, nullptr) - f(p, L_, cL_, nullptr));   // Toro 4.9
+    u_star_ = star.u;
     const double g = (gamma - 1.0) / (gamma + 1.0);
     auto rho_star = [&](const Primitive& K) {
         const double ratio = p / K.p;
@@ -57,25 +98,6 @@ ExactRiemann::ExactRiemann(double gamma, Primitive left, Primitive right, double
     };
     rho_star_L_ = L_.p > 0.0 ? rho_star(L_) : 0.0;
     rho_star_R_ = R_.p > 0.0 ? rho_star(R_) : 0.0;
-}
-
-// Toro's f_K (eqs. 4.6, 4.7): the velocity jump across the wave on side K.
-double ExactRiemann::f(double p, const Primitive& K, double c, double* derivative) const {
-    const double g = gamma_;
-    if (p > K.p) {   // shock
-        const double A = 2.0 / ((g + 1.0) * K.rho), B = (g - 1.0) / (g + 1.0) * K.p;
-        const double s = std::sqrt(A / (p + B));
-        if (derivative) *derivative = s * (1.0 - 0.5 * (p - K.p) / (B + p));
-        return (p - K.p) * s;
-    }
-    // rarefaction
-    if (K.p == 0.0) {   // a side at zero pressure: the rarefaction reaches its escape speed
-        if (derivative) *derivative = 0.0;
-        return -2.0 * c / (g - 1.0);
-    }
-    const double ratio = p / K.p;
-    if (derivative) *derivative = std::pow(ratio, -0.5 * (g + 1.0) / g) / (K.rho * c);
-    return 2.0 * c / (g - 1.0) * (std::pow(ratio, 0.5 * (g - 1.0) / g) - 1.0);
 }
 
 ExactRiemann::Waves ExactRiemann::waves() const {

@@ -41,7 +41,6 @@ public:
     Waves waves() const;
 
 private:
-    double f(double p, const Primitive& K, double c, double* derivative) const;
     ExactSample at_speed(double S) const;
 
     double gamma_, x0_;
