@@ -139,6 +139,18 @@ TEST_CASE("physical input the solver cannot take is refused at load: exit 2, the
     check_refused("run --set physics.alpha=1e300", "physics.alpha: must be in [0, 10], got 1e+300");
 }
 
+TEST_CASE("Godunov SPH's keys: what it replaces is refused with it, its own keys without it") {
+    // The worksheet preset's [physics] sets the viscosity, which Godunov SPH has no use for.
+    check_refused("run --set physics.scheme=gsph", "physics.alpha: has no meaning with scheme = \"gsph\"");
+    check_refused("run sod --set physics.scheme=gsph --set physics.alpha=1", "physics.alpha: has no meaning with scheme");
+    check_refused("run sod --set physics.order=1", "physics.order: belongs to Godunov SPH: set physics.scheme = \"gsph\"");
+    check_refused("run sod --set physics.riemann=hllc", "physics.riemann: belongs to Godunov SPH");
+    check_refused("run worksheet_godunov --set physics.order=3", "physics.order: expected 1 or 2");
+    check_refused("run worksheet_godunov --set physics.riemann=roe",
+                  "physics.riemann: \"roe\" is not one of \"exact\", \"hllc\", \"two_rarefaction\"");
+    check_refused("run sod --set physics.scheme=godunov", "physics.scheme: \"godunov\" is not one of \"sph\", \"gsph\"");
+}
+
 TEST_CASE("every output has a file of its own") {
     // Times that agree to six figures get more in their names.
     const Result r = run_sph("run --set 'outputs=[0.01000001, 0.01000002]' --t-end 0.02 --quiet --out close_times");

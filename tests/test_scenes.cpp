@@ -125,6 +125,22 @@ TEST_CASE("leblanc") {   // 6.17e-2, shock -14.6 % (it lags: at its own n = 500,
     check_contract(o);
     check_bounds(o, {.L1 = 0.0771, .shock = 0.183});
 }
+TEST_CASE("worksheet_godunov") {   // 7.06e-3, 1.20 %, +0.73 %
+    const auto o = run_preset("worksheet_godunov");
+    check_contract(o);
+    check_bounds(o, {.L1 = 0.00883, .blip = 0.0150, .shock = 0.0091});
+}
+// Godunov SPH with its defaults on the hardest tube (the default SPH above:
+// 6.17e-2, shock -14.6 %).
+TEST_CASE("leblanc with physics.scheme = \"gsph\" and nothing else") {   // 2.65e-2, shock -4.65 %
+    sph::SceneOverrides over;
+    over.n = small_n;
+    over.set = {"physics={}", "physics.scheme=\"gsph\""};
+    Outcome o{sph::load_scene("leblanc", over), {}, NAN};
+    o.run = sph::run_scene(o.scene);
+    check_contract(o);
+    check_bounds(o, {.L1 = 0.0332, .shock = 0.0582});
+}
 TEST_CASE("stationary_contact") {   // 1.41e-2, 7.78 %
     const auto o = run_preset("stationary_contact");
     check_contract(o);
@@ -249,7 +265,7 @@ TEST_CASE("OpenMP threads do not change the results, to the last bit") {
 
 TEST_CASE("every preset in scenes/ is covered here") {
     const auto presets = sph::list_presets();
-    CHECK(presets.size() == 10);
+    CHECK(presets.size() == 11);
     for (const auto& [name, description] : presets) CHECK_FALSE(description.empty());
 }
 
@@ -273,6 +289,24 @@ void check_same_model(const sph::Model& a, const sph::Model& b) {
     CHECK(a.kernel == b.kernel);
     CHECK(a.max_steps == b.max_steps);
     CHECK(a.threads == b.threads);
+    CHECK(a.scheme == b.scheme);
+    CHECK(a.godunov.solver == b.godunov.solver);
+    CHECK(a.godunov.order == b.godunov.order);
+}
+
+TEST_CASE("worksheet_accurate and worksheet_godunov are the models lesson 10 compares") {
+    // The scene files say field by field what the course's C++ says
+    // (course/worksheet_runs.hpp), so that lesson 10's numbers are the presets'.
+    for (const auto& [preset, model] : {std::pair{"worksheet_accurate", sph::accurate_model()},
+                                        std::pair{"worksheet_godunov", sph::godunov_model()}}) {
+        CAPTURE(preset);
+        const sph::Scene sc = sph::load_scene(preset);
+        sph::Model m = model;
+        m.dt_min = sc.model.dt_min;
+        check_same_model(sc.model, m);
+        CHECK(sc.layout == sph::Layout::equal_mass);
+        CHECK(sc.n == 1000);
+    }
 }
 
 TEST_CASE("the worksheet preset is lesson 05's model and run") {

@@ -54,18 +54,39 @@ struct Row {
 
 const char* const default_scheme = "default";
 const char* const worksheet_scheme = "worksheet";
+const char* const godunov_scheme = "gsph";
+const std::vector<const char*> schemes = {default_scheme, worksheet_scheme, godunov_scheme};
+
+// Whether a --set applies to the Godunov rows: the keys that only SPH's
+// artificial terms have (physics.alpha, ...) go to the default rows alone,
+// physics.riemann and physics.order to the Godunov rows alone, the rest
+// (physics.cfl, physics.smoothing, a state, ...) to both.
+bool for_godunov(const std::string& set) {
+    const std::string key = set.substr(0, set.find('='));
+    for (const char* k : {"physics.alpha", "physics.beta", "physics.energy", "physics.conductivity",
+                          "physics.viscosity_switch", "physics.alpha_min", "physics.sigma"})
+        if (key == k) return false;
+    return true;
+}
+bool for_default(const std::string& set) {
+    const std::string key = set.substr(0, set.find('='));
+    return key != "physics.riemann" && key != "physics.order";
+}
 
 // The default physics' scene: the preset with an empty [physics] table,
-// then the sets.
-sph::Scene default_scene(const std::string& preset, const std::vector<std::string>& sets, std::optional<int> n) {
+// then the sets; or the same with physics.scheme = "gsph" (lesson 10).
+sph::Scene default_scene(const std::string& preset, const std::vector<std::string>& sets, std::optional<int> n,
+                         bool godunov = false) {
     std::vector<std::string> set = {"physics={}"};
-    set.insert(set.end(), sets.begin(), sets.end());
+    if (godunov) set.push_back("physics.scheme=\"gsph\"");
+    for (const auto& s : sets)
+        if (godunov ? for_godunov(s) : for_default(s)) set.push_back(s);
     return sph::load_scene(preset, {.n = n, .set = set});
 }
 
 Row run_row(const std::string& preset, const char* scheme, const sph::Model& worksheet_model,
             const std::vector<std::string>& sets, std::optional<int> n) {
-    sph::Scene sc = default_scene(preset, sets, n);
+    sph::Scene sc = default_scene(preset, sets, n, scheme == godunov_scheme);
     if (scheme == worksheet_scheme) {
         sph::Model m = worksheet_model;
         m.gamma = sc.model.gamma;
@@ -105,14 +126,17 @@ std::string percent(double v) { return std::isfinite(v) ? sph::printf_string("%+
 int report(const std::filesystem::path& out_dir, const std::vector<std::string>& sets, std::optional<int> n) {
     const sph::Model worksheet_model = sph::load_scene("worksheet", {}).model;
     // Every scene loads (a bad --set is refused here) before anything is created.
-    for (const auto& [preset, description] : sph::list_presets()) default_scene(preset, sets, n);
+    for (const auto& [preset, description] : sph::list_presets()) {
+        default_scene(preset, sets, n);
+        default_scene(preset, sets, n, true);
+    }
     std::filesystem::create_directories(out_dir);
     std::vector<Row> rows;
     std::printf("%-20s %-9s %6s %7s %8s %10s %10s %8s %8s %8s %8s %10s %6s  %s\n", "preset", "scheme", "N", "steps",
                 "wall s", "L1 window", "L1 tube", "shock", "blip", "eps ctr", "eps post", "energy", "gap", "completed");
     double total = 0;
     for (const auto& [preset, description] : sph::list_presets()) {
-        for (const char* scheme : {default_scheme, worksheet_scheme}) {
+        for (const char* scheme : schemes) {
             const Row r = run_row(preset, scheme, worksheet_model, sets, n);
             total += r.seconds;
             const auto& m = r.m;
@@ -191,21 +215,24 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
     plot::Figure fig(1800, 2300, 2);
     fig.title = "The hard cases: final density, default physics and the worksheet's scheme";
     fig.metadata = {{"Report", "sph report"}};
-    for (std::size_t k = 0; k + 1 < rows.size(); k += 2) {
+    for (std::size_t k = 0; k + 2 < rows.size(); k += 3) {
         const Row& dflt = rows[k];
         const Row& ws = rows[k + 1];
+        const Row& gsph = rows[k + 2];
         const sph::Scene sc = default_scene(dflt.preset, sets, n);
         // A scheme that broke down is named in the title (the table says when),
         // not drawn: its last good state belongs to another time.
         std::string title = dflt.preset + " at t = " + sph::printf_string("%.4g", sc.t_end);
-        for (const Row* r : {&dflt, &ws})
+        for (const Row* r : {&dflt, &ws, &gsph})
             if (r->stopped)
-                title += r == &dflt ? " (default physics broke down)" : " (worksheet's scheme broke down)";
+                title += r == &dflt ? " (default physics broke down)"
+                         : r == &ws ? " (worksheet's scheme broke down)" : " (Godunov SPH broke down)";
         auto& panel = fig.add_panel(title, "x", "ρ");
-        for (const Row* r : {&ws, &dflt}) {
+        for (const Row* r : {&ws, &dflt, &gsph}) {
             if (r->stopped) continue;
-            panel.add(plot::markers(r == &dflt ? "default physics" : "worksheet's scheme", r->x, r->rho,
-                                    r == &ws ? plot::vermilion : plot::blue, r == &ws ? 5.0f : 4.0f));
+            const char* label = r == &dflt ? "default physics" : r == &ws ? "worksheet's scheme" : "Godunov SPH";
+            const plot::Rgb color = r == &dflt ? plot::blue : r == &ws ? plot::vermilion : plot::green;
+            panel.add(plot::markers(label, r->x, r->rho, color, r == &ws ? 5.0f : 4.0f));
             panel.series.back().opacity = 0.6f;
         }
         if (const auto exact = sph::exact_solution(sc)) {

@@ -38,6 +38,33 @@ inline Model grad_h_model() {
     return m;
 }
 
+// The most accurate SPH of lessons 06-09 on this tube, the worksheet_accurate
+// preset's (scenes/worksheet_accurate.toml; tests/test_scenes.cpp holds the
+// two equal): lesson 06's particles with h = m/rho from the density sum,
+// the switch, Price's conductivity at 1 and CFL 0.15.
+inline Model accurate_model() {
+    Model m = grad_h_model();
+    m.smoothing = Smoothing::adaptive;
+    m.viscosity_switch.on = true;
+    m.conductivity.alpha_u = 1.0;
+    m.cfl = 0.15;
+    return m;
+}
+
+// Lesson 10's: Godunov SPH (sph/godunov.hpp) on lesson 06's particles and
+// h = m/rho, with no viscosity (the pair's Riemann problem dissipates) and
+// lesson 03's exact solver at second order. h comes from the density sum
+// as in worksheet_accurate (lesson 06's adaptive h, without the grad-h
+// terms), so that the two differ in the force alone.
+inline Model godunov_model() {
+    Model m = grad_h_model();
+    m.scheme = Scheme::gsph;
+    m.viscosity = no_viscosity;
+    m.smoothing = Smoothing::adaptive;
+    m.godunov = {.solver = RiemannSolver::exact, .order = 2};
+    return m;
+}
+
 // The worksheet's tube on N particles, evenly spaced (the worksheet's) or of
 // equal mass, with the model, to t = 0.2 by the leap-frog, stopping at the
 // worksheet's figure times on the way (at_output sees each). Throws

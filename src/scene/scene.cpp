@@ -25,7 +25,11 @@ const std::vector<std::string> top_keys = {"name", "description", "gamma", "t_en
 const std::vector<std::string> state_keys = {"rho", "v", "P", "eps"};
 const std::vector<std::string> physics_keys = {"alpha", "beta", "cfl", "h_over_dx", "timestep", "energy", "smoothing",
                                                "max_steps", "conductivity", "viscosity_switch", "alpha_min", "sigma",
-                                               "kernel"};
+                                               "kernel", "scheme", "riemann", "order"};
+// What Godunov SPH (physics.scheme = "gsph") replaces: a scene that sets one
+// of these with it is refused rather than quietly ignored.
+const std::vector<std::string> sph_only_keys = {"alpha", "beta", "energy", "conductivity", "viscosity_switch",
+                                                "alpha_min", "sigma"};
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
     std::vector<std::size_t> row(b.size() + 1);
@@ -402,6 +406,27 @@ Model read_model(const Source& s, double gamma) {
         s, "boundary", {{"fixed", Boundary::fixed}, {"reflecting", Boundary::reflecting}, {"periodic", Boundary::periodic}},
         Boundary::fixed);
     if (const toml::node* p = s.get("physics"); p && !p->is_table()) s.fail("physics", "expected a table");
+    m.scheme = choice<Scheme>(s, "physics.scheme", {{"sph", Scheme::sph}, {"gsph", Scheme::gsph}}, m.scheme);
+    if (m.scheme == Scheme::gsph) {
+        for (const auto& key : sph_only_keys)
+            if (s.get("physics." + key))
+                s.fail("physics." + key, "has no meaning with scheme = \"gsph\": the pair's Riemann problem takes "
+                                         "the place of the viscosity, the conductivity and the energy equation");
+        m = godunov_default_model(m);
+    } else {
+        for (const std::string key : {"riemann", "order"})
+            if (s.get("physics." + key))
+                s.fail("physics." + key, "belongs to Godunov SPH: set physics.scheme = \"gsph\" with it");
+    }
+    m.godunov.solver = choice<RiemannSolver>(
+        s, "physics.riemann",
+        {{"exact", RiemannSolver::exact}, {"hllc", RiemannSolver::hllc}, {"two_rarefaction", RiemannSolver::two_rarefaction}},
+        m.godunov.solver);
+    if (const toml::node* n = s.get("physics.order")) {
+        if (!n->is_integer() || (n->value<std::int64_t>().value() != 1 && n->value<std::int64_t>().value() != 2))
+            s.fail("physics.order", "expected 1 or 2");
+        m.godunov.order = int(n->value<std::int64_t>().value());
+    }
     m.viscosity.alpha = ranged(s, "physics.alpha", number(s, "physics.alpha", m.viscosity.alpha), 0.0, 10.0);
     m.viscosity.beta = ranged(s, "physics.beta", number(s, "physics.beta", m.viscosity.beta), 0.0, 20.0);
     m.cfl = ranged(s, "physics.cfl", number(s, "physics.cfl", m.cfl), 0.0, 1.0, true);
@@ -496,6 +521,21 @@ Model scene_default_model() {
     // at 0.3: it smooths the pressure blip a contact leaves (Sod 12.8 % -> 2.0 %)
     // while it spreads the contact's density less than 1.0 does.
     m.conductivity.alpha_u = 0.3;
+    return m;
+}
+
+Model godunov_default_model(Model m) {
+    m.scheme = Scheme::gsph;
+    m.viscosity = {.alpha = 0.0, .beta = 0.0};   // the Riemann problem's own dissipation instead
+    m.conductivity.alpha_u = 0.0;
+    m.viscosity_switch.on = false;
+    m.godunov = {};   // the exact solver, second order
+    // h = m/rho with the grad-h terms, as the SPH default: with M4 each
+    // particle meets its two nearest neighbours, so the scheme is close to a
+    // Lagrangian Godunov scheme. (Lesson 06's adaptive h, without the solve,
+    // is more accurate on the worksheet but lets LeBlanc's shock lag: its
+    // light particle next to the 1000:1 mass jump gets an h far below its
+    // spacing.)
     return m;
 }
 

@@ -47,6 +47,11 @@ struct Scene {
 // the P dV energy. One set for every scene: no preset carries a crutch.
 Model scene_default_model();
 
+// Lesson 10: what physics.scheme = "gsph" runs with where the table says no
+// more: m (the defaults above, and the boundary and gas) with no viscosity
+// and no conductivity, the exact Riemann solver at second order.
+Model godunov_default_model(Model m);
+
 constexpr int max_particles = 1'000'000;
 
 // Each member may be left out of a designated initializer, e.g.

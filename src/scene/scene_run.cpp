@@ -13,8 +13,11 @@ std::vector<Region> regions(const Scene& sc) {
 }
 
 // A likely remedy for each kind of breakdown, for the diagnosis.
-std::string remedy(const std::string& why) {
+std::string remedy(const std::string& why, const Model& model) {
     if (why.find("step limit") != std::string::npos) return " (too many steps: try fewer particles with --n)";   // before "eps": "steps" holds it
+    if (why.find("crossed") != std::string::npos && model.scheme == Scheme::gsph)   // no viscosity to raise
+        return " (particles interpenetrated: try --set physics.riemann=exact, --set physics.order=1, or a smaller "
+               "--set physics.cfl)";
     if (why.find("crossed") != std::string::npos)
         return " (particles interpenetrated: try more viscosity, e.g. --set physics.beta=3, or a smaller --set physics.cfl)";
     if (why.find("eps") != std::string::npos)
@@ -55,7 +58,7 @@ std::pair<double, double> error_window(const Scene& sc, double t) {
 Run run_scene(const Scene& sc, const std::function<void(const Run&)>& at_output,
               const std::function<void(const Particles&, double)>& after_step) {
     Run run = run_leapfrog(make_particles(sc), sc.model, sc.outputs, at_output, after_step);
-    if (run.stopped) *run.stopped += remedy(*run.stopped);
+    if (run.stopped) *run.stopped += remedy(*run.stopped, sc.model);
     return run;
 }
 
