@@ -140,9 +140,9 @@ TEST_CASE("sph run FILE --set: a user's scene, overridden") {
 TEST_CASE("sph list and sph --help") {
     const Result l = run_sph("list");
     CHECK(l.status == 0);
-    CHECK(lines(l.out) == 10);
+    CHECK(lines(l.out) == 11);
     for (const char* name : {"worksheet", "sod", "strong_shock", "near_vacuum", "colliding_shocks", "colliding_flows",
-                             "blast_waves", "leblanc", "stationary_contact", "worksheet_accurate"})
+                             "blast_waves", "leblanc", "stationary_contact", "worksheet_accurate", "worksheet_godunov"})
         CHECK_MESSAGE(l.out.find(name) != std::string::npos, name);
     const Result h = run_sph("--help");
     CHECK(h.status == 0);

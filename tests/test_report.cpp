@@ -182,7 +182,7 @@ TEST_CASE("sph report --n 100: every preset with the three schemes, the default 
     CHECK(std::string(reinterpret_cast<char*>(head) + 1, 3) == "PNG");
     const auto be32 = [&](int at) { return (head[at] << 24) | (head[at + 1] << 16) | (head[at + 2] << 8) | head[at + 3]; };
     CHECK(be32(16) == 1800);
-    CHECK(be32(20) == 2300);
+    CHECK(be32(20) == 100 + 440 * 6);   // six rows of two panels for eleven presets
     std::filesystem::remove_all(dir);
 }
 

@@ -243,7 +243,10 @@ TEST_CASE("OpenMP threads do not change the results, to the last bit") {
     // large enough for both to start threads (sph::min_particles_per_thread).
     static_assert(16384 >= 2 * sph::min_particles_per_thread);
     struct Case { const char* scene; std::vector<std::string> set; };
-    const Case cases[] = {{"worksheet", {}}, {"worksheet", {"physics.smoothing=adaptive"}}, {"worksheet_accurate", {}}};
+    const Case cases[] = {{"worksheet", {}},
+                          {"worksheet", {"physics.smoothing=adaptive"}},
+                          {"worksheet_accurate", {}},
+                          {"worksheet_godunov", {"physics.riemann=hllc"}}};   // lesson 10's pair loops
     for (const auto& [scene, set] : cases) {
         sph::SceneOverrides o;
         o.n = 16384;

@@ -22,6 +22,7 @@
 #include "sph/leapfrog.hpp"
 #include "sph/model.hpp"
 #include "sph/riemann.hpp"
+#include "sph/riemann_solvers.hpp"
 
 constexpr int N = 1000;
 
@@ -46,8 +47,26 @@ void add_run(plot::Panel& panel, const char* label, const sph::Run& r, sph::Quan
     panel.add(plot::markers(label, x, y, colour, size));
 }
 
+// The three solvers' p* on Toro's tests 1-5 (his Table 4.1, gamma 1.4).
+void print_toro_tests() {
+    const sph::Primitive tests[5][2] = {{{1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}},
+                                        {{1.0, -2.0, 0.4}, {1.0, 2.0, 0.4}},
+                                        {{1.0, 0.0, 1000.0}, {1.0, 0.0, 0.01}},
+                                        {{1.0, 0.0, 0.01}, {1.0, 0.0, 100.0}},
+                                        {{5.99924, 19.5975, 460.894}, {5.99242, -6.19633, 46.0950}}};
+    std::printf("lesson10: p* on Toro's tests 1-5: exact, HLLC, two-rarefaction (and their error)\n");
+    for (int k = 0; k < 5; ++k) {
+        const auto& [L, R] = tests[k];
+        const double exact = sph::exact_star(1.4, L, R).p, hllc = sph::hllc_star(1.4, L, R).p;
+        const double trrs = sph::two_rarefaction_star(1.4, L, R).p;
+        std::printf("lesson10:   test %d: %-10.6g %-10.6g (%+5.1f %%)  %-10.6g (%+5.1f %%)\n", k + 1, exact, hllc,
+                    100 * (hllc / exact - 1), trrs, 100 * (trrs / exact - 1));
+    }
+}
+
 int main(int argc, char** argv) {
     return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
+        print_toro_tests();
         const sph::Model godunov = sph::godunov_model();   // the exact solver, second order
         const sph::Run g = sph::run_worksheet_tube(godunov, N, sph::Layout::equal_mass);
         const sph::Run w = sph::run_worksheet_tube(sph::worksheet_model(), N, sph::Layout::equal_spacing);   // lesson 05

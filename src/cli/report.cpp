@@ -212,8 +212,9 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
 
     // The figure: each preset's final density, both schemes and the exact
     // solution; a log axis where the density spans more than 100 times.
-    plot::Figure fig(1800, 2300, 2);
-    fig.title = "The hard cases: final density, default physics and the worksheet's scheme";
+    const int panel_rows = int(rows.size() / schemes.size() + 1) / 2;
+    plot::Figure fig(1800, 100 + 440 * panel_rows, 2);
+    fig.title = "The hard cases: final density, default physics, the worksheet's scheme and Godunov SPH";
     fig.metadata = {{"Report", "sph report"}};
     for (std::size_t k = 0; k + 2 < rows.size(); k += 3) {
         const Row& dflt = rows[k];
@@ -231,8 +232,8 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
         for (const Row* r : {&ws, &dflt, &gsph}) {
             if (r->stopped) continue;
             const char* label = r == &dflt ? "default physics" : r == &ws ? "worksheet's scheme" : "Godunov SPH";
-            const plot::Rgb color = r == &dflt ? plot::blue : r == &ws ? plot::vermilion : plot::green;
-            panel.add(plot::markers(label, r->x, r->rho, color, r == &ws ? 5.0f : 4.0f));
+            const plot::Rgb color = r == &dflt ? plot::blue : r == &ws ? plot::vermilion : plot::purple;
+            panel.add(plot::markers(label, r->x, r->rho, color, r == &ws ? 5.0f : r == &dflt ? 4.0f : 3.0f));
             panel.series.back().opacity = 0.6f;
         }
         if (const auto exact = sph::exact_solution(sc)) {

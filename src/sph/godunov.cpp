@@ -49,9 +49,14 @@ void add_pair_slopes(const Particles& p, const Array& v, bool grad_h, Index i, I
     s.norm(0)[j] += w_j * d_x;
 }
 
-void zero(const SlopeSums& s, Index n) {
+// Every sum of a step from zero: the slopes' and the particles' a, deps and div v.
+void zero(const SlopeSums& s, Particles& p) {
+    const Index n = p.size();
     for (int k = 0; k < 8; ++k) s.sums[k].setZero(n);
     for (int q = 0; q < 3; ++q) s.slopes[q].setZero(n);
+    p.a.setZero(n);
+    p.deps.setZero(n);
+    p.div_v.setZero(n);
 }
 
 // Each particle's slope from the one-sided gradients g_L (from its left
@@ -101,10 +106,7 @@ void compute_godunov_forces_reference(Particles& p, const Model& model, const Ar
     std::array<Array, 8> sums;
     std::array<Array, 3> slopes;
     const SlopeSums s{sums.data(), slopes.data()};
-    zero(s, n);
-    p.a.setZero(n);
-    p.deps.setZero(n);
-    p.div_v.setZero(n);
+    zero(s, p);
     with_kernel(model.kernel, [&](auto kernel) {
         using K = decltype(kernel);
         if (model.godunov.order == 2) {   // the slopes first: every pair's needs both sides'
@@ -121,14 +123,10 @@ void compute_godunov_forces_reference(Particles& p, const Model& model, const Ar
 }
 
 void compute_godunov_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v_n) {
-    const Index n = p.size();
     const bool grad_h = model.smoothing == Smoothing::grad_h;
     auto& scratch = pairs.scratch;
     const SlopeSums s{scratch.slope_sums.data(), scratch.slopes.data()};
-    zero(s, n);
-    p.a.setZero(n);
-    p.deps.setZero(n);
-    p.div_v.setZero(n);
+    zero(s, p);
     // Pair by pair, range by range: each pair's Riemann problem is a few
     // dozen operations with branches (and the exact solver's Newton loop),
     // so these loops do not vectorise, and need not be split in two.
