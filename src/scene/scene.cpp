@@ -277,8 +277,10 @@ bool looks_like_path(const std::string& s) {
 
 // --- Parsing: the file, every key known, and the --set overrides on top.
 
-Source parse(const std::filesystem::path& path, const std::vector<std::string>& set) {
-    const std::string file = printable(path.string());
+// shown: how the messages name the file (a preset as scenes/NAME.toml, not
+// by where this machine keeps it).
+Source parse(const std::filesystem::path& path, const std::string& shown, const std::vector<std::string>& set) {
+    const std::string file = printable(shown);
     std::error_code ec;
     const auto status = std::filesystem::status(path, ec);
     if (!std::filesystem::exists(status)) throw SceneError(file + ": no such scene file");
@@ -411,7 +413,8 @@ Model read_model(const Source& s, double gamma) {
         for (const auto& key : sph_only_keys)
             if (s.get("physics." + key))
                 s.fail("physics." + key, "has no meaning with scheme = \"gsph\": the pair's Riemann problem takes "
-                                         "the place of the viscosity, the conductivity and the energy equation");
+                                         "the place of the viscosity, the conductivity and the energy equation (to "
+                                         "replace a whole [physics] table: --set 'physics={scheme=\"gsph\"}')");
         m = godunov_default_model(m);
     } else {
         for (const std::string key : {"riemann", "order"})
@@ -571,7 +574,7 @@ Scene load_scene(const std::string& name_or_path, const SceneOverrides& override
                              "; or give the path of a .toml file");
         }
     }
-    const Source s = parse(path, overrides.set);
+    const Source s = parse(path, preset ? "scenes/" + name_or_path + ".toml" : path.string(), overrides.set);
 
     Scene sc;
     sc.source = preset ? "scenes/" + name_or_path + ".toml" : path.filename().string();
