@@ -231,7 +231,8 @@ TEST_CASE("Godunov SPH keeps a uniform moving state uniform, on a ring") {
 TEST_CASE("the runs the book quotes: the worksheet at N = 1000, first and second order, and the strong shock") {
     // The book's numbers to the figures it prints them (lesson 10's output),
     // and the targets: a contact blip under 2 % on the worksheet, under 10 %
-    // of p* on the strong shock, where lesson 06's SPH has 77 %.
+    // of p* on the strong shock (N = 500, as the lesson runs it), where
+    // lesson 06's SPH has 77 %.
     const auto exact = sph::exact_solution(sph::worksheet_tube, 1.4);
     const sph::Run second = sph::run_worksheet_tube(sph::godunov_model(), 1000, sph::Layout::equal_mass);
     sph::Model first_order = sph::godunov_model();
@@ -239,21 +240,21 @@ TEST_CASE("the runs the book quotes: the worksheet at N = 1000, first and second
     const sph::Run first = sph::run_worksheet_tube(first_order, 1000, sph::Layout::equal_mass);
     const double L1_2 = sph::l1_density_error(second.p, exact, second.t, -0.4, 0.4);
     const double L1_1 = sph::l1_density_error(first.p, exact, first.t, -0.4, 0.4);
-    CHECK_QUOTED(L1_2, 9.58e-4, 3);
-    CHECK_QUOTED(L1_1, 2.94e-3, 3);
+    CHECK_QUOTED(L1_2, 8.935e-4, 4);
+    CHECK_QUOTED(L1_1, 2.976e-3, 4);
     CHECK(sph::contact_pressure_blip(second.p, exact, second.t) < 0.02);
     CHECK_QUOTED(100 * sph::contact_pressure_blip(second.p, exact, second.t), 0.62, 2);
 
     const double e_L = 1000.0 / 0.4, e_R = 0.01 / 0.4;   // P / ((gamma - 1) rho), rho = 1
     const sph::ShockTube strong{-0.5, 0.5, 0.0, {1.0, 0.0, e_L}, {1.0, 0.0, e_R}};
     const sph::Model model = sph::godunov_model();
-    const sph::Run run = sph::run_leapfrog(sph::make_particles(strong, 1000, model), model, {0.012});
+    const sph::Run run = sph::run_leapfrog(sph::make_particles(strong, 500, model), model, {0.012});
     REQUIRE_FALSE(run.stopped);
     const auto exact_strong = sph::exact_solution(strong, 1.4);
     const double blip = sph::contact_pressure_blip(run.p, exact_strong, run.t, 0.01);
     CHECK(blip < 0.10);
-    CHECK_QUOTED(100 * blip, 6.7, 2);
-    CHECK_QUOTED(sph::l1_density_error(run.p, exact_strong, run.t, -0.4, 0.4), 2.02e-2, 3);
+    CHECK_QUOTED(100 * blip, 9.7, 2);
+    CHECK_QUOTED(sph::l1_density_error(run.p, exact_strong, run.t, -0.4, 0.4), 3.439e-2, 4);
 }
 
 TEST_CASE("lesson 10's figure matches the expected one") {

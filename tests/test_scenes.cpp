@@ -125,10 +125,10 @@ TEST_CASE("leblanc") {   // 6.17e-2, shock -14.6 % (it lags: at its own n = 500,
     check_contract(o);
     check_bounds(o, {.L1 = 0.0771, .shock = 0.183});
 }
-TEST_CASE("worksheet_godunov") {   // 7.06e-3, 1.20 %, +0.73 %
+TEST_CASE("worksheet_godunov") {   // 6.74e-3, 1.20 %, +0.64 %
     const auto o = run_preset("worksheet_godunov");
     check_contract(o);
-    check_bounds(o, {.L1 = 0.00883, .blip = 0.0150, .shock = 0.0091});
+    check_bounds(o, {.L1 = 0.00842, .blip = 0.0149, .shock = 0.0080});
 }
 // Godunov SPH with its defaults on the hardest tube (the default SPH above:
 // 6.17e-2, shock -14.6 %).

@@ -9,8 +9,9 @@
 // Figure: lesson10_godunov.png. Top: the worksheet's tube at t = 0.2 with
 // N = 1000: density, and pressure around the contact, for Godunov SPH, lesson
 // 05's scheme and worksheet_accurate (the best SPH of lessons 06-09). Bottom:
-// the strong shock (Toro's test 3, pressure ratio 1e5) at t = 0.012, density
-// and pressure, Godunov SPH against lesson 06's SPH (viscosity alone).
+// the strong shock (Toro's test 3, pressure ratio 1e5) at t = 0.012 with
+// N = 500, density and pressure, Godunov SPH against lesson 06's SPH
+// (viscosity alone).
 #include <cstdio>
 #include <stdexcept>
 
@@ -25,6 +26,10 @@
 #include "sph/riemann_solvers.hpp"
 
 constexpr int N = 1000;
+// The strong shock's run: its shocked gas is a thin shell (0.23 < x < 0.28),
+// and its sound speed, 37, makes its steps short: 500 particles put 25 in
+// the shell, in some 10000 steps.
+constexpr int N_strong = 500;
 
 // Toro's test 3: P = 1000 against 0.01 at one density (so equal spacing is
 // equal mass), gamma 1.4, to t = 0.012; eps = P / ((gamma - 1) rho).
@@ -32,7 +37,7 @@ constexpr double t_strong = 0.012;
 constexpr sph::ShockTube strong_tube{-0.5, 0.5, 0.0, {1.0, 0.0, 1000.0 / 0.4}, {1.0, 0.0, 0.01 / 0.4}};
 
 sph::Run run_strong(const sph::Model& model) {
-    const sph::Run run = sph::run_leapfrog(sph::make_particles(strong_tube, N, model), model, {t_strong});
+    const sph::Run run = sph::run_leapfrog(sph::make_particles(strong_tube, N_strong, model), model, {t_strong});
     if (run.stopped) throw std::runtime_error(*run.stopped);
     return run;
 }
@@ -76,7 +81,7 @@ int main(int argc, char** argv) {
         const auto exact_strong = sph::exact_solution(strong_tube, godunov.gamma);
 
         plot::Figure fig(1400, 1160, 2);
-        fig.metadata = {{"Lesson", "10"}, {"Parameters", "Godunov SPH: exact solver, 2nd order, h = m/rho; N=1000"}};
+        fig.metadata = {{"Lesson", "10"}, {"Parameters", "Godunov SPH: exact solver, 2nd order, h = m/rho; N=1000, 500"}};
         using sph::Quantity;
         auto& rho = sph::add_solution_panel(fig, "Worksheet, t = 0.2: density", Quantity::rho, w.p, w.v, exact, w.t, -0.5,
                                             0.5, "lesson 05", plot::vermilion);
@@ -110,7 +115,7 @@ int main(int argc, char** argv) {
             std::printf("lesson10:   %-20s L1 %.3e, blip %.2f %%, %ld steps\n", name,
                         sph::l1_density_error(r->p, exact, r->t, -0.4, 0.4),
                         100 * sph::contact_pressure_blip(r->p, exact, r->t), r->steps);
-        std::printf("lesson10: strong shock, N = %d, t = 0.012: L1(rho) on [-0.4, 0.4] and contact blip\n", N);
+        std::printf("lesson10: strong shock, N = %d, t = 0.012: L1(rho) on [-0.4, 0.4] and contact blip\n", N_strong);
         for (const auto& [name, r] : {std::pair{"lesson 06", &ss}, {"Godunov SPH", &gs}})
             std::printf("lesson10:   %-20s L1 %.3e, blip %.1f %%, %ld steps\n", name,
                         sph::l1_density_error(r->p, exact_strong, r->t, -0.4, 0.4),

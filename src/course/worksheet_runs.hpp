@@ -54,13 +54,16 @@ inline Model accurate_model() {
 // Lesson 10's: Godunov SPH (sph/godunov.hpp) on lesson 06's particles and
 // h = m/rho, with no viscosity (the pair's Riemann problem dissipates) and
 // lesson 03's exact solver at second order. h comes from the density sum
-// as in worksheet_accurate (lesson 06's adaptive h, without the grad-h
-// terms), so that the two differ in the force alone.
+// and the step factor is 0.15, as in worksheet_accurate (lesson 06's
+// adaptive h, without the grad-h terms), so that the two differ in the force
+// alone. (At CFL 0.25 the leap-frog's time error is a tenth of the L1 error
+// at N = 1000.)
 inline Model godunov_model() {
     Model m = grad_h_model();
     m.scheme = Scheme::gsph;
     m.viscosity = no_viscosity;
     m.smoothing = Smoothing::adaptive;
+    m.cfl = 0.15;
     m.godunov = {.solver = RiemannSolver::exact, .order = 2};
     return m;
 }

@@ -64,8 +64,8 @@ void zero(const SlopeSums& s, Particles& p) {
 // limiter: the central (g_L + g_R)/2 unless twice either side is gentler;
 // 0 where the two disagree in sign (at an extremum). Next to a jump, where
 // one side is flat, that leaves at most twice the flat side's slope. (Plain
-// minmod of g_L and g_R, the most cautious, gives lesson 10's run
-// L1 1.05e-3 against this one's 9.6e-4.) A side with no neighbour gives no slope.
+// minmod of g_L and g_R, the most cautious, smears more: on the worksheet at
+// N = 1000 its L1 is a tenth higher.) A side with no neighbour gives no slope.
 void finish_slopes(const SlopeSums& s) {
     const Index n = s.norm(0).size();
     for (int q = 0; q < 3; ++q)
