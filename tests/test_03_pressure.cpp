@@ -11,6 +11,7 @@
 
 #include "checks.hpp"
 #include "figure_check.hpp"
+#include "force_paths.hpp"
 #include "sph/conserved.hpp"
 #include "sph/eos.hpp"
 #include "sph/errors.hpp"
@@ -242,7 +243,7 @@ std::string describe(const sph::Model& m, sph::Layout layout) {
            std::to_string(m.conductivity.alpha_u);
 }
 
-double largest(const sph::Array& a) { return a.abs().maxCoeff(); }
+using sph::test::largest;
 
 TEST_CASE("(8), (12) every fast force path equals the reference loop, for every combination of the model's switches") {
     // The fast paths add the same pair terms as the reference, offset by
@@ -255,16 +256,13 @@ TEST_CASE("(8), (12) every fast force path equals the reference loop, for every 
     for (const auto layout : {sph::Layout::equal_spacing, sph::Layout::equal_mass})
         for (const sph::Model& model : every_force_model(sph::Boundary::fixed)) {
             CAPTURE(describe(model, layout));
-            sph::Particles fast = disturbed(model, layout), reference = fast;
-            sph::Pairs pairs = sph::find_pairs(fast.x, fast.h);
-            sph::compute_forces(fast, model, pairs, fast.v);
-            sph::compute_forces_reference(reference, model, reference.v);
+            const auto paths = sph::test::run_both_force_paths(disturbed(model, layout), model);
+            const sph::Particles& fast = paths.fast;
+            const sph::Particles& reference = paths.reference;
             REQUIRE(largest(reference.a) > 0.0);
-            const double da = largest(fast.a - reference.a) / largest(reference.a);
-            const double de = largest(fast.deps - reference.deps) / largest(reference.deps);
-            REQUIRE(da <= 1e-13);
-            REQUIRE(de <= 1e-13);
-            worst = std::max({worst, da, de});
+            REQUIRE(paths.da <= 1e-13);
+            REQUIRE(paths.de <= 1e-13);
+            worst = std::max({worst, paths.da, paths.de});
             // The divergence is what the switch needs, and the paths for
             // lessons 06-09 give it.
             if (model.viscosity_switch.on) {

@@ -10,6 +10,7 @@
 #include "checks.hpp"
 #include "course/worksheet_runs.hpp"
 #include "figure_check.hpp"
+#include "force_paths.hpp"
 #include "sph/density.hpp"
 #include "sph/errors.hpp"
 #include "sph/forces.hpp"
@@ -72,7 +73,7 @@ sph::Particles disturbed(const sph::Model& model) {
     return p;
 }
 
-double largest(const sph::Array& a) { return a.abs().maxCoeff(); }
+using sph::test::largest;
 
 }  // namespace
 
@@ -146,16 +147,11 @@ TEST_CASE("(8), (12) Godunov form: the fast path equals the reference loop, for 
     double worst = 0.0;
     for (const sph::Model& model : every_godunov_model(sph::Boundary::fixed)) {
         CAPTURE(describe(model));
-        sph::Particles fast = disturbed(model), reference = fast;
-        sph::Pairs pairs = sph::find_pairs(fast.x, fast.h);
-        sph::compute_forces(fast, model, pairs, fast.v);
-        sph::compute_forces_reference(reference, model, reference.v);
-        REQUIRE(largest(reference.a) > 0.0);
-        const double da = largest(fast.a - reference.a) / largest(reference.a);
-        const double de = largest(fast.deps - reference.deps) / largest(reference.deps);
-        REQUIRE(da <= 1e-12);
-        REQUIRE(de <= 1e-12);
-        worst = std::max({worst, da, de});
+        const auto paths = sph::test::run_both_force_paths(disturbed(model), model);
+        REQUIRE(largest(paths.reference.a) > 0.0);
+        REQUIRE(paths.da <= 1e-12);
+        REQUIRE(paths.de <= 1e-12);
+        worst = std::max({worst, paths.da, paths.de});
     }
     MESSAGE("largest difference between the fast path and the reference: " << worst << " of the largest value");
 }
