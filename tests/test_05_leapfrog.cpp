@@ -147,6 +147,48 @@ TEST_CASE("the particles stay ordered, with rho > 0 and eps >= 0") {
     for (const auto& s : worksheet_run().snapshots) CHECK_FALSE(sph::breakdown(s.p).has_value());
 }
 
+TEST_CASE("(11) as printed is first order in time, and the trapezoid energy update second order") {
+    // A sound wave on a ring (N = 200, periodic, no viscosity), to t = 0.3 at
+    // CFL 0.2, 0.1 and 0.05, each against the same run at CFL 0.0125. An
+    // error e(c) = K c^p measured against a reference with its own error
+    // gives ratios (c_1^p - c_ref^p)/(c_2^p - c_ref^p) on halving: 2.14 and
+    // 2.33 for p = 1, 4.05 and 4.20 for p = 2. Measured: 2.16, 2.34 for (11);
+    // 3.38, 4.18 for the trapezoid (at CFL 0.2 not yet in its asymptotic
+    // range). Bounds: within 10 % of p = 1's two ratios for (11), of p = 2's
+    // second for the trapezoid and above 3 for its first; and at CFL 0.05
+    // the trapezoid's error at most a tenth of (11)'s (measured 0.08).
+    const sph::GasState gas{1.0, 0.0, 1.0};
+    auto run = [&](sph::EnergyUpdate update, double cfl) {
+        sph::Model m;
+        m.boundary = sph::Boundary::periodic;
+        m.energy_update = update;
+        m.cfl = cfl;
+        sph::Particles p = sph::make_particles(sph::ShockTube{0.0, 1.0, 0.5, gas, gas}, 200, m);
+        for (sph::Index i = p.first; i < p.last; ++i) p.v[i] = 0.01 * std::sin(2.0 * M_PI * p.x[i]);
+        const sph::Run r = sph::run_leapfrog(p, m, {0.3});
+        REQUIRE_FALSE(r.stopped);
+        return sph::Array(r.p.eps);
+    };
+    double at_005[2] = {0, 0};
+    for (const auto update : {sph::EnergyUpdate::euler, sph::EnergyUpdate::trapezoid}) {
+        CAPTURE(int(update));
+        const sph::Array reference = run(update, 0.0125);
+        std::vector<double> error;
+        for (const double cfl : {0.2, 0.1, 0.05}) error.push_back((run(update, cfl) - reference).abs().maxCoeff());
+        MESSAGE("eps error at CFL 0.2, 0.1, 0.05: " << error[0] << ", " << error[1] << ", " << error[2]);
+        const double r1 = error[0] / error[1], r2 = error[1] / error[2];
+        if (update == sph::EnergyUpdate::euler) {
+            CHECK_RELATIVE(r1, 2.14, 0.10);
+            CHECK_RELATIVE(r2, 2.33, 0.10);
+        } else {
+            CHECK(r1 > 3.0);
+            CHECK_RELATIVE(r2, 4.20, 0.10);
+        }
+        at_005[int(update)] = error[2];
+    }
+    CHECK(at_005[1] <= 0.1 * at_005[0]);
+}
+
 TEST_CASE("figures match the committed expected figures") {
     sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson05", {"figure2_density.png", "figure3_density.png", "figure4_density.png",
                                                                   "figure5_density.png", "figure6_solution.png"});

@@ -25,7 +25,7 @@ const std::vector<std::string> top_keys = {"name", "description", "gamma", "t_en
 const std::vector<std::string> state_keys = {"rho", "v", "P", "eps"};
 const std::vector<std::string> physics_keys = {"alpha", "beta", "cfl", "h_over_dx", "timestep", "energy", "smoothing",
                                                "max_steps", "conductivity", "viscosity_switch", "alpha_min", "sigma",
-                                               "kernel", "scheme", "riemann", "order"};
+                                               "kernel", "scheme", "riemann", "order", "energy_update"};
 // What Godunov SPH (physics.scheme = "gsph") replaces: a scene that sets one
 // of these with it is refused rather than quietly ignored.
 const std::vector<std::string> sph_only_keys = {"alpha", "beta", "energy", "conductivity", "viscosity_switch",
@@ -435,6 +435,9 @@ Model read_model(const Source& s, double gamma) {
     m.cfl = ranged(s, "physics.cfl", number(s, "physics.cfl", m.cfl), 0.0, 1.0, true);
     m.time_step = choice<TimeStep>(s, "physics.timestep", {{"sound", TimeStep::sound}, {"signal", TimeStep::signal}},
                                    m.time_step);
+    m.energy_update = choice<EnergyUpdate>(
+        s, "physics.energy_update", {{"euler", EnergyUpdate::euler}, {"trapezoid", EnergyUpdate::trapezoid}},
+        m.energy_update);
     m.energy = choice<EnergyEquation>(s, "physics.energy",
                                       {{"pdv", EnergyEquation::pdv}, {"symmetric", EnergyEquation::symmetric}}, m.energy);
     if (const toml::node* n = s.get("physics.max_steps")) {

@@ -52,17 +52,23 @@ double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double
     return p.last > p.first ? s.dt_limit.segment(p.first, p.last - p.first).minCoeff() : none;
 }
 
-std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs& pairs, double dt) {
+std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs& pairs, double dt,
+                                         double dt_before) {
     p.v_n.resize(p.size());   // no allocation once sized
     for_each_piece(0, p.size(), model.threads, [&](Index b, Index e) {
         p.v_n.segment(b, e - b) = p.v.segment(b, e - b) + 0.5 * dt * p.a.segment(b, e - b);   // (9)
     });
+    const bool trapezoid = model.energy_update == EnergyUpdate::trapezoid && dt_before > 0.0;
+    Array& deps_before = pairs.scratch.deps_before;
+    if (trapezoid) deps_before = p.deps;        // d eps/dt of the step before
     compute_forces(p, model, pairs, p.v_n);     // (8), (12)
     if (model.viscosity_switch.on) update_viscosity_switch(p, model, dt);
     for_each_piece(p.first, p.last, model.threads, [&](Index b, Index e) {   // the real particles
         const Index n = e - b;
         p.v.segment(b, n) += dt * p.a.segment(b, n);         // (7)
         p.eps.segment(b, n) += dt * p.deps.segment(b, n);    // (11)
+        if (trapezoid)   // eps^n had the step before's rate for all of that step: now the mean of the two
+            p.eps.segment(b, n) += 0.5 * dt_before * (p.deps.segment(b, n) - deps_before.segment(b, n));
         p.x.segment(b, n) += dt * p.v.segment(b, n);         // (13)
     });
     drift_boundary_particles(p, model, dt);
@@ -104,7 +110,7 @@ std::optional<std::string> advance_to(Particles& p, const Model& model, Pairs& p
         }
         const bool lands = clock.t + clock.dt_old >= t_out;
         const double dt = lands ? t_out - clock.t : clock.dt_old;   // the last step lands on t_out
-        if (auto why = leapfrog_step(p, model, pairs, dt)) {
+        if (auto why = leapfrog_step(p, model, pairs, dt, clock.steps > 0 ? clock.dt_last : 0.0)) {
             char when[160];
             std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.6g (last good state: t = %.6g): ",
                           clock.steps + 1, clock.t + dt, t_good);

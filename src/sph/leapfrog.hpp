@@ -51,10 +51,12 @@ double worksheet_time_step(const Particles& p, double cfl, double dt_old, int th
 double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double cfl);
 
 // One step; p.v holds v^{n-1/2} before and v^{n+1/2} after, p.a the latest
-// acceleration. On breakdown returns the diagnosis.
+// acceleration, p.deps the latest d eps/dt. On breakdown returns the diagnosis.
 // Lesson 08 adds the switch (model.viscosity_switch), whose alpha_i step
-// after the forces.
-std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs& pairs, double dt);
+// after the forces. dt_before is the step before this one (0 for the first):
+// the trapezoid energy update (Model::energy_update) corrects that step's eps.
+std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs& pairs, double dt,
+                                         double dt_before = 0.0);
 
 // Steps until clock.t == t_out exactly, each step's length from the model
 // (eq. (4) or the signal step). p must have rho, P, c_s up to date. On

@@ -38,6 +38,16 @@ enum class EnergyEquation { symmetric, pdv };
 //           particles as well as sound (the hard cases; sph/leapfrog.hpp).
 enum class TimeStep { sound, signal };
 
+// How eq. (11) carries eps over a step.
+//   euler:     eps^{n+1} = eps^n + dt deps^n, as printed (lesson 05): first
+//              order in time, and it feeds a particle-scale mode a little every
+//              step, which shows as noise in the rarefaction beyond N ~ 8000 at
+//              h = m/rho (lesson 10's section measures it);
+//   trapezoid: the same, and once deps^{n+1} is known the step is corrected,
+//              eps^{n+1} += dt/2 (deps^{n+1} - deps^n): eps then advances by the
+//              mean of the two rates, second order in time like x and v.
+enum class EnergyUpdate { euler, trapezoid };
+
 // Lesson 04: Monaghan's artificial viscosity Pi_ij (sph/viscosity.hpp).
 // alpha = beta = 0 is no viscosity.
 struct Viscosity {
@@ -92,6 +102,7 @@ struct Model {
     // Lesson 05: the time step (lesson 03's integrator takes CFL h / max c_s once).
     TimeStep time_step = TimeStep::sound;
     double cfl = 0.25;
+    EnergyUpdate energy_update = EnergyUpdate::euler;   // eq. (11) as printed
     // The hard cases, and lesson 06.
     EnergyEquation energy = EnergyEquation::symmetric;
     Smoothing smoothing = Smoothing::fixed;

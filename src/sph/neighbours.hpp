@@ -53,6 +53,7 @@ struct Pairs {
         Array pair_heat_j;   // what the pair adds to j's d eps / dt, per unit m_i
         Array pair_div_v_j;  // v_ij dW_ij(h_j), j's part of the velocity divergence
         Array pair_v_sig;    // the pair's signal speed
+        Array deps_before;   // per particle: d eps/dt of the step before (the trapezoid energy update)
     } scratch;
 
     // Calls work(range) for every range, chunk by chunk (32 blocks, 2048
