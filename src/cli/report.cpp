@@ -6,6 +6,7 @@
 // measured them, and the final densities into one figure.
 #include "report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -57,30 +58,22 @@ const char* const worksheet_scheme = "worksheet";
 const char* const godunov_scheme = "gsph";
 const std::vector<const char*> schemes = {default_scheme, worksheet_scheme, godunov_scheme};
 
-// Whether a --set applies to the Godunov rows: the keys that only SPH's
-// artificial terms have (physics.alpha, ...) go to the default rows alone,
-// physics.riemann and physics.order to the Godunov rows alone, the rest
-// (physics.cfl, physics.smoothing, a state, ...) to both.
-bool for_godunov(const std::string& set) {
+// Whether a --set KEY=VALUE sets one of these [physics] keys.
+bool sets_one_of(const std::string& set, const std::vector<std::string>& physics_keys) {
     const std::string key = set.substr(0, set.find('='));
-    for (const char* k : {"physics.alpha", "physics.beta", "physics.energy", "physics.conductivity",
-                          "physics.viscosity_switch", "physics.alpha_min", "physics.sigma"})
-        if (key == k) return false;
-    return true;
-}
-bool for_default(const std::string& set) {
-    const std::string key = set.substr(0, set.find('='));
-    return key != "physics.riemann" && key != "physics.order";
+    return std::any_of(physics_keys.begin(), physics_keys.end(), [&](const auto& k) { return key == "physics." + k; });
 }
 
 // The default physics' scene: the preset with an empty [physics] table,
-// then the sets; or the same with physics.scheme = "gsph" (lesson 10).
+// then the sets; or the same with physics.scheme = "gsph" (lesson 10). A
+// key of one scheme only (physics.alpha, physics.riemann, ...) goes to that
+// scheme's rows; the rest (physics.cfl, a state, ...) to both.
 sph::Scene default_scene(const std::string& preset, const std::vector<std::string>& sets, std::optional<int> n,
                          bool godunov = false) {
     std::vector<std::string> set = {"physics={}"};
     if (godunov) set.push_back("physics.scheme=\"gsph\"");
     for (const auto& s : sets)
-        if (godunov ? for_godunov(s) : for_default(s)) set.push_back(s);
+        if (!sets_one_of(s, godunov ? sph::sph_only_physics_keys : sph::godunov_only_physics_keys)) set.push_back(s);
     return sph::load_scene(preset, {.n = n, .set = set});
 }
 

@@ -26,10 +26,6 @@ const std::vector<std::string> state_keys = {"rho", "v", "P", "eps"};
 const std::vector<std::string> physics_keys = {"alpha", "beta", "cfl", "h_over_dx", "timestep", "energy", "smoothing",
                                                "max_steps", "conductivity", "viscosity_switch", "alpha_min", "sigma",
                                                "kernel", "scheme", "riemann", "order", "energy_update"};
-// What Godunov SPH (physics.scheme = "gsph") replaces: a scene that sets one
-// of these with it is refused rather than quietly ignored.
-const std::vector<std::string> sph_only_keys = {"alpha", "beta", "energy", "conductivity", "viscosity_switch",
-                                                "alpha_min", "sigma"};
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
     std::vector<std::size_t> row(b.size() + 1);
@@ -410,14 +406,14 @@ Model read_model(const Source& s, double gamma) {
     if (const toml::node* p = s.get("physics"); p && !p->is_table()) s.fail("physics", "expected a table");
     m.scheme = choice<Scheme>(s, "physics.scheme", {{"sph", Scheme::sph}, {"gsph", Scheme::gsph}}, m.scheme);
     if (m.scheme == Scheme::gsph) {
-        for (const auto& key : sph_only_keys)
+        for (const auto& key : sph_only_physics_keys)
             if (s.get("physics." + key))
                 s.fail("physics." + key, "has no meaning with scheme = \"gsph\": the pair's Riemann problem takes "
                                          "the place of the viscosity, the conductivity and the energy equation (to "
                                          "replace a whole [physics] table: --set 'physics={scheme=\"gsph\"}')");
         m = godunov_default_model(m);
     } else {
-        for (const std::string key : {"riemann", "order"})
+        for (const auto& key : godunov_only_physics_keys)
             if (s.get("physics." + key))
                 s.fail("physics." + key, "belongs to Godunov SPH: set physics.scheme = \"gsph\" with it");
     }

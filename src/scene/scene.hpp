@@ -52,6 +52,13 @@ Model scene_default_model();
 // and no conductivity, the exact Riemann solver at second order.
 Model godunov_default_model(Model m);
 
+// The [physics] keys of one scheme only: what Godunov SPH replaces (a scene
+// that sets one with scheme = "gsph" is refused rather than quietly
+// ignored), and Godunov SPH's own (refused without it).
+inline const std::vector<std::string> sph_only_physics_keys = {"alpha", "beta", "energy", "conductivity",
+                                                               "viscosity_switch", "alpha_min", "sigma"};
+inline const std::vector<std::string> godunov_only_physics_keys = {"riemann", "order"};
+
 constexpr int max_particles = 1'000'000;
 
 // Each member may be left out of a designated initializer, e.g.
