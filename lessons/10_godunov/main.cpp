@@ -42,16 +42,6 @@ sph::Run run_strong(const sph::Model& model) {
     return run;
 }
 
-// A run's particles as one more series on a panel.
-void add_run(plot::Panel& panel, const char* label, const sph::Run& r, sph::Quantity q, plot::Rgb colour, float size) {
-    std::vector<double> x, y;
-    for (sph::Index i = r.p.first; i < r.p.last; ++i) {
-        x.push_back(r.p.x[i]);
-        y.push_back(q == sph::Quantity::rho ? r.p.rho[i] : r.p.P[i]);
-    }
-    panel.add(plot::markers(label, x, y, colour, size));
-}
-
 // The three solvers' p* on Toro's tests 1-5 (his Table 4.1, gamma 1.4).
 void print_toro_tests() {
     const sph::Primitive tests[5][2] = {{{1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}},
@@ -85,26 +75,26 @@ int main(int argc, char** argv) {
         using sph::Quantity;
         auto& rho = sph::add_solution_panel(fig, "Worksheet, t = 0.2: density", Quantity::rho, w.p, w.v, exact, w.t, -0.5,
                                             0.5, "lesson 05", plot::vermilion);
-        add_run(rho, "Godunov SPH", g, Quantity::rho, plot::blue, 4.0f);
+        sph::add_particles(rho, Quantity::rho, g.p, g.v, "Godunov SPH", plot::blue, 4.0f);
         rho.y.min = 0.0;
         rho.y.max = 1.15;
         auto& P = sph::add_solution_panel(fig, "Worksheet: pressure around the contact", Quantity::P, w.p, w.v, exact, w.t,
                                           0.08, 0.2, "lesson 05", plot::vermilion);
-        add_run(P, "worksheet_accurate", a, Quantity::P, plot::orange, 8.0f);
-        add_run(P, "Godunov SPH", g, Quantity::P, plot::blue, 4.0f);
+        sph::add_particles(P, Quantity::P, a.p, a.v, "worksheet_accurate", plot::orange, 8.0f);
+        sph::add_particles(P, Quantity::P, g.p, g.v, "Godunov SPH", plot::blue, 4.0f);
         P.y.min = 0.35;
         P.y.max = 0.48;
         P.legend = plot::Corner::bottom_left;
         // The strong shock's shocked gas is a thin shell, 0.23 < x < 0.28: the panels show it.
         auto& rs = sph::add_solution_panel(fig, "Strong shock, t = 0.012: density of the shell", Quantity::rho, ss.p, ss.v,
                                            exact_strong, ss.t, 0.2, 0.3, "lesson 06 (viscosity)", plot::vermilion);
-        add_run(rs, "Godunov SPH", gs, Quantity::rho, plot::blue, 4.0f);
+        sph::add_particles(rs, Quantity::rho, gs.p, gs.v, "Godunov SPH", plot::blue, 4.0f);
         rs.y.min = 0.0;
         rs.y.max = 8.5;
         rs.legend = plot::Corner::top_right;
         auto& ps = sph::add_solution_panel(fig, "Strong shock: pressure of the shell", Quantity::P, ss.p, ss.v, exact_strong,
                                            ss.t, 0.2, 0.3, "lesson 06 (viscosity)", plot::vermilion);
-        add_run(ps, "Godunov SPH", gs, Quantity::P, plot::blue, 4.0f);
+        sph::add_particles(ps, Quantity::P, gs.p, gs.v, "Godunov SPH", plot::blue, 4.0f);
         ps.y.min = 0.0;
         ps.y.max = 900.0;
         ps.legend = plot::Corner::top_right;

@@ -48,11 +48,16 @@ plot::Panel& add_solution_panel(plot::Figure& fig, const std::string& title, Qua
         }
         panel.add(plot::line("exact", xs, ys, plot::black, 2.0f));
     }
-    const Array& values = q == Quantity::rho ? p.rho : q == Quantity::v ? v : q == Quantity::P ? p.P : p.eps;
-    panel.add(plot::markers(particle_label, real(p.x, p), real(values, p), colour, 4.0f));
+    add_particles(panel, q, p, v, particle_label, colour);
     panel.x.min = x_lo;
     panel.x.max = x_hi;
     return panel;
+}
+
+void add_particles(plot::Panel& panel, Quantity q, const Particles& p, const Array& v, const std::string& label,
+                   plot::Rgb colour, float diameter) {
+    const Array& values = q == Quantity::rho ? p.rho : q == Quantity::v ? v : q == Quantity::P ? p.P : p.eps;
+    panel.add(plot::markers(label, real(p.x, p), real(values, p), colour, diameter));
 }
 
 void write_snapshot_csv(const std::filesystem::path& path, const Particles& p, const Array& v,

@@ -21,6 +21,11 @@ plot::Panel& add_solution_panel(plot::Figure& fig, const std::string& title, Qua
                                 const Array& v, const ExactRiemann& exact, double t, double x_lo, double x_hi,
                                 const std::string& particle_label = "SPH particles", plot::Rgb colour = plot::blue);
 
+// The real particles' quantity q as one more series of markers on a panel
+// (another run beside the first); v is the velocity to show for Quantity::v.
+void add_particles(plot::Panel& panel, Quantity q, const Particles& p, const Array& v, const std::string& label,
+                   plot::Rgb colour, float diameter = 4.0f);
+
 // The same where there may be no exact solution (scenes): exact may be null.
 plot::Panel& add_solution_panel(plot::Figure& fig, const std::string& title, Quantity q, const Particles& p,
                                 const Array& v, const ExactRiemann* exact, double t, double x_lo, double x_hi,
