@@ -72,8 +72,8 @@ const std::vector<Variant> variants = {
      },
      plot::Rgb{140, 86, 75}, "worksheet", 16000},
     // Lesson 10: each pair's Riemann problem in place of the viscosity, the
-    // exact solver and HLLC. The exact solver costs ~20 times a step of
-    // SPH, so it stops at 8000.
+    // exact solver and HLLC. The exact solver costs more than ten times a
+    // step of SPH, so it stops at 8000.
     {"Godunov SPH, exact solver (worksheet_godunov)", [](sph::Scene&) {}, plot::Rgb{0, 0, 140}, "worksheet_godunov", 8000},
     {"Godunov SPH, HLLC solver",
      [](sph::Scene& sc) { sc.model.godunov.solver = sph::RiemannSolver::hllc; }, plot::Rgb{120, 120, 120},

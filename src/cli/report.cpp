@@ -1,7 +1,8 @@
 // `sph report`: each preset run at its own N, once with the physics a scene
-// gets when its [physics] table is empty (sph::scene_default_model) and once
+// gets when its [physics] table is empty (sph::scene_default_model), once
 // with the worksheet's scheme (the worksheet preset's [physics]: fixed
-// h = 2 dx, eq. (4)'s step, eq. (12)'s energy, no conductivity). Each run's
+// h = 2 dx, eq. (4)'s step, eq. (12)'s energy, no conductivity) and once with
+// lesson 10's Godunov SPH and its defaults (physics = {scheme = "gsph"}). Each run's
 // measures (scene/measures.hpp) go into a table, with ndspmhd's where we
 // measured them, and the final densities into one figure.
 #include "report.hpp"
@@ -191,8 +192,9 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
         if (sets.empty() && !n) command += " --out figures";   // the committed report
         out << "\nMade by `" << command << "` (" << sph::printf_string("%.0f", total)
             << " s of runs on the machine that made it). Each preset at its own N, with the physics of a scene\n"
-               "whose [physics] table is empty (`default`) and with the worksheet's scheme (`worksheet`: fixed\n"
-               "h = 2 dx, eq. (4)'s step, eq. (12)'s energy). L1: mean |rho - rho_exact| over the mean exact\n"
+               "whose [physics] table is empty (`default`), with the worksheet's scheme (`worksheet`: fixed\n"
+               "h = 2 dx, eq. (4)'s step, eq. (12)'s energy) and with Godunov SPH (`gsph`: physics = {scheme =\n"
+               "\"gsph\"}, lesson 10). L1: mean |rho - rho_exact| over the mean exact\n"
                "density. Shock position: the worst shock's error as a share of the distance it ran. Blip: the\n"
                "worst |P/p* - 1| within 6 spacings of the contact, where there is one; eps at centre: the\n"
                "particle nearest the contact against the star value, where eps is level across it (near vacuum,\n"
@@ -203,7 +205,7 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
                "end time); it is quoted, not rerun.\n";
     });
 
-    // The figure: each preset's final density, both schemes and the exact
+    // The figure: each preset's final density, the three schemes and the exact
     // solution; a log axis where the density spans more than 100 times.
     const int panel_rows = int(rows.size() / schemes.size() + 1) / 2;
     plot::Figure fig(1800, 100 + 440 * panel_rows, 2);
