@@ -35,12 +35,16 @@ struct Variant {
 
 // What lessons 06-09's variants share, on top of the worksheet scene:
 // equal-mass particles and h = 1 x m/rho (lesson 06 says why), with the
-// signal-speed step and the P dV energy; then the smoothing of each.
+// signal-speed step and the P dV energy; then the smoothing of each. And eps
+// advanced by the mean of the step's two rates: with eq. (11) as printed
+// (the lessons' own runs) every one of these stops converging between N = 2000
+// and 8000 and then gets worse (worksheet/10_godunov.md measures why).
 void lesson06_setting(sph::Scene& sc, sph::Smoothing smoothing) {
     sc.layout = sph::Layout::equal_mass;
     sc.model.h_over_dx = 1.0;
     sc.model.time_step = sph::TimeStep::signal;
     sc.model.energy = sph::EnergyEquation::pdv;
+    sc.model.energy_update = sph::EnergyUpdate::trapezoid;
     sc.model.smoothing = smoothing;
 }
 
@@ -78,7 +82,7 @@ const std::vector<Variant> variants = {
     {"Godunov SPH, HLLC solver",
      [](sph::Scene& sc) { sc.model.godunov.solver = sph::RiemannSolver::hllc; }, plot::Rgb{120, 120, 120},
      "worksheet_godunov", 16000},
-    {"worksheet_accurate (preset)", [](sph::Scene&) {}, plot::black, "worksheet_accurate", 16000},
+    {"worksheet_accurate (preset)", [](sph::Scene&) {}, plot::black, "worksheet_accurate"},
 };
 
 struct Row {
@@ -100,7 +104,9 @@ long peak_rss_kib() {
 }
 
 // Runs one variant at one N often enough for a stable median: at least three
-// times, and until two seconds have been spent (at most fifteen times).
+// times, and until two seconds have been spent (at most fifteen times); a run
+// of more than 30 s only once (its spread then reads 0), which keeps the
+// full report near half an hour.
 Row measure(const Variant& v, int N) {
     sph::Scene sc = sph::load_scene(v.preset, {.n = N});
     v.change(sc);
@@ -113,6 +119,7 @@ Row measure(const Variant& v, int N) {
         if (run.stopped) throw std::runtime_error(v.name + " at N = " + std::to_string(N) + ": " + *run.stopped);
         times.push_back(run.seconds);
         total += run.seconds;
+        if (times.size() == 1 && run.seconds > 30.0) break;
     }
     std::sort(times.begin(), times.end());
     Row r;
@@ -236,12 +243,22 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
         if (r.variant == variants.front().name && r.N == 1000)
             summary << "The worksheet (fixed h) at N = 1000: " << fmt("%.4f", r.median) << " s, L1 "
                     << fmt("%.3e", r.L1_window) << ".\n";
-    const Row* quickest = nullptr;
+    for (const double target : {2e-3, 1e-4}) {
+        const Row* quickest = nullptr;
+        for (const auto& r : rows)
+            if (r.L1_window <= target && (!quickest || r.median < quickest->median)) quickest = &r;
+        if (quickest)
+            summary << "Quickest to L1 <= " << fmt("%.0e", target) << ": " << quickest->variant << " at N = "
+                    << quickest->N << ", L1 " << fmt("%.3e", quickest->L1_window) << " in "
+                    << fmt("%.4f", quickest->median) << " s.\n";
+    }
+    // Where any variant's error grows with N (a negative order).
+    std::string rising;
     for (const auto& r : rows)
-        if (r.L1_window <= 2e-3 && (!quickest || r.median < quickest->median)) quickest = &r;
-    if (quickest)
-        summary << "Quickest to L1 <= 2e-3: " << quickest->variant << " at N = " << quickest->N << ", L1 "
-                << fmt("%.3e", quickest->L1_window) << " in " << fmt("%.4f", quickest->median) << " s.\n";
+        if (std::isfinite(r.order) && r.order < 0)
+            rising += (rising.empty() ? "" : "; ") + r.variant + " at N = " + std::to_string(r.N) + " (order " +
+                      fmt("%.2f", r.order) + ")";
+    summary << (rising.empty() ? "No variant's error grows with N." : "Error grows with N: " + rising + ".") << "\n";
     for (const auto& v : variants) {
         std::vector<double> n, t;
         for (const auto& r : rows)
@@ -250,19 +267,20 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
             summary << v.name << ": wall time grows as N^" << fmt("%.2f", fitted_exponent(n, t))
                     << " (fitted over N >= 1000).\n";
     }
-    // Issue 5's targets for the accurate preset: L1 at N = 1000 and 4000, and
-    // the order from N = 500 to 8000 (end to end).
+    // The accurate preset's targets (issue 13): L1 at N = 1000 and 4000, and
+    // the order from N = 1000 to the largest N run (end to end).
     auto L1_of = [&](const std::string& name, int N) {
         for (const auto& r : rows)
             if (r.variant == name && r.N == N) return r.L1_window;
         return double(NAN);
     };
     const std::string best = variants.back().name;
-    const double e500 = L1_of(best, 500), e1000 = L1_of(best, 1000), e4000 = L1_of(best, 4000), e8000 = L1_of(best, 8000);
-    summary << best << ": L1 " << fmt("%.3e", e1000) << " at N = 1000, " << fmt("%.3e", e4000) << " at N = 4000";
-    if (std::isfinite(e8000))
-        summary << ", order " << fmt("%.2f", std::log(e500 / e8000) / std::log(16.0)) << " from N = 500 to 8000";
-    summary << ".\n";
+    const int N_last = std::min(N_max, variants.back().N_max);
+    const double e1000 = L1_of(best, 1000), e4000 = L1_of(best, 4000), e_last = L1_of(best, N_last);
+    summary << best << ": L1 " << fmt("%.3e", e1000) << " at N = 1000, " << fmt("%.3e", e4000) << " at N = 4000, "
+            << fmt("%.3e", e_last) << " at N = " << N_last << ", order "
+            << fmt("%.2f", std::log(e1000 / e_last) / std::log(N_last / 1000.0)) << " from N = 1000 to " << N_last
+            << ".\n";
     summary << "Peak memory: " << fmt("%.0f", 1024.0 * (rss_after - rss_before) / N_max)
             << " bytes per particle above the start-up footprint (at N = " << N_max << ").\n";
     std::printf("\n%s", summary.str().c_str());
