@@ -11,6 +11,7 @@
 
 #include "plot/figure.hpp"
 #include "io/csv.hpp"
+#include "io/text.hpp"
 #include "sph/density.hpp"
 #include "course/lesson_main.hpp"
 #include "sph/neighbours.hpp"
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
         pairs = sph::find_pairs(held.x, held.h);
         sph::summation_density(held, held_ends, pairs);
 
-        const std::string params = "N=" + std::to_string(N) + " h/dx=2 boundary=fixed t=0";
+        const std::string params = "N=" + std::to_string(N) + sph::printf_string(" h/dx=%g", h_over_dx) + " boundary=fixed t=0";
         const std::vector<double> x = values(held.x, held.first, held.last);
         const std::vector<double> rho = values(held.rho, held.first, held.last);
         std::vector<double> step_x = {tube.x_min, tube.x0, tube.x0, tube.x_max};
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
         // The two ends, close up: without boundary particles the end particles
         // lose the half of their neighbours beyond the end.
         plot::Figure ends(1400, 640, 2);
-        ends.metadata = {{"Lesson", "02"}, {"Parameters", "N=" + std::to_string(N) + " h/dx=2 t=0"}};
+        ends.metadata = {{"Lesson", "02"}, {"Parameters", "N=" + std::to_string(N) + sph::printf_string(" h/dx=%g", h_over_dx) + " t=0"}};
         const double reach = 12.0 / N;
         const double lo[] = {tube.x_min - 0.4 * reach, tube.x_max - reach};
         const double hi[] = {tube.x_min + reach, tube.x_max + 0.4 * reach};
@@ -87,9 +88,10 @@ int main(int argc, char** argv) {
         }
         plot::save_png(ends, figures / "lesson02_boundaries.png");
 
-        std::printf("lesson02: N = %d, h = %.0f dx; end densities / ambient: %.4f and %.4f without boundary "
-                    "particles, %.6f and %.6f with them\n",
-                    N, h_over_dx, bare.rho[0] / tube.left.rho, bare.rho[bare.size() - 1] / tube.right.rho,
+        std::printf("lesson02: N = %d, h = %g dx, boundary particles: %ld on the left, %ld on the right; end "
+                    "densities / ambient: %.4f and %.4f without boundary particles, %.6f and %.6f with them\n",
+                    N, h_over_dx, long(held.first), long(held.size() - held.last),
+                    bare.rho[0] / tube.left.rho, bare.rho[bare.size() - 1] / tube.right.rho,
                     held.rho[held.first] / tube.left.rho, held.rho[held.last - 1] / tube.right.rho);
     });
 }
