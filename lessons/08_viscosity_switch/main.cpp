@@ -15,10 +15,15 @@
 #include "course/figures.hpp"
 #include "course/lesson_main.hpp"
 #include "course/worksheet_runs.hpp"
+#include "io/text.hpp"
 #include "plot/figure.hpp"
 #include "sph/errors.hpp"
 #include "sph/model.hpp"
 #include "sph/riemann.hpp"
+
+// The switch: alpha_i between alpha_min and 1, decaying at the rate
+// sigma c_s / h (the book's exercise changes sigma).
+constexpr sph::ViscositySwitch viscosity_switch{.on = true, .alpha_min = 0.1, .sigma = 0.1};
 
 std::vector<double> real(const sph::Particles& p, const sph::Array& a) {
     return {a.data() + p.first, a.data() + p.last};
@@ -31,7 +36,7 @@ int main(int argc, char** argv) {
         // viscosity's alpha = 1, decaying over h / (sigma c_s).
         const sph::Model plain_model = sph::grad_h_model();
         sph::Model switched = plain_model;
-        switched.viscosity_switch = {.on = true, .alpha_min = 0.1, .sigma = 0.1};
+        switched.viscosity_switch = viscosity_switch;
         const auto exact = sph::exact_solution(sph::worksheet_tube, plain_model.gamma);
         const sph::Run plain = sph::run_worksheet_tube(plain_model, 1000, sph::Layout::equal_mass);
         std::vector<sph::Run> snapshots;   // at each output time
@@ -39,7 +44,8 @@ int main(int argc, char** argv) {
                                                       [&](const sph::Run& r) { snapshots.push_back(r); });
 
         plot::Figure fig(1400, 1160, 1);
-        fig.metadata = {{"Lesson", "08"}, {"Parameters", "lesson 06's run, N=1000; switch alpha in [0.1, 1], sigma=0.1"}};
+        fig.metadata = {{"Lesson", "08"}, {"Parameters", sph::printf_string("lesson 06's run, N=1000; switch alpha in [%g, 1], sigma=%g",
+                                                             viscosity_switch.alpha_min, viscosity_switch.sigma)}};
         auto& a = fig.add_panel("Each particle's α_i (the shock runs right, the rarefaction left)", "x", "α_i");
         a.add(plot::markers("t = 0.063", real(snapshots[1].p, snapshots[1].p.x), real(snapshots[1].p, snapshots[1].p.alpha),
                             plot::orange, 5.0f));
