@@ -66,7 +66,7 @@ endif()
 find_package(PNG REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Freetype REQUIRED)
-find_package(OpenMP REQUIRED)   # GCC's libgomp: the optional threads of the pair loops
+find_package(OpenMP REQUIRED)   # GCC's libgomp: the optional threads of a step (its pair loops and its passes over the particles)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_file(SPH_FONT_REGULAR DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED NO_DEFAULT_PATH)
