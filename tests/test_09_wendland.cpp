@@ -69,6 +69,25 @@ TEST_CASE("runs with Wendland C2 at h = 3 m/rho and M4 at h = m/rho: the errors 
     CHECK_QUOTED(L1_m, 1.41e-3, 3);
 }
 
+TEST_CASE("worksheet_accurate: the book's numbers, and at least as accurate as the preset it replaced") {
+    // The book's table: L1 8.70e-4 at N = 1000 and 2.39e-4 at 4000, blip
+    // 0.60 %, each to the figures quoted. The targets (issue 13): below the
+    // preset before the trapezoid update, 9.31e-4 and 2.74e-4; and an order
+    // of convergence of at least 0.8 from 1000 to 4000 (measured 0.93; with
+    // eq. (11) as printed in its place, 9.50e-4 and 4.98e-4, order 0.47).
+    const auto exact = sph::exact_solution(sph::worksheet_tube, 1.4);
+    const sph::Run a = sph::run_worksheet_tube(sph::accurate_model(), 1000, sph::Layout::equal_mass);
+    const sph::Run b = sph::run_worksheet_tube(sph::accurate_model(), 4000, sph::Layout::equal_mass);
+    const double L1_1000 = sph::l1_density_error(a.p, exact, a.t, -0.4, 0.4);
+    const double L1_4000 = sph::l1_density_error(b.p, exact, b.t, -0.4, 0.4);
+    CHECK_QUOTED(L1_1000, 8.70e-4, 3);
+    CHECK_QUOTED(L1_4000, 2.39e-4, 3);
+    CHECK_QUOTED(100 * sph::contact_pressure_blip(a.p, exact, a.t), 0.60, 2);
+    CHECK(L1_1000 < 9.31e-4);
+    CHECK(L1_4000 < 2.74e-4);
+    CHECK(std::log(L1_1000 / L1_4000) / std::log(4.0) >= 0.8);
+}
+
 TEST_CASE("lesson 09's figure matches the expected one") {
     sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson09", {"lesson09_wendland.png"});
 }

@@ -41,23 +41,24 @@ inline Model grad_h_model() {
 // The most accurate SPH of lessons 06-09 on this tube, the worksheet_accurate
 // preset's (scenes/worksheet_accurate.toml; tests/test_scenes.cpp holds the
 // two equal): lesson 06's particles with h = m/rho from the density sum,
-// the switch, Price's conductivity at 1 and CFL 0.15.
+// the switch, Price's conductivity at 0.5, and eps advanced by the mean of
+// the step's two rates (eq. (11) as printed stops converging beyond N ~ 8000;
+// worksheet/10_godunov.md).
 inline Model accurate_model() {
     Model m = grad_h_model();
     m.smoothing = Smoothing::adaptive;
     m.viscosity_switch.on = true;
-    m.conductivity.alpha_u = 1.0;
-    m.cfl = 0.15;
+    m.conductivity.alpha_u = 0.5;
+    m.energy_update = EnergyUpdate::trapezoid;
     return m;
 }
 
 // Lesson 10's: Godunov SPH (sph/godunov.hpp) on lesson 06's particles and
 // h = m/rho, with no viscosity (the pair's Riemann problem dissipates) and
 // lesson 03's exact solver at second order. h comes from the density sum
-// and the step factor is 0.15, as in worksheet_accurate (lesson 06's
-// adaptive h, without the grad-h terms), so that the two differ in the force
-// alone. (At CFL 0.25 the leap-frog's time error is a tenth of the L1 error
-// at N = 1000.)
+// (lesson 06's adaptive h, without the grad-h terms), as in worksheet_accurate,
+// and the step factor 0.15. (At CFL 0.25 the leap-frog's time error is a
+// tenth of the L1 error at N = 1000.)
 inline Model godunov_model() {
     Model m = grad_h_model();
     m.scheme = Scheme::gsph;
