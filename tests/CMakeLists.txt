@@ -47,7 +47,8 @@ set(SPH_FUZZ_MAX_STEPS 100 CACHE STRING "The fuzz test's step limit for each run
 
 # Suites beyond the lessons: tests/test_topic.cpp -> test_topic, label topic
 # (scenes: the presets and the stability contract; cli: the sph command;
-# hostile: bad input and faults; fuzz: mutated input).
+# hostile: bad input and faults; fuzz: mutated input; book: the book's quoted
+# numbers against what its commands print).
 file(GLOB other_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS test_[a-z]*.cpp)
 list(REMOVE_ITEM other_sources test_main.cpp)   # doctest's main, in test_support
 list(SORT other_sources)
@@ -62,6 +63,11 @@ foreach(source IN LISTS other_sources)
     target_link_options(test_${topic} PRIVATE -Wl,-z,now)
     target_compile_definitions(test_${topic} PRIVATE SPH_FUZZ_DEFAULT_CASES=${SPH_FUZZ_CASES}
                                                      SPH_FUZZ_DEFAULT_MAX_STEPS=${SPH_FUZZ_MAX_STEPS})
+  endif()
+  if(topic STREQUAL "book")
+    # It runs the commands the book gives: sph and the lessons it quotes.
+    add_dependencies(test_${topic} lesson05_leapfrog lesson08_viscosity_switch lesson10_godunov)
+    target_compile_definitions(test_${topic} PRIVATE SPH_BIN_DIR="$<TARGET_FILE_DIR:sph_command>")
   endif()
   add_dependencies(test_${topic} sph_command)
   target_compile_definitions(test_${topic} PRIVATE SPH_COMMAND="$<TARGET_FILE:sph_command>"

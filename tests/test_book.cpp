@@ -1,0 +1,180 @@
+// The book's quoted numbers against what its commands print (ctest -L book).
+//
+// Each quote names a book file, a piece of its text that holds the number
+// (so that an edit of the book that drops or changes the number fails here),
+// the number as the book writes it, the command the book gives for it, and a
+// pattern that finds the number in what the command prints. The printed value
+// must round to the quoted one: it may differ by at most half a unit in the
+// last figure the book quotes (8.70e-4 allows 8.695e-4 to 8.705e-4; a step
+// count, none). A command runs once for all of its quotes.
+//
+// Left out, for their cost (minutes each): the runs at N = 8000 and above
+// (lesson 09's and 10's convergence tables, the README's report), and the
+// numbers the book reads off a CSV (lesson 07's contact dip).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using sph::test::slurp;
+
+struct Quote {
+    const char* file;      // under worksheet/
+    const char* context;   // text of the book that holds the number
+    const char* number;    // the number as quoted
+    const char* pattern;   // a regular expression whose first group is the printed number
+};
+
+// A program of build/bin (a lesson, or sph) with its arguments, as a shell
+// line that runs it in the test's folder and sends all it prints to `out`;
+// a lesson writes its figures there too.
+std::string shell_line(const std::string& command, const fs::path& out) {
+    const fs::path dir = sph::test::work_dir();
+    const std::string program = command.substr(0, command.find(' '));
+    std::string args = command.substr(program.size());
+    if (program.rfind("lesson", 0) == 0) args += " '" + (dir / "figures").string() + "'";
+    return "cd '" + dir.string() + "' && '" SPH_BIN_DIR "/" + program + "'" + args + " > '" + out.string() +
+           "' 2>&1 < /dev/null";
+}
+
+std::string run(const std::string& command) {
+    const fs::path out = sph::test::work_dir() / "book-stdout.txt";
+    const int status = std::system(shell_line(command, out).c_str());
+    REQUIRE_MESSAGE(status == 0, command << " failed: " << slurp(out));
+    return slurp(out);
+}
+
+// Half a unit in the last figure of a number as written: "8.70e-4" -> 5e-7,
+// "0.60" -> 0.005, "1553" -> 0.5 (a count must match exactly).
+double half_unit(const std::string& quoted) {
+    const auto e = quoted.find_first_of("eE");
+    const std::string mantissa = quoted.substr(0, e);
+    const int exponent = e == std::string::npos ? 0 : std::stoi(quoted.substr(e + 1));
+    const auto dot = mantissa.find('.');
+    const int decimals = dot == std::string::npos ? 0 : int(mantissa.size() - dot - 1);
+    return 0.5 * std::pow(10.0, exponent - decimals);
+}
+
+void check_quotes(const std::string& command, const std::vector<Quote>& quotes) {
+    const std::string printed = run(command);
+    for (const auto& q : quotes) {
+        INFO(q.file << ": \"" << q.context << "\" against `" << command << "`");
+        const std::string book = slurp(fs::path(SPH_SOURCE_DIR) / "worksheet" / q.file);
+        CHECK_MESSAGE(book.find(q.context) != std::string::npos, "the book no longer says this");
+        REQUIRE(std::string(q.context).find(q.number) != std::string::npos);   // the quote itself is consistent
+        std::smatch m;
+        REQUIRE_MESSAGE(std::regex_search(printed, m, std::regex(q.pattern)), "not printed: " << q.pattern << "\n"
+                                                                                             << printed);
+        const double got = std::stod(m[1].str()), quoted = std::stod(q.number);
+        INFO("printed " << m[1].str() << ", quoted " << q.number);
+        CHECK(std::abs(got - quoted) <= half_unit(q.number) * (1 + 1e-9));
+    }
+}
+
+}  // namespace
+
+TEST_SUITE("book") {
+
+TEST_CASE("lesson 05: the L1 table and the energy") {
+    check_quotes("lesson05_leapfrog", {
+        {"05_leapfrog.md", "| L1 | 1.90e-3 | 2.88e-3 | 4.70e-3 | 6.77e-3 |", "1.90e-3", R"(t = 0.025 .*= ([0-9.e-]+))"},
+        {"05_leapfrog.md", "| L1 | 1.90e-3 | 2.88e-3 | 4.70e-3 | 6.77e-3 |", "2.88e-3", R"(t = 0.063 .*= ([0-9.e-]+))"},
+        {"05_leapfrog.md", "| L1 | 1.90e-3 | 2.88e-3 | 4.70e-3 | 6.77e-3 |", "4.70e-3", R"(t = 0.127 .*= ([0-9.e-]+))"},
+        {"05_leapfrog.md", "| L1 | 1.90e-3 | 2.88e-3 | 4.70e-3 | 6.77e-3 |", "6.77e-3", R"(t = 0.2 .*= ([0-9.e-]+))"},
+        {"05_leapfrog.md", "475 steps to t = 0.2", "475", R"(t = 0.2 +steps +([0-9]+))"},
+        {"05_leapfrog.md", "The total energy is conserved to 6e-5", "6e-5", R"(energy drift ([0-9.e-]+))"},
+    });
+}
+
+TEST_CASE("lesson 06: the Try command and equal spacing") {
+    const std::string lesson = "sph run worksheet --quiet --set physics.smoothing=grad_h --set physics.h_over_dx=";
+    const std::string rest = " --set physics.timestep=signal --set physics.energy=pdv";
+    check_quotes(lesson + "1" + rest + " --set layout=equal_mass", {
+        {"06_adaptive_h.md", "gives the table's 1.413e-3 in 1588 steps", "1.413e-3", R"(L1\(rho\) = ([0-9.e-]+))"},
+        {"06_adaptive_h.md", "gives the table's 1.413e-3 in 1588 steps", "1588", R"(([0-9]+) steps)"},
+    });
+    check_quotes(lesson + "1.5" + rest + " --set layout=equal_mass", {
+        {"06_adaptive_h.md", "2.6 times as large (3.717e-3)", "3.717e-3", R"(L1\(rho\) = ([0-9.e-]+))"},
+    });
+    check_quotes(lesson + "1" + rest, {
+        {"06_adaptive_h.md", "1.283e-3 at N = 1000", "1.283e-3", R"(L1\(rho\) = ([0-9.e-]+))"},
+    });
+    // At eta = 2 the run breaks down; sph run says where, with exit status 3.
+    const fs::path out = sph::test::work_dir() / "book-broken.txt";
+    const int raw = std::system(shell_line(lesson + "2" + rest, out).c_str());
+    CHECK((WIFEXITED(raw) && WEXITSTATUS(raw) == 3));
+    const std::string book = slurp(fs::path(SPH_SOURCE_DIR) / "worksheet" / "06_adaptive_h.md");
+    CHECK(book.find("at η = 2 it breaks down in step 136") != std::string::npos);
+    CHECK(slurp(out).find("broke down in step 136,") != std::string::npos);
+}
+
+TEST_CASE("lesson 08: the switch's run") {
+    check_quotes("lesson08_viscosity_switch", {
+        {"08_viscosity_switch.md", "falls from 1.41e-3 to 1.26e-3", "1.41e-3", R"(L1\(rho\) ([0-9.e-]+) with alpha = 1)"},
+        {"08_viscosity_switch.md", "falls from 1.41e-3 to 1.26e-3", "1.26e-3", R"(([0-9.e-]+) with the switch)"},
+        {"08_viscosity_switch.md", "α_i is 0.42 at the shock", "0.42", R"(alpha_i from [0-9.]+ to ([0-9.]+))"},
+    });
+}
+
+TEST_CASE("lesson 09: worksheet_accurate at N = 1000 and 4000, and the Wendland exercise") {
+    check_quotes("sph run worksheet_accurate --quiet", {
+        {"09_wendland.md", "(**worksheet_accurate**) | 8.70e-4 | 2.39e-4 | 0.60 % |", "8.70e-4", R"(L1\(rho\) = ([0-9.e-]+))"},
+        {"10_godunov.md", "| L1, `worksheet_accurate` | 8.696e-4 | 2.387e-4 |", "8.696e-4", R"(L1\(rho\) = ([0-9.e-]+))"},
+    });
+    check_quotes("sph run worksheet_accurate --quiet --n 4000", {
+        {"09_wendland.md", "(**worksheet_accurate**) | 8.70e-4 | 2.39e-4 | 0.60 % |", "2.39e-4", R"(L1\(rho\) = ([0-9.e-]+))"},
+        {"10_godunov.md", "| L1, `worksheet_accurate` | 8.696e-4 | 2.387e-4 |", "2.387e-4", R"(L1\(rho\) = ([0-9.e-]+))"},
+    });
+    check_quotes("sph run worksheet_accurate --quiet --set physics.energy_update=euler --set physics.cfl=0.15 "
+                 "--set physics.conductivity=1", {
+        {"09_wendland.md", "| + both, CFL 0.15 (the preset until lesson 10) | 9.31e-4 |", "9.31e-4",
+         R"(L1\(rho\) = ([0-9.e-]+))"},
+    });
+    check_quotes("sph run worksheet_accurate --quiet --set physics.conductivity=1", {
+        {"09_wendland.md", "at α_u = 1 the preset gives 9.26e-4 at N = 1000", "9.26e-4", R"(L1\(rho\) = ([0-9.e-]+))"},
+    });
+    const char* wendland = "(2.033e-3, 2.581e-3 and 3.382e-3:";
+    const std::string base = "sph run worksheet_accurate --quiet --set physics.kernel=wendland_c2 --set physics.h_over_dx=";
+    check_quotes(base + "2", {{"09_wendland.md", wendland, "2.033e-3", R"(L1\(rho\) = ([0-9.e-]+))"}});
+    check_quotes(base + "3", {{"09_wendland.md", wendland, "2.581e-3", R"(L1\(rho\) = ([0-9.e-]+))"}});
+    check_quotes(base + "4", {{"09_wendland.md", wendland, "3.382e-3", R"(L1\(rho\) = ([0-9.e-]+))"}});
+}
+
+TEST_CASE("lesson 10: its tables") {
+    const char* worksheet_rows[] = {"| lesson 05 (equal spacing) | 6.768e-03 | 15.07 % | 475 |",
+                                    "| `worksheet_accurate` | 8.696e-04 | 0.60 % | 1553 |",
+                                    "| Godunov SPH | 8.935e-04 | 0.62 % | 2580 |"};
+    const char* shock_rows[] = {"| lesson 06 (viscosity alone) | 2.821e-02 | 77.2 % | 6060 |",
+                                "| Godunov SPH | 3.439e-02 | 9.7 % | 10368 |"};
+    check_quotes("lesson10_godunov", {
+        {"10_godunov.md", worksheet_rows[0], "6.768e-03", R"(lesson 05 +L1 ([0-9.e-]+))"},
+        {"10_godunov.md", worksheet_rows[0], "15.07", R"(lesson 05 +L1 [0-9.e-]+, blip ([0-9.]+) %)"},
+        {"10_godunov.md", worksheet_rows[0], "475", R"(lesson 05 +L1 .*, ([0-9]+) steps)"},
+        {"10_godunov.md", worksheet_rows[1], "8.696e-04", R"(worksheet_accurate +L1 ([0-9.e-]+))"},
+        {"10_godunov.md", worksheet_rows[1], "0.60", R"(worksheet_accurate +L1 [0-9.e-]+, blip ([0-9.]+) %)"},
+        {"10_godunov.md", worksheet_rows[1], "1553", R"(worksheet_accurate +L1 .*, ([0-9]+) steps)"},
+        {"09_wendland.md", "stays within 0.60 % of p*", "0.60", R"(worksheet_accurate +L1 [0-9.e-]+, blip ([0-9.]+) %)"},
+        {"10_godunov.md", worksheet_rows[2], "8.935e-04", R"(Godunov SPH +L1 ([0-9.e-]+))"},
+        {"10_godunov.md", worksheet_rows[2], "0.62", R"(Godunov SPH +L1 [0-9.e-]+, blip ([0-9.]+) %)"},
+        {"10_godunov.md", worksheet_rows[2], "2580", R"(Godunov SPH +L1 .*, ([0-9]+) steps)"},
+        {"10_godunov.md", shock_rows[0], "2.821e-02", R"(lesson 06 +L1 ([0-9.e-]+))"},
+        {"10_godunov.md", shock_rows[0], "77.2", R"(lesson 06 +L1 [0-9.e-]+, blip ([0-9.]+) %)"},
+        {"10_godunov.md", shock_rows[0], "6060", R"(lesson 06 +L1 .*, ([0-9]+) steps)"},
+        {"10_godunov.md", shock_rows[1], "3.439e-02", R"(lesson 06 [^\n]*\n[^\n]*Godunov SPH +L1 ([0-9.e-]+))"},
+        {"10_godunov.md", shock_rows[1], "9.7", R"(lesson 06 [^\n]*\n[^\n]*Godunov SPH +L1 [0-9.e-]+, blip ([0-9.]+) %)"},
+        {"10_godunov.md", shock_rows[1], "10368", R"(lesson 06 [^\n]*\n[^\n]*Godunov SPH +L1 .*, ([0-9]+) steps)"},
+        {"10_godunov.md", "| 4 | 46.095 | 39.572 (−14.2 %) | 82.9831 (+80.0 %) |", "46.095", R"(test 4: ([0-9.]+))"},
+        {"10_godunov.md", "| 4 | 46.095 | 39.572 (−14.2 %) | 82.9831 (+80.0 %) |", "39.572", R"(test 4: [0-9.]+ +([0-9.]+))"},
+    });
+}
+
+}  // TEST_SUITE
