@@ -28,10 +28,10 @@ namespace fs = std::filesystem;
 using sph::test::slurp;
 
 struct Quote {
-    const char* file;      // under worksheet/
-    const char* context;   // text of the book that holds the number
-    const char* number;    // the number as quoted
-    const char* pattern;   // a regular expression whose first group is the printed number
+    std::string file;      // under worksheet/
+    std::string context;   // text of the book that holds the number
+    std::string number;    // the number as quoted
+    std::string pattern;   // a regular expression whose first group is the printed number
 };
 
 // A program of build/bin (a lesson, or sph) with its arguments, as a shell
@@ -70,7 +70,7 @@ void check_quotes(const std::string& command, const std::vector<Quote>& quotes) 
         INFO(q.file << ": \"" << q.context << "\" against `" << command << "`");
         const std::string book = slurp(fs::path(SPH_SOURCE_DIR) / "worksheet" / q.file);
         CHECK_MESSAGE(book.find(q.context) != std::string::npos, "the book no longer says this");
-        REQUIRE(std::string(q.context).find(q.number) != std::string::npos);   // the quote itself is consistent
+        REQUIRE(q.context.find(q.number) != std::string::npos);   // the quote itself is consistent
         std::smatch m;
         REQUIRE_MESSAGE(std::regex_search(printed, m, std::regex(q.pattern)), "not printed: " << q.pattern << "\n"
                                                                                              << printed);
@@ -149,32 +149,36 @@ TEST_CASE("lesson 09: worksheet_accurate at N = 1000 and 4000, and the Wendland 
     check_quotes(base + "4", {{"09_wendland.md", wendland, "3.382e-3", R"(L1\(rho\) = ([0-9.e-]+))"}});
 }
 
+// Lesson 10 prints each run as "NAME  L1 x, blip y %, n steps": the three
+// quotes of one row of its tables. `after` is a pattern for the line before
+// it, for the second table's run of a name the first table has too.
+std::vector<Quote> lesson10_row(const std::string& context, const std::string& name, const std::string& L1,
+                                const std::string& blip, const std::string& steps, const std::string& after = "") {
+    const std::string run = after + name + " +L1 ";
+    return {{"10_godunov.md", context, L1, run + "([0-9.e-]+)"},
+            {"10_godunov.md", context, blip, run + "[0-9.e-]+, blip ([0-9.]+) %"},
+            {"10_godunov.md", context, steps, run + ".*, ([0-9]+) steps"}};
+}
+
 TEST_CASE("lesson 10: its tables") {
-    const char* worksheet_rows[] = {"| lesson 05 (equal spacing) | 6.768e-03 | 15.07 % | 475 |",
-                                    "| `worksheet_accurate` | 8.696e-04 | 0.60 % | 1553 |",
-                                    "| Godunov SPH | 8.935e-04 | 0.62 % | 2580 |"};
-    const char* shock_rows[] = {"| lesson 06 (viscosity alone) | 2.821e-02 | 77.2 % | 6060 |",
-                                "| Godunov SPH | 3.439e-02 | 9.7 % | 10368 |"};
-    check_quotes("lesson10_godunov", {
-        {"10_godunov.md", worksheet_rows[0], "6.768e-03", R"(lesson 05 +L1 ([0-9.e-]+))"},
-        {"10_godunov.md", worksheet_rows[0], "15.07", R"(lesson 05 +L1 [0-9.e-]+, blip ([0-9.]+) %)"},
-        {"10_godunov.md", worksheet_rows[0], "475", R"(lesson 05 +L1 .*, ([0-9]+) steps)"},
-        {"10_godunov.md", worksheet_rows[1], "8.696e-04", R"(worksheet_accurate +L1 ([0-9.e-]+))"},
-        {"10_godunov.md", worksheet_rows[1], "0.60", R"(worksheet_accurate +L1 [0-9.e-]+, blip ([0-9.]+) %)"},
-        {"10_godunov.md", worksheet_rows[1], "1553", R"(worksheet_accurate +L1 .*, ([0-9]+) steps)"},
-        {"09_wendland.md", "stays within 0.60 % of p*", "0.60", R"(worksheet_accurate +L1 [0-9.e-]+, blip ([0-9.]+) %)"},
-        {"10_godunov.md", worksheet_rows[2], "8.935e-04", R"(Godunov SPH +L1 ([0-9.e-]+))"},
-        {"10_godunov.md", worksheet_rows[2], "0.62", R"(Godunov SPH +L1 [0-9.e-]+, blip ([0-9.]+) %)"},
-        {"10_godunov.md", worksheet_rows[2], "2580", R"(Godunov SPH +L1 .*, ([0-9]+) steps)"},
-        {"10_godunov.md", shock_rows[0], "2.821e-02", R"(lesson 06 +L1 ([0-9.e-]+))"},
-        {"10_godunov.md", shock_rows[0], "77.2", R"(lesson 06 +L1 [0-9.e-]+, blip ([0-9.]+) %)"},
-        {"10_godunov.md", shock_rows[0], "6060", R"(lesson 06 +L1 .*, ([0-9]+) steps)"},
-        {"10_godunov.md", shock_rows[1], "3.439e-02", R"(lesson 06 [^\n]*\n[^\n]*Godunov SPH +L1 ([0-9.e-]+))"},
-        {"10_godunov.md", shock_rows[1], "9.7", R"(lesson 06 [^\n]*\n[^\n]*Godunov SPH +L1 [0-9.e-]+, blip ([0-9.]+) %)"},
-        {"10_godunov.md", shock_rows[1], "10368", R"(lesson 06 [^\n]*\n[^\n]*Godunov SPH +L1 .*, ([0-9]+) steps)"},
-        {"10_godunov.md", "| 4 | 46.095 | 39.572 (−14.2 %) | 82.9831 (+80.0 %) |", "46.095", R"(test 4: ([0-9.]+))"},
-        {"10_godunov.md", "| 4 | 46.095 | 39.572 (−14.2 %) | 82.9831 (+80.0 %) |", "39.572", R"(test 4: [0-9.]+ +([0-9.]+))"},
-    });
+    std::vector<Quote> quotes;
+    for (auto rows : {lesson10_row("| lesson 05 (equal spacing) | 6.768e-03 | 15.07 % | 475 |", "lesson 05", "6.768e-03",
+                                   "15.07", "475"),
+                      lesson10_row("| `worksheet_accurate` | 8.696e-04 | 0.60 % | 1553 |", "worksheet_accurate",
+                                   "8.696e-04", "0.60", "1553"),
+                      lesson10_row("| Godunov SPH | 8.935e-04 | 0.62 % | 2580 |", "Godunov SPH", "8.935e-04", "0.62",
+                                   "2580"),
+                      lesson10_row("| lesson 06 (viscosity alone) | 2.821e-02 | 77.2 % | 6060 |", "lesson 06",
+                                   "2.821e-02", "77.2", "6060"),
+                      lesson10_row("| Godunov SPH | 3.439e-02 | 9.7 % | 10368 |", "Godunov SPH", "3.439e-02", "9.7",
+                                   "10368", R"(lesson 06 [^\n]*\n[^\n]*)")})
+        quotes.insert(quotes.end(), rows.begin(), rows.end());
+    const std::string toro_4 = "| 4 | 46.095 | 39.572 (−14.2 %) | 82.9831 (+80.0 %) |";
+    quotes.push_back({"10_godunov.md", toro_4, "46.095", R"(test 4: ([0-9.]+))"});
+    quotes.push_back({"10_godunov.md", toro_4, "39.572", R"(test 4: [0-9.]+ +([0-9.]+))"});
+    quotes.push_back({"09_wendland.md", "stays within 0.60 % of p*", "0.60",
+                      R"(worksheet_accurate +L1 [0-9.e-]+, blip ([0-9.]+) %)"});
+    check_quotes("lesson10_godunov", quotes);
 }
 
 }  // TEST_SUITE
