@@ -92,6 +92,8 @@ TEST_CASE("lesson 05: the L1 table and the energy") {
         {"05_leapfrog.md", "| L1 | 1.90e-3 | 2.88e-3 | 4.70e-3 | 6.77e-3 |", "6.77e-3", R"(t = 0.2 .*= ([0-9.e-]+))"},
         {"05_leapfrog.md", "475 steps to t = 0.2", "475", R"(t = 0.2 +steps +([0-9]+))"},
         {"05_leapfrog.md", "The total energy is conserved to 6e-5", "6e-5", R"(energy drift ([0-9.e-]+))"},
+        {"05_leapfrog.md", "gains energy all along, 1.06e-3 of E0", "1.06e-3", R"(t = 0.2: ([0-9.e-]+) with symplectic)"},
+        {"05_leapfrog.md", "(6.31e-05 at t = 0.2 when it lands", "6.31e-05", R"(([0-9.e-]+) with the leap-frog seen)"},
     });
 }
 

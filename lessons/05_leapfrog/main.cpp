@@ -5,10 +5,14 @@
 //   build/bin/lesson05_leapfrog [FIGURES_DIR]
 //
 // Figures: figure2_density.png ... figure5_density.png, figure6_solution.png,
-// each with its data as .csv.
+// each with its data as .csv; lesson05_energy.png (the total energy against
+// time, leap-frog and lesson 04's symplectic Euler).
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "plot/figure.hpp"
 #include "sph/conserved.hpp"
@@ -88,5 +92,48 @@ int main(int argc, char** argv) {
         std::printf("lesson05: N = %d, %ld steps to t = %g in %.3f s; momentum - (P_L - P_R) t = %.1e, "
                     "energy drift %.2e of E0\n", N, clock.steps, clock.t, seconds,
                     sph::total_momentum(p, p.v) - (P_L - P_R) * clock.t, (sph::total_energy(p, v) - E0) / E0);
+
+        // Why the leap-frog: the total energy against time for the same model
+        // stepped by lesson 04's symplectic Euler (its fixed step: eq. (4) at
+        // t = 0, shortened to land on t = 0.2) and by the leap-frog, seen at
+        // 80 times (so it lands on those instead of the figures' four).
+        const sph::Particles start = sph::make_particles(tube, N, model);
+        std::vector<double> t_euler{0.0}, drift_euler{0.0}, t_leap{0.0}, drift_leap{0.0};
+        long leap_steps = 0;
+        {
+            sph::Particles q = start;
+            sph::Pairs q_pairs = sph::update_density(q, model);
+            const long steps = long(std::ceil(0.2 / sph::cfl_time_step(q, model.cfl) - 1e-9));
+            for (long n = 1; n <= steps; ++n) {
+                if (const auto why = sph::symplectic_euler_step(q, model, q_pairs, 0.2 / steps)) throw std::runtime_error(*why);
+                t_euler.push_back(0.2 * n / steps);
+                drift_euler.push_back((sph::total_energy(q, q.v) - E0) / E0);
+            }
+        }
+        {
+            sph::Particles q = start;
+            sph::Pairs q_pairs = sph::update_density(q, model);
+            sph::LeapFrog c;
+            for (int k = 1; k <= 80; ++k) {
+                if (const auto why = sph::advance_to(q, model, q_pairs, c, 0.2 * k / 80)) throw std::runtime_error(*why);
+                t_leap.push_back(c.t);
+                drift_leap.push_back((sph::total_energy(q, sph::velocity_at_time(q, c)) - E0) / E0);
+            }
+            leap_steps = c.steps;
+        }
+        plot::Figure energy(1200, 700);
+        energy.metadata = {{"Lesson", "05"}, {"Parameters", "N=1000 h/dx=2, lesson 04's model: symplectic Euler and leap-frog"}};
+        auto& e = energy.add_panel("Why the leap-frog: the total energy E against time (N = 1000)", "t",
+                                   "(E − E0) / E0");
+        e.add(plot::line("symplectic Euler (lesson 04), first order", t_euler, drift_euler, plot::vermilion, 2.5f));
+        e.add(plot::line("leap-frog (this lesson), second order", t_leap, drift_leap, plot::blue, 2.5f));
+        e.add(plot::markers("", t_leap, drift_leap, plot::blue, 6.0f));
+        e.x.min = 0.0;
+        e.x.max = 0.2;
+        e.legend = plot::Corner::top_left;
+        plot::save_png(energy, figures / "lesson05_energy.png");
+        std::printf("lesson05: energy drift at t = 0.2: %.2e with symplectic Euler (%zu steps), %.2e with the "
+                    "leap-frog seen at 80 times (%ld steps)\n",
+                    drift_euler.back(), drift_euler.size() - 1, drift_leap.back(), leap_steps);
     });
 }
