@@ -47,9 +47,11 @@ int main(int argc, char** argv) {
         fig.metadata = {{"Lesson", "08"}, {"Parameters", sph::printf_string("lesson 06's run, N=1000; switch alpha in [%g, 1], sigma=%g",
                                                              viscosity_switch.alpha_min, viscosity_switch.sigma)}};
         auto& a = fig.add_panel("Each particle's α_i (the shock runs right, the rarefaction left)", "x", "α_i");
+        // t = 0.2 first and larger, so that where both sit at alpha_min the
+        // earlier time's markers show inside the later's.
+        a.add(plot::markers("t = 0.2", real(with.p, with.p.x), real(with.p, with.p.alpha), plot::blue, 7.0f));
         a.add(plot::markers("t = 0.063", real(snapshots[1].p, snapshots[1].p.x), real(snapshots[1].p, snapshots[1].p.alpha),
-                            plot::orange, 5.0f));
-        a.add(plot::markers("t = 0.2", real(with.p, with.p.x), real(with.p, with.p.alpha), plot::blue, 5.0f));
+                            plot::orange, 3.5f));
         a.x.min = -0.5;
         a.x.max = 0.5;
         a.y.min = 0.0;
