@@ -48,18 +48,24 @@ int main(int argc, char** argv) {
 
         auto& bias = fig.add_panel("Density sum on a uniform lattice: |ρ_sum/ρ − 1|", "h / dx", "bias");
         bias.y.log = true;
-        std::vector<double> hs, b_m4, b_wc2, hs_m4;
+        std::vector<double> hs, b_m4, b_wc2, hs_m4, hs_m4_exact;
         for (int s = 0; s <= 40; ++s) {
             const double h = 1.0 + s * 0.1;
             hs.push_back(h);
             b_wc2.push_back(std::abs(sph::lattice_sum<sph::WendlandC2>(h) - 1.0));
             const double bm = std::abs(sph::lattice_sum<sph::M4>(h) - 1.0);
-            if (bm > 1e-9) {   // zero (to round-off) at h/dx = 1, 2, 3 ...: off a log axis
+            if (bm > 1e-9) {
                 hs_m4.push_back(h);
                 b_m4.push_back(bm);
+            } else {   // zero (to round-off) at h/dx = 1, 2, 3 ...: off a log axis, so drawn at a floor
+                hs_m4_exact.push_back(h);
             }
         }
-        bias.add(plot::markers("M4 (exact at whole h/dx)", hs_m4, b_m4, plot::vermilion, 8.0f));
+        constexpr double floor = 3e-7;
+        bias.add(plot::markers("M4", hs_m4, b_m4, plot::vermilion, 8.0f));
+        bias.add(plot::markers("M4 at whole h/dx: 0 (drawn at 3·10⁻⁷)", hs_m4_exact,
+                               std::vector<double>(hs_m4_exact.size(), floor), plot::Rgb{0, 0, 0}, 8.0f));
+        bias.y.min = 0.5 * floor;
         bias.add(plot::line("Wendland C2", hs, b_wc2, plot::blue, 2.5f));
         bias.legend = plot::Corner::top_right;
 
