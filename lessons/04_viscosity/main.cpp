@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
         const sph::Run run = sph::run_symplectic_euler(start, viscous, dt, t_end);
         const sph::Particles& p = run.p;
 
-        plot::Figure fig(1400, 1160, 2);
+        plot::Figure fig(1400, 1680, 2);
         fig.metadata = {{"Lesson", "04"},
                         {"Parameters", "N=1000 h/dx=2 CFL=0.25 symplectic Euler, alpha=1 beta=2 eta2=0.01h2"}};
         char when[64];
@@ -67,6 +67,17 @@ int main(int argc, char** argv) {
         auto& v = sph::add_solution_panel(fig, std::string("With Π_ij: velocity at ") + when, sph::Quantity::v, p, p.v,
                                           exact, run.t, -0.5, 0.5);
         v.legend = plot::Corner::top_left;
+        // The pressure: level across the contact in the exact solution, with
+        // a blip there in SPH's (the density is smoothed, the energy not).
+        auto& P = sph::add_solution_panel(fig, std::string("With Π_ij: pressure at ") + when, sph::Quantity::P, p, p.v,
+                                          exact, run.t, -0.5, 0.5);
+        P.legend = plot::Corner::bottom_left;
+        auto& blip = sph::add_solution_panel(fig, "… and around the contact (x ≈ 0.135)", sph::Quantity::P, p, p.v, exact,
+                                             run.t, 0.05, 0.25);
+        blip.series[1].size = 7.0f;
+        blip.y.min = 0.35;
+        blip.y.max = 0.48;
+        blip.legend = plot::Corner::bottom_left;
         plot::save_png(fig, figures / "lesson04_viscosity.png");
 
         std::printf("lesson04: N = %d, %ld steps to t = %.4f with viscosity%s%s; L1(rho) on [-0.4, 0.4] = %.4g; "
