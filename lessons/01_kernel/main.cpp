@@ -7,6 +7,7 @@
 //          lesson01_interpolant.png (the initial density step smoothed by W).
 #include <cstdio>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "plot/figure.hpp"
@@ -51,10 +52,14 @@ int main(int argc, char** argv) {
             rho_j.push_back(tube.state_at(x).rho);                  // (1)
             m_j.push_back(rho_j.back() * dx);                        // (3)
         }
-        plot::Figure smooth(1400, 620, 2);
+        plot::Figure smooth(1400, 1160, 2);
         smooth.metadata = {{"Lesson", "01"}, {"N", std::to_string(N)}, {"h/dx", "1.2 2 4"}};
         auto& whole = smooth.add_panel("The whole tube", "x", "ρ");
         auto& zoom = smooth.add_panel("Near the interface", "x", "ρ");
+        // The plateaus up close: the density over its side's value, where the
+        // lattice sum's bias shows (lesson 01's test: 1.00180 at h = 1.2 dx).
+        auto& left = smooth.add_panel("The left plateau, closely", "x", "ρ / ρ_L");
+        auto& right = smooth.add_panel("The right plateau, closely", "x", "ρ / ρ_R");
         const plot::Rgb colours[] = {plot::orange, plot::blue, plot::green};
         std::vector<double> xs_whole, xs_zoom, step_whole, step_zoom;
         for (int k = 0; k < samples; ++k) {
@@ -74,16 +79,32 @@ int main(int argc, char** argv) {
             std::snprintf(label, sizeof label, "Σ m_j W(x − x_j, h), h = %.1f dx", h_over_dx[c]);
             whole.add(plot::line("", xs_whole, rho_whole, colours[c], 2.5f));   // legend: right panel
             zoom.add(plot::line(label, xs_zoom, rho_zoom, colours[c], 2.5f));
+            for (const auto& [panel, lo, hi, ambient] : {std::tuple{&left, -0.3, -0.2, tube.left.rho},
+                                                   std::tuple{&right, 0.2, 0.3, tube.right.rho}}) {
+                std::vector<double> xs, ratio;
+                for (int k = 0; k < samples; ++k) {
+                    xs.push_back(lo + (hi - lo) * k / (samples - 1));
+                    ratio.push_back(sph::interpolate_density(xs.back(), x_j, m_j, h) / ambient);
+                }
+                // h = 2 dx and 4 dx are both exactly 1: the first drawn wide, under the second.
+                panel->add(plot::line(label, xs, ratio, colours[c], c == 1 ? 7.0f : 2.5f));
+            }
+        }
+        for (auto* panel : {&left, &right}) {
+            panel->y.min = 0.997;
+            panel->y.max = 1.004;
+            panel->legend = plot::Corner::bottom_right;
         }
         std::vector<double> x_zoom_particles, rho_zoom_particles;
         for (int j = 0; j < N; ++j)
             if (std::abs(x_j[j]) < 0.06) { x_zoom_particles.push_back(x_j[j]); rho_zoom_particles.push_back(rho_j[j]); }
         zoom.add(plot::markers("particles (x_j, ρ_j)", x_zoom_particles, rho_zoom_particles, plot::grey, 7.0f));
         whole.y.min = zoom.y.min = 0.0;
-        whole.y.max = zoom.y.max = 1.2;
+        whole.y.max = 1.2;
+        zoom.y.max = 1.6;   // room for the legend above the curves and particles
         zoom.x.min = -0.06;
         zoom.x.max = 0.06;
-        zoom.legend = plot::Corner::top_right;   // the curves are low there
+        zoom.legend = plot::Corner::top_right;
         plot::save_png(smooth, figures / "lesson01_interpolant.png");
         std::printf("lesson01: kernel and interpolant figures written to %s\n", figures.c_str());
     });
