@@ -44,13 +44,21 @@ int main(int argc, char** argv) {
         std::vector<double> step_x = {tube.x_min, tube.x0, tube.x0, tube.x_max};
         std::vector<double> step_rho = {tube.left.rho, tube.left.rho, tube.right.rho, tube.right.rho};
 
-        plot::Figure fig1(1200, 760);
+        // The worksheet's Figure 1, and beside it the jump up close (it is
+        // 4h = 8 particles wide, a few pixels of the whole tube).
+        plot::Figure fig1(1400, 640, 2);
         fig1.metadata = {{"Figure", "worksheet Figure 1"}, {"Parameters", params}};
         auto& p1 = fig1.add_panel("Figure 1: density at t = 0", "x", "ρ");
-        p1.add(plot::line("initial state, eq. (1)", step_x, step_rho, plot::black, 2.0f));
-        p1.add(plot::markers("SPH, ρ_i = Σ_j m_j W(x_i − x_j, h)", x, rho, plot::blue, 4.0f));
-        p1.y.min = 0.0;
-        p1.y.max = 1.15;
+        auto& jump = fig1.add_panel("… the jump up close", "x", "ρ");
+        for (auto* p : {&p1, &jump}) {
+            p->add(plot::line("initial state, eq. (1)", step_x, step_rho, plot::black, 2.0f));
+            p->add(plot::markers("SPH, ρ_i = Σ_j m_j W(x_i − x_j, h)", x, rho, plot::blue, p == &jump ? 9.0f : 4.0f));
+            p->y.min = 0.0;
+            p->y.max = 1.15;
+            p->legend = plot::Corner::bottom_left;   // empty in both: the low state is on the right
+        }
+        jump.x.min = -0.012;
+        jump.x.max = 0.012;
         plot::save_png(fig1, figures / "figure1_density.png");
         sph::write_csv(figures / "figure1_density.csv",
                        {{"x", x}, {"rho", rho}, {"v", values(held.v, held.first, held.last)},
