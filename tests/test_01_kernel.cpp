@@ -147,6 +147,49 @@ TEST_CASE("renderer: same figure, same bytes, and markers land where the data sa
     CHECK(sy[0] / n[0] > sy[1] / n[1]);        // image y grows downwards
 }
 
+TEST_CASE("renderer: the marker shapes are the shapes they are named") {
+    // One large marker of each shape: its blue pixels, and its width in the
+    // row a quarter of its height from the top, in the middle row, and a
+    // quarter from the bottom.
+    struct Ink { int pixels = 0, top = 0, middle = 0, bottom = 0; };
+    auto ink = [](plot::Series::Shape shape) {
+        plot::Figure fig(300, 300);
+        auto& p = fig.add_panel("", "x", "y");
+        p.add(plot::markers("", {0.0}, {0.0}, plot::blue, 41.0f));
+        p.series.back().shape = shape;
+        p.x.min = p.y.min = -1.0;
+        p.x.max = p.y.max = 1.0;
+        const plot::Image a = plot::render(fig);
+        std::vector<int> width(a.height, 0);
+        Ink k;
+        for (int y = 0; y < a.height; ++y)
+            for (int x = 0; x < a.width; ++x) {
+                const auto* c = a.at(x, y);
+                if (c[0] < 40 && c[1] > 90 && c[1] < 140 && c[2] > 150) { ++width[y]; ++k.pixels; }
+            }
+        int y0 = 0, y1 = a.height - 1;
+        while (y0 < a.height && width[y0] == 0) ++y0;
+        while (y1 > 0 && width[y1] == 0) --y1;
+        k.top = width[y0 + (y1 - y0) / 4];
+        k.middle = width[(y0 + y1) / 2];
+        k.bottom = width[y1 - (y1 - y0) / 4];
+        return k;
+    };
+    using Shape = plot::Series::Shape;
+    const Ink disc = ink(Shape::disc), square = ink(Shape::square), diamond = ink(Shape::diamond),
+              up = ink(Shape::triangle_up), down = ink(Shape::triangle_down);
+    // A disc of diameter ~41 covers ~1300 pixels: every shape a sizeable blob.
+    for (const auto& k : {disc, square, diamond, up, down}) CHECK(k.pixels > 300);
+    CHECK(disc.top == disc.bottom);        // symmetric top to bottom
+    CHECK(square.top == square.bottom);
+    CHECK(disc.top < disc.middle);         // a disc narrows towards its top ...
+    CHECK(square.top == square.middle);    // ... a square does not
+    CHECK(10 * diamond.top < 7 * diamond.middle);   // a diamond narrows linearly: about half at a quarter (a disc: 0.87)
+    CHECK(up.bottom > 2 * up.top);         // up: wide base below
+    CHECK(down.top > 2 * down.bottom);     // down: wide base above
+    CHECK(std::abs(up.pixels - down.pixels) <= up.pixels / 20);   // the same triangle, flipped
+}
+
 TEST_CASE("renderer: 1e5 markers, and the parameters in a PNG text chunk") {
     // A particle plot at the size the later lessons can reach: every marker
     // drawn in one call. The markers fill a band; the image must show it.

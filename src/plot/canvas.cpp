@@ -24,11 +24,14 @@ void main() {
 }
 )";
 
-// Round markers and lines: coverage falls from 1 to 0 over one pixel at the
-// edge, which anti-aliases without multisampling.
+// Markers and lines: coverage falls from 1 to 0 over one pixel at the edge,
+// which anti-aliases without multisampling. marker_shape: 0 none (lines and
+// fills), 1 a disc, 2 a square, 3 a diamond, 4 and 5 a triangle pointing up
+// and down (gl_PointCoord's y runs down); each edge at its distance from the
+// centre in pixels, p.
 const char* fragment_source = R"(#version 330 core
 uniform vec4 colour;
-uniform int round_marker;
+uniform int marker_shape;
 uniform float point_size;
 uniform float half_width;                // lines only; 0 for fills and markers
 in float distance_across;
@@ -36,9 +39,22 @@ out vec4 fragment;
 void main() {
     float coverage = 1.0;
     if (half_width > 0.0) coverage = clamp(half_width + 0.5 - abs(distance_across), 0.0, 1.0);
-    if (round_marker == 1) {
+    if (marker_shape == 1) {
         float d = length(gl_PointCoord - vec2(0.5)) * point_size;
         coverage = clamp(0.5 * point_size - d, 0.0, 1.0);  // 1/2 at radius (point_size - 1) / 2
+        if (coverage <= 0.0) discard;
+    } else if (marker_shape >= 2) {
+        vec2 p = (gl_PointCoord - vec2(0.5)) * point_size;
+        float r = 0.5 * point_size - 0.5;   // the disc's radius
+        float d;                            // signed distance outside the shape
+        if (marker_shape == 2) d = max(abs(p.x), abs(p.y)) - 0.85 * r;
+        else if (marker_shape == 3) d = (abs(p.x) + abs(p.y)) * 0.7071 - 0.8 * r;
+        else {
+            float s = marker_shape == 4 ? 1.0 : -1.0;   // up: the flat edge below (larger y)
+            d = max(s * p.y - 0.5 * r, max(dot(p, vec2(0.866, -0.5 * s)), dot(p, vec2(-0.866, -0.5 * s))) - 0.5 * r);
+            d = d - 0.1 * r;
+        }
+        coverage = clamp(0.5 - d, 0.0, 1.0);
         if (coverage <= 0.0) discard;
     }
     fragment = vec4(colour.rgb, colour.a * coverage);
@@ -65,7 +81,7 @@ struct Canvas::Impl {
     std::unique_ptr<GlContext> context;
     int width = 0, height = 0;
     GLuint program = 0, vao = 0, vbo = 0;
-    GLint u_viewport = -1, u_colour = -1, u_round = -1, u_size = -1, u_half_width = -1;
+    GLint u_viewport = -1, u_colour = -1, u_shape = -1, u_size = -1, u_half_width = -1;
     std::string renderer;
 };
 
@@ -101,7 +117,7 @@ Canvas::Canvas(int major, int minor) : impl_(new Impl) {
     if (!ok) throw std::runtime_error("figure renderer: shader program does not link");
     impl_->u_viewport = glGetUniformLocation(impl_->program, "viewport");
     impl_->u_colour = glGetUniformLocation(impl_->program, "colour");
-    impl_->u_round = glGetUniformLocation(impl_->program, "round_marker");
+    impl_->u_shape = glGetUniformLocation(impl_->program, "marker_shape");
     impl_->u_size = glGetUniformLocation(impl_->program, "point_size");
     impl_->u_half_width = glGetUniformLocation(impl_->program, "half_width");
     glGenVertexArrays(1, &impl_->vao);  // core profile draws need a bound VAO
@@ -134,12 +150,12 @@ void Canvas::begin(int width, int height, Rgba background) {
     glUniform2f(impl_->u_viewport, float(width), float(height));
 }
 
-void Canvas::draw(unsigned mode, const std::vector<float>& xya, Rgba colour, float size, bool round,
+void Canvas::draw(unsigned mode, const std::vector<float>& xya, Rgba colour, float size, int shape,
                   float half_width) {
     if (xya.size() < 3) return;
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(xya.size() * sizeof(float)), xya.data(), GL_STREAM_DRAW);
     glUniform4f(impl_->u_colour, colour.r, colour.g, colour.b, colour.a);
-    glUniform1i(impl_->u_round, round ? 1 : 0);
+    glUniform1i(impl_->u_shape, shape);
     glUniform1f(impl_->u_size, size);
     glUniform1f(impl_->u_half_width, half_width);
     glDrawArrays(mode, 0, GLsizei(xya.size() / 3));
@@ -210,7 +226,7 @@ void Canvas::fill_rect(Rect r, Rgba colour) {
     const float x0 = float(r.x0), y0 = float(r.y0), x1 = float(r.x1), y1 = float(r.y1);
     const std::vector<float> quad = {x0, y0, 0, x1, y0, 0, x0, y1, 0, x1, y1, 0};
     glDisable(GL_SCISSOR_TEST);
-    draw(GL_TRIANGLE_STRIP, quad, colour, 1.0f, false, 0.0f);
+    draw(GL_TRIANGLE_STRIP, quad, colour, 1.0f, 0, 0.0f);
 }
 
 namespace {
@@ -223,14 +239,14 @@ void scissor(Rect clip, int image_height) {
 
 void Canvas::polyline(const std::vector<float>& xy, float width, Rgba colour, Rect clip) {
     scissor(clip, impl_->height);
-    draw(GL_TRIANGLE_STRIP, line_strip(xy, width), colour, 1.0f, false, 0.5f * width);
+    draw(GL_TRIANGLE_STRIP, line_strip(xy, width), colour, 1.0f, 0, 0.5f * width);
     glDisable(GL_SCISSOR_TEST);
 }
 
-void Canvas::markers(const std::vector<float>& xy, float size, Rgba colour, Rect clip) {
+void Canvas::markers(const std::vector<float>& xy, float size, Rgba colour, Rect clip, int shape) {
     scissor(clip, impl_->height);
     // One pixel of margin lets the anti-aliased rim fade out instead of being cut.
-    draw(GL_POINTS, with_zero_across(xy), colour, size + 1.0f, true, 0.0f);
+    draw(GL_POINTS, with_zero_across(xy), colour, size + 1.0f, shape, 0.0f);
     glDisable(GL_SCISSOR_TEST);
 }
 

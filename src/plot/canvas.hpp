@@ -41,13 +41,14 @@ public:
     void fill_rect(Rect r, Rgba colour);
     // A polyline through points (x0, y0, x1, y1, ...), anti-aliased, clipped to clip.
     void polyline(const std::vector<float>& xy, float width, Rgba colour, Rect clip);
-    // Round markers of diameter size centred on the points, clipped to clip.
-    void markers(const std::vector<float>& xy, float size, Rgba colour, Rect clip);
+    // Markers of diameter size centred on the points, clipped to clip: shape 1
+    // a disc, 2 a square, 3 a diamond, 4 and 5 a triangle up and down.
+    void markers(const std::vector<float>& xy, float size, Rgba colour, Rect clip, int shape = 1);
     Image finish();
 
 private:
     Canvas(int major, int minor);
-    void draw(unsigned mode, const std::vector<float>& xya, Rgba colour, float size, bool round, float half_width);
+    void draw(unsigned mode, const std::vector<float>& xya, Rgba colour, float size, int shape, float half_width);
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -173,7 +173,7 @@ void draw_panel_gl(Canvas& c, const Panel& p, const Layout& L) {
     for (const auto& s : p.series) {
         const Rgba colour = rgba(s.colour, s.opacity);
         if (s.style == Series::Style::markers) {
-            c.markers(to_pixels(L, s.x, s.y, 0, s.x.size()), s.size, colour, r);
+            c.markers(to_pixels(L, s.x, s.y, 0, s.x.size()), s.size, colour, r, int(s.shape));
             continue;
         }
         // A line breaks where a value is not finite.
@@ -216,7 +216,7 @@ void draw_panel_gl(Canvas& c, const Panel& p, const Layout& L) {
         const Rgba colour = rgba(s.colour, s.opacity);
         if (s.style == Series::Style::markers) {
             // Larger than on the plot, so that a tiny particle marker still reads.
-            c.markers({(x0 + x1) / 2, y}, std::max(s.size, 8.0f), colour, b);
+            c.markers({(x0 + x1) / 2, y}, std::max(s.size, 8.0f), colour, b, int(s.shape));
         } else {
             c.polyline({x0, y, x1, y}, s.size, colour, b);
         }
@@ -360,11 +360,11 @@ Rgb viridis(double u) {
 }
 
 Series line(std::string label, std::vector<double> x, std::vector<double> y, Rgb colour, float width) {
-    return {std::move(label), std::move(x), std::move(y), Series::Style::line, colour, width, 1.0f, {}};
+    return {std::move(label), std::move(x), std::move(y), Series::Style::line, colour, width, 1.0f, {}, Series::Shape::disc};
 }
 
 Series markers(std::string label, std::vector<double> x, std::vector<double> y, Rgb colour, float diameter) {
-    return {std::move(label), std::move(x), std::move(y), Series::Style::markers, colour, diameter, 1.0f, {}};
+    return {std::move(label), std::move(x), std::move(y), Series::Style::markers, colour, diameter, 1.0f, {}, Series::Shape::disc};
 }
 
 void Panel::log_y_if_wide(double ratio) {

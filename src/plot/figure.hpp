@@ -32,6 +32,9 @@ inline constexpr Rgb grey{120, 120, 120};
 
 struct Series {
     enum class Style { line, markers };
+    // A marker series' shape: shapes as well as colours tell series apart
+    // for a colour-blind reader.
+    enum class Shape { disc = 1, square, diamond, triangle_up, triangle_down };
     std::string label;            // empty: not in the legend
     std::vector<double> x, y;
     Style style = Style::line;
@@ -39,6 +42,7 @@ struct Series {
     float size = 2.0f;            // line width or marker diameter, pixels
     float opacity = 1.0f;
     std::vector<std::string> point_labels;   // optional: a small label beside each point (empty: none)
+    Shape shape = Shape::disc;
 };
 
 Series line(std::string label, std::vector<double> x, std::vector<double> y, Rgb colour,
