@@ -31,6 +31,7 @@ struct Variant {
     plot::Rgb colour;
     std::string preset = "worksheet";
     int N_max = 64000;                         // the full run's largest N (the slow variants stop earlier)
+    plot::Series::Shape shape = plot::Series::Shape::disc;   // with the colour, what tells the curves apart
 };
 
 // What lessons 06-09's variants share, on top of the worksheet scene:
@@ -48,41 +49,43 @@ void lesson06_setting(sph::Scene& sc, sph::Smoothing smoothing) {
     sc.model.smoothing = smoothing;
 }
 
+using Shape = plot::Series::Shape;
 const std::vector<Variant> variants = {
-    {"fixed h = 2 dx (the worksheet's)", [](sph::Scene&) {}, plot::vermilion},
+    {"fixed h = 2 dx (the worksheet's)", [](sph::Scene&) {}, plot::vermilion, "worksheet", 64000, Shape::square},
     {"adaptive h = 2 m/ρ (no grad-h terms)", [](sph::Scene& sc) { sc.model.smoothing = sph::Smoothing::adaptive; },
-     plot::blue},
+     plot::blue, "worksheet", 64000, Shape::disc},
     {"adaptive h, lagged (one sum a step)", [](sph::Scene& sc) { sc.model.smoothing = sph::Smoothing::lagged; },
-     plot::green},
+     plot::green, "worksheet", 64000, Shape::triangle_up},
     {"grad-h, Newton-Raphson, h = m/ρ, equal mass",
-     [](sph::Scene& sc) { lesson06_setting(sc, sph::Smoothing::grad_h); }, plot::orange, "worksheet", 16000},
+     [](sph::Scene& sc) { lesson06_setting(sc, sph::Smoothing::grad_h); }, plot::orange, "worksheet", 16000, Shape::diamond},
     {"adaptive h = m/ρ + conductivity",
      [](sph::Scene& sc) {
          lesson06_setting(sc, sph::Smoothing::adaptive);
          sc.model.conductivity.alpha_u = 1.0;
      },
-     plot::sky, "worksheet", 16000},
+     plot::sky, "worksheet", 16000, Shape::triangle_down},
     {"adaptive h = m/ρ + viscosity switch",
      [](sph::Scene& sc) {
          lesson06_setting(sc, sph::Smoothing::adaptive);
          sc.model.viscosity_switch.on = true;
      },
-     plot::purple, "worksheet", 16000},
+     plot::purple, "worksheet", 16000, Shape::square},
     {"Wendland C2, h = 3 m/ρ",
      [](sph::Scene& sc) {
          lesson06_setting(sc, sph::Smoothing::adaptive);
          sc.model.kernel = sph::Kernel::wendland_c2;
          sc.model.h_over_dx = 3.0;
      },
-     plot::Rgb{140, 86, 75}, "worksheet", 16000},
+     plot::Rgb{140, 86, 75}, "worksheet", 16000, Shape::triangle_up},
     // Lesson 10: each pair's Riemann problem in place of the viscosity, the
     // exact solver and HLLC. The exact solver costs more than ten times a
     // step of SPH, so it stops at 8000.
-    {"Godunov SPH, exact solver (worksheet_godunov)", [](sph::Scene&) {}, plot::Rgb{0, 0, 140}, "worksheet_godunov", 8000},
+    {"Godunov SPH, exact solver (worksheet_godunov)", [](sph::Scene&) {}, plot::Rgb{0, 0, 140}, "worksheet_godunov", 8000,
+     Shape::diamond},
     {"Godunov SPH, HLLC solver",
      [](sph::Scene& sc) { sc.model.godunov.solver = sph::RiemannSolver::hllc; }, plot::Rgb{120, 120, 120},
-     "worksheet_godunov", 16000},
-    {"worksheet_accurate (preset)", [](sph::Scene&) {}, plot::black, "worksheet_accurate"},
+     "worksheet_godunov", 16000, Shape::triangle_down},
+    {"worksheet_accurate (preset)", [](sph::Scene&) {}, plot::black, "worksheet_accurate", 64000, Shape::disc},
 };
 
 struct Row {
@@ -174,8 +177,10 @@ void plot_report(const std::vector<Row>& rows, const std::filesystem::path& out_
                 const bool labelled = &v == &variants.front() || (&v == &variants.back() && r.N >= 2000);
                 labels.push_back(labelled ? "N=" + std::to_string(r.N) : "");
             }
-        p.add(plot::line(v.name, t, e, v.colour, 2.5f));
-        p.add(plot::markers("", t, e, v.colour, 9.0f));
+        if (t.empty()) continue;   // a CSV from before the variant existed (--replot)
+        p.add(plot::line("", t, e, v.colour, 2.5f));
+        p.add(plot::markers(v.name, t, e, v.colour, 10.0f));   // the legend shows each curve's marker
+        p.series.back().shape = v.shape;
         p.series.back().point_labels = labels;
     }
     p.legend = plot::Corner::bottom_left;   // the curves fall from top left to bottom right: that corner is empty
