@@ -248,12 +248,12 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
         if (r.variant == variants.front().name && r.N == 1000)
             summary << "The worksheet (fixed h) at N = 1000: " << fmt("%.4f", r.median) << " s, L1 "
                     << fmt("%.3e", r.L1_window) << ".\n";
-    for (const double target : {2e-3, 1e-4}) {
+    for (const auto& [target, written] : {std::pair{2e-3, "2e-3"}, {1e-4, "1e-4"}}) {
         const Row* quickest = nullptr;
         for (const auto& r : rows)
             if (r.L1_window <= target && (!quickest || r.median < quickest->median)) quickest = &r;
         if (quickest)
-            summary << "Quickest to L1 <= " << fmt("%.0e", target) << ": " << quickest->variant << " at N = "
+            summary << "Quickest to L1 <= " << written << ": " << quickest->variant << " at N = "
                     << quickest->N << ", L1 " << fmt("%.3e", quickest->L1_window) << " in "
                     << fmt("%.4f", quickest->median) << " s.\n";
     }
@@ -282,8 +282,9 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
     const std::string best = variants.back().name;
     const int N_last = std::min(N_max, variants.back().N_max);
     const double e1000 = L1_of(best, 1000), e4000 = L1_of(best, 4000), e_last = L1_of(best, N_last);
-    summary << best << ": L1 " << fmt("%.3e", e1000) << " at N = 1000, " << fmt("%.3e", e4000) << " at N = 4000, "
-            << fmt("%.3e", e_last) << " at N = " << N_last << ", order "
+    summary << best << ": L1 " << fmt("%.3e", e1000) << " at N = 1000, " << fmt("%.3e", e4000) << " at N = 4000, ";
+    if (N_last != 4000) summary << fmt("%.3e", e_last) << " at N = " << N_last << ", ";
+    summary << "order "
             << fmt("%.2f", std::log(e1000 / e_last) / std::log(N_last / 1000.0)) << " from N = 1000 to " << N_last
             << ".\n";
     summary << "Peak memory: " << fmt("%.0f", 1024.0 * (rss_after - rss_before) / N_max)
