@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
         // A guide of slope -1 (first order), half the grad-h run's error at
         // N = 500, to read its order against.
         conv.add(plot::line("slope −1 (first order)", {500.0, 2000.0}, {0.5 * e_adaptive[1], 0.125 * e_adaptive[1]},
-                            plot::Rgb{120, 120, 120}, 1.5f));
+                            plot::grey, 1.5f));
         conv.x.min = 200.0;   // room for the end markers
         conv.x.max = 2500.0;
         conv.legend = plot::Corner::bottom_left;

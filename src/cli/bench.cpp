@@ -83,7 +83,7 @@ const std::vector<Variant> variants = {
     {"Godunov SPH, exact solver (worksheet_godunov)", [](sph::Scene&) {}, plot::Rgb{0, 0, 140}, "worksheet_godunov", 8000,
      Shape::diamond},
     {"Godunov SPH, HLLC solver",
-     [](sph::Scene& sc) { sc.model.godunov.solver = sph::RiemannSolver::hllc; }, plot::Rgb{120, 120, 120},
+     [](sph::Scene& sc) { sc.model.godunov.solver = sph::RiemannSolver::hllc; }, plot::grey,
      "worksheet_godunov", 16000, Shape::triangle_down},
     {"worksheet_accurate (preset)", [](sph::Scene&) {}, plot::black, "worksheet_accurate", 64000, Shape::disc},
 };
