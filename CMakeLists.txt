@@ -64,6 +64,7 @@ else()
   message(STATUS "Figures: drawn by EGL with no window system (SPH_RENDER_BACKEND=${SPH_RENDER_BACKEND})")
 endif()
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)   # its crc32, for the chunks of animated PNGs (libpng depends on zlib already)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Freetype REQUIRED)
 find_package(OpenMP REQUIRED)   # GCC's libgomp: the optional threads of a step (its pair loops and its passes over the particles)
@@ -79,7 +80,7 @@ find_file(SPH_FONT_BOLD DejaVuSans-Bold.ttf PATHS /usr/share/fonts/truetype/deja
 #                            integrators, the exact Riemann solver (no plotting, no TOML)
 #   sph_io      src/io/      files written atomically, CSV
 #   sph_scene   src/scene/   TOML scenes: parsed, checked, and run (solver, io, toml++)
-#   sph_plot    src/plot/    figures to PNG: OSMesa, FreeType, libpng (io only)
+#   sph_plot    src/plot/    figures to PNG and animated PNG: OSMesa, FreeType, libpng, zlib (io only)
 #   sph_course  src/course/  what the lessons' mains share (solver, plot, io), and
 #                            sph_lesson_main, the frame of every lesson's main (nothing)
 #
@@ -149,10 +150,10 @@ sph_layer(sph_scene scene)
 target_compile_definitions(sph_scene PRIVATE SPH_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
 target_link_libraries(sph_scene PUBLIC sph_solver sph_io PRIVATE tomlplusplus::tomlplusplus)
 
-add_library(sph_plot src/plot/canvas.cpp src/plot/figure.cpp src/plot/png.cpp src/plot/text.cpp ${SPH_RENDER_SOURCE})
+add_library(sph_plot src/plot/apng.cpp src/plot/canvas.cpp src/plot/figure.cpp src/plot/png.cpp src/plot/text.cpp ${SPH_RENDER_SOURCE})
 sph_layer(sph_plot plot)
 target_compile_definitions(sph_plot PRIVATE SPH_FONT_REGULAR="${SPH_FONT_REGULAR}" SPH_FONT_BOLD="${SPH_FONT_BOLD}")
-target_link_libraries(sph_plot PUBLIC sph_io PRIVATE ${SPH_RENDER_LIBRARIES} PNG::PNG Freetype::Freetype)
+target_link_libraries(sph_plot PUBLIC sph_io PRIVATE ${SPH_RENDER_LIBRARIES} PNG::PNG ZLIB::ZLIB Freetype::Freetype)
 
 add_library(sph_lesson_main src/course/lesson_main.cpp)   # every lesson's main: no solver, no plotting
 sph_layer(sph_lesson_main course)

@@ -1,7 +1,8 @@
 // Checks a lesson's figures against the committed expected figures.
 //
 // The lesson runs into build/test-figures/<lesson>/, and each PNG there is
-// compared pixel by pixel with figures/<name>. A pixel differs when any of its
+// compared pixel by pixel with figures/<name> (an animated PNG frame by frame,
+// the worst frame counting). A pixel differs when any of its
 // channels differs by more than a channel tolerance; the check fails when more
 // than a fraction of the pixels differ, and then writes <name>.diff.png beside
 // the new figure (differing pixels red over a faded copy of the expected

@@ -12,6 +12,7 @@
 
 #include "checks.hpp"
 #include "figure_check.hpp"
+#include "plot/apng.hpp"
 #include "plot/canvas.hpp"
 #include "plot/figure.hpp"
 #include "plot/png.hpp"
@@ -145,6 +146,47 @@ TEST_CASE("renderer: same figure, same bytes, and markers land where the data sa
     CHECK(n[0] == n[1]);                       // same size: nothing clipped
     CHECK(sx[0] / n[0] < sx[1] / n[1]);
     CHECK(sy[0] / n[0] > sy[1] / n[1]);        // image y grows downwards
+}
+
+TEST_CASE("animated PNG: every frame read back as written, the first one what a plain PNG reader sees") {
+    // Three frames: a pattern; the same with a 7 x 5 block changed (the
+    // file stores just that rectangle); the same again (nothing changed).
+    plot::Image a(64, 48);
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            auto* c = a.at(x, y);
+            c[0] = std::uint8_t(4 * x), c[1] = std::uint8_t(5 * y), c[2] = std::uint8_t((x * y) % 251);
+        }
+    plot::Image b = a;
+    for (int y = 30; y < 35; ++y)
+        for (int x = 10; x < 17; ++x) b.at(x, y)[1] = 0;
+    plot::Animation film;
+    film.add(a);
+    film.add(b);
+    film.add(b);
+    CHECK(film.frames() == 3);
+    CHECK_THROWS_AS(film.add(plot::Image(10, 10)), std::runtime_error);   // another size
+
+    const auto dir = std::filesystem::path(SPH_TEST_OUTPUT_DIR) / "apng";
+    std::filesystem::create_directories(dir);
+    film.save(dir / "one.png", 80, 1500, {{"Test", "apng"}});
+    film.save(dir / "two.png", 80, 1500, {{"Test", "apng"}});
+    std::vector<int> delays;
+    const std::vector<plot::Image> frames = plot::read_apng(dir / "one.png", &delays);
+    REQUIRE(frames.size() == 3);
+    CHECK(frames[0].rgb == a.rgb);
+    CHECK(frames[1].rgb == b.rgb);
+    CHECK(frames[2].rgb == b.rgb);
+    CHECK(delays == std::vector<int>{80, 80, 1500});
+    plot::PngText text;
+    CHECK(plot::read_png(dir / "one.png", &text).rgb == a.rgb);
+    CHECK(text["Test"] == "apng");
+    // Deterministic, and the unchanged frames cost little: the file is
+    // smaller than the first frame written twice.
+    const auto size = std::filesystem::file_size(dir / "one.png");
+    CHECK(size == std::filesystem::file_size(dir / "two.png"));
+    plot::write_png(dir / "a.png", a);
+    CHECK(size < 2 * std::filesystem::file_size(dir / "a.png"));
 }
 
 TEST_CASE("renderer: the marker shapes are the shapes they are named") {

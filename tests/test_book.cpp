@@ -94,6 +94,8 @@ TEST_CASE("lesson 05: the L1 table and the energy") {
         {"05_leapfrog.md", "The total energy is conserved to 6e-5", "6e-5", R"(energy drift ([0-9.e-]+))"},
         {"05_leapfrog.md", "gains energy all along, 1.06e-3 of E0", "1.06e-3", R"(t = 0.2: ([0-9.e-]+) with symplectic)"},
         {"05_leapfrog.md", "(6.31e-05 at t = 0.2 when it lands", "6.31e-05", R"(([0-9.e-]+) with the leap-frog seen)"},
+        {"05_leapfrog.md", "51 frames and 0.65 MB", "51", R"(([0-9]+) frames, )"},
+        {"05_leapfrog.md", "51 frames and 0.65 MB", "0.65", R"(frames, ([0-9.]+) MB)"},
     });
 }
 

@@ -15,6 +15,7 @@
 
 #include "checks.hpp"
 #include "commands.hpp"
+#include "plot/apng.hpp"
 #include "plot/figure.hpp"
 #include "plot/png.hpp"
 #include "scene/scene.hpp"
@@ -69,7 +70,8 @@ TEST_CASE("sph run --csv --png --out: the files, complete and right") {
     const fs::path dir = work_dir() / "runs";
     const Result r = run_sph("run sod --n 100 --quiet --csv sod.csv --png sod.png --out '" + dir.string() + "'");
     REQUIRE(r.status == 0);
-    for (const char* f : {"sod_t0.1.csv", "sod_t0.1.png", "sod_t0.2.csv", "sod_t0.2.png", "sod_spacetime.png"})
+    for (const char* f : {"sod_t0.1.csv", "sod_t0.1.png", "sod_t0.2.csv", "sod_t0.2.png", "sod_spacetime.png",
+                          "sod_animation.png"})
         CHECK_MESSAGE(fs::exists(dir / f), f);
     for (const auto& e : fs::directory_iterator(work_dir()))
         CHECK_MESSAGE(e.path().string().find(".tmp.") == std::string::npos, e.path());   // no leftovers
@@ -124,6 +126,24 @@ TEST_CASE("sph run --csv --png --out: the files, complete and right") {
     CHECK(spacetime.height == 820);
     CHECK(count_colour(spacetime, 0, 0, spacetime.width, spacetime.height, plot::viridis(0.0)) > 2000);
     CHECK(count_colour(spacetime, 0, 0, spacetime.width, spacetime.height, plot::viridis(1.0)) > 2000);
+    // The animation: a frame at t = 0 and then one at each step that
+    // reaches the next of 60 frame times (at n = 100 a step is longer than
+    // the 0.2 / 60 between frames, so some are passed over), the tube
+    // changing from the first to the last, particles and the exact curve in
+    // each, the last frame held 1.5 s.
+    std::vector<int> delays;
+    const auto frames = plot::read_apng(dir / "sod_animation.png", &delays);
+    CHECK(frames.size() >= 20);
+    CHECK(frames.size() <= 61);
+    CHECK(frames.front().rgb != frames.back().rgb);
+    for (const auto& f : frames) {
+        CHECK(count_colour(f, 0, 0, f.width, f.height, plot::blue) > 100);
+        CHECK(count_colour(f, 0, 0, f.width, f.height, plot::black) > 500);
+    }
+    CHECK(delays.back() == 1500);
+    plot::PngText film_text;
+    plot::read_png(dir / "sod_animation.png", &film_text);
+    CHECK(film_text["Source"] == "scenes/sod.toml");
 }
 
 TEST_CASE("sph run FILE --set: a user's scene, overridden") {

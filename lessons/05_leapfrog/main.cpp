@@ -6,7 +6,8 @@
 //
 // Figures: figure2_density.png ... figure5_density.png, figure6_solution.png,
 // each with its data as .csv; lesson05_energy.png (the total energy against
-// time, leap-frog and lesson 04's symplectic Euler).
+// time, leap-frog and lesson 04's symplectic Euler); lesson05_animation.png
+// (the density and the exact solution every 0.004, an animated PNG).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -45,11 +46,15 @@ int main(int argc, char** argv) {
         const double E0 = sph::total_energy(p, p.v);
         const std::string params = "N=1000 h/dx=2 CFL=0.25 leap-frog, alpha=1 beta=2 eta2=0.01h2, fixed boundary";
         double seconds = 0.0;
+        // The tube in motion: a frame every 0.004 (50 after t = 0).
+        sph::DensityFilm film("worksheet", 0.2, 50, &exact);
+        film.record(p, 0.0);
+        const auto record = [&](const sph::Particles& q, const sph::LeapFrog& c) { film.record(q, c.t); };
 
         for (int k = 0; k < 4; ++k) {
             const double t_out = figure_times[k];
             const auto started = std::chrono::steady_clock::now();
-            const auto stopped = sph::advance_to(p, model, pairs, clock, t_out);
+            const auto stopped = sph::advance_to(p, model, pairs, clock, t_out, record);
             seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
             if (stopped) throw std::runtime_error(*stopped);
             const sph::Array v = sph::velocity_at_time(p, clock);
@@ -82,6 +87,14 @@ int main(int argc, char** argv) {
             sph::add_solution_panel(fig6, titles[k], qs[k], p, v, exact, clock.t, -0.5, 0.5).legend = corners[k];
         plot::save_png(fig6, figures / "figure6_solution.png");
         sph::write_snapshot_csv(figures / "figure6_solution.csv", p, v, exact, clock.t);
+
+        // The animation, drawn now that the run is over.
+        const auto drawing = std::chrono::steady_clock::now();
+        const auto animation = figures / "lesson05_animation.png";
+        film.save(animation, {{"Lesson", "05"}, {"Parameters", params}});
+        std::printf("lesson05: %s, %d frames, %.2f MB, drawn and written in %.2f s\n",
+                    animation.filename().c_str(), film.frames(), double(std::filesystem::file_size(animation)) / 1e6,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - drawing).count());
 
         // The gas beyond the ends pushes with P_L on the left and P_R on the
         // right, so the tube's momentum grows as (P_L - P_R) t; the stored

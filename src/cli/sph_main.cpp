@@ -210,6 +210,10 @@ int exit_status_of(Command command) {
     }
 }
 
+// The animation of an --out run: 60 frames after t = 0 (a frame every 1/60
+// of the run; 80 ms each, so about five seconds).
+constexpr int animation_frames = 60;
+
 int run_command(const std::string& scene_name, const sph::SceneOverrides& overrides, const std::string& out_dir,
                 const std::string& csv, const std::string& png, bool quiet, int threads) {
     sph::Scene sc = sph::load_scene(scene_name, overrides);
@@ -225,6 +229,7 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
             planned.push_back(stem + "_" + tag + ".png");
         }
         planned.push_back(stem + "_spacetime.png");
+        planned.push_back(stem + "_animation.png");
         for (const auto& p : planned)
             if (const auto why = sph::not_replaceable(p))
                 throw BadInput("--out " + sph::printable(out_dir) + ": " + sph::printable(p.string()) + " " + *why);
@@ -244,6 +249,7 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
     const sph::ExactRiemann* ex = exact ? &*exact : nullptr;
     Progress progress(sc.t_end, !quiet);
     SpaceTime spacetime(sc);
+    sph::DensityFilm film(sc.name, sc.t_end, animation_frames, ex);
     const bool recording = !out_dir.empty();
     std::size_t output = 0;
     auto at_output = [&](const sph::Run& r) {
@@ -254,9 +260,13 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
     };
     auto after_step = [&](const sph::Particles& p, double t) {
         progress.update(t);
-        if (recording) spacetime.record(p, t);
+        if (recording) spacetime.record(p, t), film.record(p, t);
     };
-    if (recording) spacetime.record(sph::make_particles(sc), 0.0);
+    if (recording) {
+        const sph::Particles start = sph::make_particles(sc);
+        spacetime.record(start, 0.0);
+        film.record(start, 0.0);
+    }
     const sph::Run run = sph::run_scene(sc, at_output, after_step);
     progress.finish();
 
@@ -274,6 +284,7 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
         auto& panel = fig.add_panel(sc.name + ": density in space and time", "x", "t");
         panel.heatmap = spacetime.finish();
         plot::save_png(fig, stem + "_spacetime.png");
+        film.save(stem + "_animation.png", {{"Scene", sc.name}, {"Source", sc.source}});
     }
 
     const long boundary = long(run.p.size() - run.p.real_count());
@@ -309,7 +320,7 @@ int sph_main(int argc, char** argv) {
                  "Examples:\n"
                  "  sph run                           the worksheet's tube, summary only\n"
                  "  sph run sod --png sod.png         Sod's tube, final state as a figure\n"
-                 "  sph run blast_waves --out runs/   every output time, and a space-time image\n"
+                 "  sph run blast_waves --out runs/   every output time, a space-time image and an animation\n"
                  "  sph run my.toml --set physics.alpha=0.5 --n 400",
                  "sph"};
     app.require_subcommand(1);
@@ -326,7 +337,7 @@ int sph_main(int argc, char** argv) {
     run->add_option("SCENE", scene, "a preset name or the path of a .toml scene file (default: worksheet)");
     auto* n_opt = run->add_option("--n", n, "particles over the domain (overrides the scene's n)");
     auto* t_opt = run->add_option("--t-end", t_end, "end time (overrides t_end; later outputs are dropped)");
-    run->add_option("--out", out_dir, "folder for every output time's CSV and PNG, and the space-time image");
+    run->add_option("--out", out_dir, "folder for every output time's CSV and PNG, the space-time image and the animation (NAME_animation.png)");
     run->add_option("--csv", csv, "the final snapshot as CSV (x, rho, v, eps, P, h, m, exact values)");
     run->add_option("--png", png, "the final state as a four-panel figure (rho, v, P, eps)");
     run->add_option("--set", sets, "override a scene key, e.g. --set physics.alpha=0.5 (repeatable)");

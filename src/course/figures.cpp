@@ -1,5 +1,11 @@
 #include "course/figures.hpp"
 
+#include <algorithm>
+#include <limits>
+
+#include "io/text.hpp"
+#include "plot/canvas.hpp"
+
 namespace sph {
 namespace {
 
@@ -82,6 +88,64 @@ void write_snapshot_csv(const std::filesystem::path& path, const Particles& p, c
         columns.insert(columns.end(), {{"rho_exact", rho_e}, {"v_exact", v_e}, {"P_exact", P_e}, {"eps_exact", eps_e}});
     }
     write_csv(path, columns);
+}
+
+}  // namespace sph
+
+namespace sph {
+
+DensityFilm::DensityFilm(std::string name, double t_end, int frames, const ExactRiemann* exact)
+    : name_(std::move(name)), t_end_(t_end), frames_(frames), exact_(exact) {}
+
+void DensityFilm::record(const Particles& p, double t) {
+    const double slack = 1e-12 * t_end_;   // a step that lands on a frame's time by rounding
+    const auto frame_time = [&](int k) { return t_end_ * k / frames_; };
+    if (next_ > frames_ || t < frame_time(next_) - slack) return;
+    shots_.push_back({t, real(p.x, p), real(p.rho, p)});
+    // A step longer than the time between frames passes over some: they are skipped.
+    while (next_ <= frames_ && frame_time(next_) <= t + slack) ++next_;
+}
+
+void DensityFilm::save(const std::filesystem::path& path, const plot::PngText& metadata, int frame_ms) const {
+    // Axes that every frame shares: the gas's widest extent, and every
+    // density shown (the exact one's too).
+    double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo;
+    for (const Shot& s : shots_) {
+        x_lo = std::min(x_lo, s.x.front());
+        x_hi = std::max(x_hi, s.x.back());
+    }
+    constexpr int samples = 1601;
+    std::vector<double> xs(samples);
+    for (int k = 0; k < samples; ++k) xs[std::size_t(k)] = x_lo + (x_hi - x_lo) * k / (samples - 1);
+    std::vector<std::vector<double>> exact_rho(shots_.size());
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::size_t f = 0; f < shots_.size(); ++f) {
+        for (double r : shots_[f].rho) lo = std::min(lo, r), hi = std::max(hi, r);
+        if (!exact_) continue;
+        for (double x : xs) exact_rho[f].push_back(exact_->sample(x, shots_[f].t).rho);
+        for (double r : exact_rho[f]) lo = std::min(lo, r), hi = std::max(hi, r);
+    }
+    const bool log = lo > 0.0 && hi > 100.0 * lo;   // as Panel::log_y_if_wide
+    const float diameter = shots_.front().x.size() > 2000 ? 2.5f : 3.5f;
+
+    plot::Animation film;
+    for (std::size_t f = 0; f < shots_.size(); ++f) {
+        plot::Figure fig(960, 540);
+        auto& panel = fig.add_panel(printf_string("%s: density at t = %.4g%s", name_.c_str(), shots_[f].t,
+                                                  exact_ ? " (blue: SPH particles, black: exact)" : ""),
+                                    "x", "ρ");
+        if (exact_) panel.add(plot::line("", xs, exact_rho[f], plot::black, 2.0f));
+        panel.add(plot::markers("", shots_[f].x, shots_[f].rho, plot::blue, diameter));
+        panel.x.min = x_lo;
+        panel.x.max = x_hi;
+        panel.y.log = log;
+        panel.y.min = log ? lo / 1.5 : std::min(0.0, lo);
+        panel.y.max = log ? hi * 1.5 : hi + 0.08 * (hi - std::min(0.0, lo));
+        film.add(plot::render(fig));
+    }
+    plot::PngText text = metadata;
+    text["Renderer"] = plot::Canvas::get().renderer();   // as plot::save_png: who drew it
+    film.save(path, frame_ms, 1500, text);
 }
 
 }  // namespace sph

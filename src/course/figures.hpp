@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "plot/apng.hpp"
 #include "plot/figure.hpp"
 #include "io/csv.hpp"
 #include "sph/particles.hpp"
@@ -37,5 +38,32 @@ void write_snapshot_csv(const std::filesystem::path& path, const Particles& p, c
                         const ExactRiemann* exact, double t);
 void write_snapshot_csv(const std::filesystem::path& path, const Particles& p, const Array& v,
                         const ExactRiemann& exact, double t);
+
+// The tube in motion: the density of the real particles, and the exact
+// solution where there is one, as an animated PNG (plot::Animation) of
+// `frames` frames after the one at t = 0, evenly spaced to t_end. Call
+// record() after every step (it keeps a copy of x and rho when t has reached
+// the next frame's time, and nothing otherwise: the run is not changed), then
+// save(), which draws every frame on the axes they all share.
+class DensityFilm {
+public:
+    DensityFilm(std::string name, double t_end, int frames, const ExactRiemann* exact);
+    void record(const Particles& p, double t);
+    int frames() const { return int(shots_.size()); }
+    // Each frame shows frame_ms milliseconds, the last 1.5 s.
+    void save(const std::filesystem::path& path, const plot::PngText& metadata, int frame_ms = 80) const;
+
+private:
+    struct Shot {
+        double t;
+        std::vector<double> x, rho;
+    };
+    std::string name_;
+    double t_end_;
+    int frames_;
+    const ExactRiemann* exact_;
+    std::vector<Shot> shots_;
+    int next_ = 0;   // the frame to record next
+};
 
 }  // namespace sph

@@ -1,0 +1,298 @@
+#include "plot/apng.hpp"
+
+#include <png.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+
+#include "io/atomic_file.hpp"
+
+namespace plot {
+namespace {
+
+[[noreturn]] void on_error(png_structp png, png_const_charp message) {
+    auto* where = static_cast<const std::string*>(png_get_error_ptr(png));
+    throw std::runtime_error(*where + ": " + message);
+}
+void on_warning(png_structp, png_const_charp) {}
+
+constexpr int compression_level = 9;   // as write_png
+
+void put32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8) out.push_back(std::uint8_t(v >> shift));
+}
+void put16(std::vector<std::uint8_t>& out, std::uint16_t v) {
+    out.push_back(std::uint8_t(v >> 8));
+    out.push_back(std::uint8_t(v));
+}
+std::uint32_t get32(const std::uint8_t* p) {
+    return std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 | std::uint32_t(p[2]) << 8 | p[3];
+}
+
+// A PNG's chunks: its type and its data.
+struct Chunk {
+    std::string type;
+    std::vector<std::uint8_t> data;
+};
+
+constexpr std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+
+std::vector<Chunk> chunks_of(const std::vector<std::uint8_t>& bytes, const std::string& where) {
+    if (bytes.size() < 8 || std::memcmp(bytes.data(), signature, 8) != 0)
+        throw std::runtime_error(where + ": not a PNG file");
+    std::vector<Chunk> chunks;
+    std::size_t at = 8;
+    while (at + 12 <= bytes.size()) {
+        const std::uint32_t length = get32(&bytes[at]);
+        if (length > bytes.size() - at - 12) throw std::runtime_error(where + ": a chunk runs past the end");
+        Chunk c;
+        c.type.assign(reinterpret_cast<const char*>(&bytes[at + 4]), 4);
+        c.data.assign(bytes.begin() + std::ptrdiff_t(at + 8), bytes.begin() + std::ptrdiff_t(at + 8 + length));
+        const std::uint32_t crc = get32(&bytes[at + 8 + length]);
+        std::uint32_t mine = std::uint32_t(crc32(0, &bytes[at + 4], 4 + length));
+        if (crc != mine) throw std::runtime_error(where + ": chunk " + c.type + " fails its CRC");
+        chunks.push_back(std::move(c));
+        at += 12 + length;
+        if (chunks.back().type == "IEND") return chunks;
+    }
+    throw std::runtime_error(where + ": no IEND chunk");
+}
+
+void append_chunk(std::vector<std::uint8_t>& out, const char* type, const std::vector<std::uint8_t>& data) {
+    put32(out, std::uint32_t(data.size()));
+    const std::size_t start = out.size();
+    out.insert(out.end(), type, type + 4);
+    out.insert(out.end(), data.begin(), data.end());
+    put32(out, std::uint32_t(crc32(0, &out[start], uInt(out.size() - start))));
+}
+
+// The zlib stream libpng makes of the rectangle (x, y, w, h) of image: the
+// concatenated data of the IDAT chunks of a PNG of just that rectangle.
+std::vector<std::uint8_t> compressed_rows(const Image& image, int x, int y, int w, int h) {
+    const std::string where = "APNG frame";
+    std::vector<std::uint8_t> png_bytes;
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, (void*)&where, on_error, on_warning);
+    if (!png) throw std::runtime_error("libpng cannot start");
+    png_infop info = png_create_info_struct(png);
+    struct Guard {
+        png_structp& p; png_infop& i;
+        ~Guard() { png_destroy_write_struct(&p, &i); }
+    } guard{png, info};
+    png_set_write_fn(
+        png, &png_bytes,
+        [](png_structp s, png_bytep data, size_t n) {
+            auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(s));
+            out->insert(out->end(), data, data + n);
+        },
+        [](png_structp) {});
+    png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_compression_level(png, compression_level);
+    png_write_info(png, info);
+    for (int row = y; row < y + h; ++row) png_write_row(png, const_cast<png_bytep>(image.at(x, row)));
+    png_write_end(png, nullptr);
+    std::vector<std::uint8_t> data;
+    for (const Chunk& c : chunks_of(png_bytes, where))
+        if (c.type == "IDAT") data.insert(data.end(), c.data.begin(), c.data.end());
+    return data;
+}
+
+std::vector<std::uint8_t> frame_control(std::uint32_t sequence, int w, int h, int x, int y, int delay_ms) {
+    std::vector<std::uint8_t> d;
+    put32(d, sequence);
+    put32(d, std::uint32_t(w));
+    put32(d, std::uint32_t(h));
+    put32(d, std::uint32_t(x));
+    put32(d, std::uint32_t(y));
+    put16(d, std::uint16_t(delay_ms));   // the delay as delay_ms / 1000 s
+    put16(d, 1000);
+    d.push_back(0);   // dispose: none (the next frame draws over this one)
+    d.push_back(0);   // blend: source (the rectangle replaces what was there)
+    return d;
+}
+
+// Decodes a one-frame PNG in memory.
+Image decode(const std::vector<std::uint8_t>& bytes, const std::string& where) {
+    struct Reader {
+        const std::vector<std::uint8_t>* bytes;
+        std::size_t at;
+    } reader{&bytes, 0};
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, (void*)&where, on_error, on_warning);
+    png_infop info = png_create_info_struct(png);
+    struct Guard {
+        png_structp& p; png_infop& i;
+        ~Guard() { png_destroy_read_struct(&p, &i, nullptr); }
+    } guard{png, info};
+    png_set_read_fn(png, &reader, [](png_structp s, png_bytep data, size_t n) {
+        auto* r = static_cast<Reader*>(png_get_io_ptr(s));
+        if (n > r->bytes->size() - r->at) png_error(s, "truncated frame");
+        std::memcpy(data, r->bytes->data() + r->at, n);
+        r->at += n;
+    });
+    png_read_info(png, info);
+    if (png_get_bit_depth(png, info) != 8 || png_get_color_type(png, info) != PNG_COLOR_TYPE_RGB)
+        throw std::runtime_error(where + ": not an 8-bit RGB animation");
+    Image image(int(png_get_image_width(png, info)), int(png_get_image_height(png, info)));
+    for (int y = 0; y < image.height; ++y) png_read_row(png, image.at(0, y), nullptr);
+    return image;
+}
+
+}  // namespace
+
+void Animation::add(const Image& frame) {
+    if (encoded_.empty()) {
+        first_ = frame;
+        last_ = frame;
+        encoded_.push_back({0, 0, frame.width, frame.height, {}});   // written from first_ by save()
+        return;
+    }
+    if (frame.width != first_.width || frame.height != first_.height)
+        throw std::runtime_error("animation frame " + std::to_string(encoded_.size()) + " is " +
+                                 std::to_string(frame.width) + "x" + std::to_string(frame.height) + ", not " +
+                                 std::to_string(first_.width) + "x" + std::to_string(first_.height));
+    // The rectangle of pixels that changed (one pixel when none did: a frame
+    // cannot be empty).
+    int x0 = frame.width, y0 = frame.height, x1 = -1, y1 = -1;
+    for (int y = 0; y < frame.height; ++y)
+        for (int x = 0; x < frame.width; ++x)
+            if (std::memcmp(frame.at(x, y), last_.at(x, y), 3) != 0) {
+                x0 = std::min(x0, x);
+                x1 = std::max(x1, x);
+                y0 = std::min(y0, y);
+                y1 = std::max(y1, y);
+            }
+    if (x1 < 0) x0 = y0 = x1 = y1 = 0;
+    const int w = x1 - x0 + 1, h = y1 - y0 + 1;
+    encoded_.push_back({x0, y0, w, h, compressed_rows(frame, x0, y0, w, h)});
+    last_ = frame;
+}
+
+void Animation::save(const std::filesystem::path& path, int frame_ms, int last_ms, const PngText& text) const {
+    if (encoded_.empty()) throw std::runtime_error(path.string() + ": an animation with no frames");
+    const std::string where = path.string();
+    sph::write_file_atomically_c(path, [&](std::FILE* f) {
+        png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, (void*)&where, on_error, on_warning);
+        if (!png) throw std::runtime_error(where + ": libpng cannot start");
+        png_infop info = png_create_info_struct(png);
+        struct Guard {
+            png_structp& p; png_infop& i;
+            ~Guard() { png_destroy_write_struct(&p, &i); }
+        } guard{png, info};
+        png_init_io(png, f);
+        png_set_IHDR(png, info, png_uint_32(first_.width), png_uint_32(first_.height), 8, PNG_COLOR_TYPE_RGB,
+                     PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+        png_set_compression_level(png, compression_level);
+        std::vector<png_text> chunks;
+        for (const auto& [key, value] : text) {
+            png_text t{};
+            t.compression = PNG_TEXT_COMPRESSION_NONE;
+            t.key = const_cast<char*>(key.c_str());
+            t.text = const_cast<char*>(value.c_str());
+            t.text_length = value.size();
+            chunks.push_back(t);
+        }
+        if (!chunks.empty()) png_set_text(png, info, chunks.data(), int(chunks.size()));
+        png_write_info(png, info);
+        const int n = frames();
+        auto delay = [&](int k) { return k == n - 1 ? last_ms : frame_ms; };
+        std::vector<std::uint8_t> actl;
+        put32(actl, std::uint32_t(n));
+        put32(actl, 0);   // plays: 0, for ever
+        png_write_chunk(png, reinterpret_cast<png_const_bytep>("acTL"), actl.data(), actl.size());
+        std::uint32_t sequence = 0;
+        const auto fctl0 = frame_control(sequence++, first_.width, first_.height, 0, 0, delay(0));
+        png_write_chunk(png, reinterpret_cast<png_const_bytep>("fcTL"), fctl0.data(), fctl0.size());
+        for (int y = 0; y < first_.height; ++y) png_write_row(png, const_cast<png_bytep>(first_.at(0, y)));
+        for (int k = 1; k < n; ++k) {
+            const Encoded& e = encoded_[std::size_t(k)];
+            const auto fctl = frame_control(sequence++, e.width, e.height, e.x, e.y, delay(k));
+            png_write_chunk(png, reinterpret_cast<png_const_bytep>("fcTL"), fctl.data(), fctl.size());
+            std::vector<std::uint8_t> fdat;
+            put32(fdat, sequence++);
+            fdat.insert(fdat.end(), e.data.begin(), e.data.end());
+            png_write_chunk(png, reinterpret_cast<png_const_bytep>("fdAT"), fdat.data(), fdat.size());
+        }
+        png_write_end(png, nullptr);
+    });
+}
+
+std::vector<Image> read_apng(const std::filesystem::path& path, std::vector<int>* delays_ms) {
+    const std::string where = path.string();
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error(where + ": cannot open");
+    const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::vector<Chunk> chunks = chunks_of(bytes, where);
+    if (chunks.empty() || chunks[0].type != "IHDR" || chunks[0].data.size() != 13)
+        throw std::runtime_error(where + ": no IHDR first");
+    const Chunk& ihdr = chunks[0];
+    const int width = int(get32(&ihdr.data[0])), height = int(get32(&ihdr.data[4]));
+
+    // A frame's own PNG: the IHDR with the frame's size, and its data as IDAT.
+    auto frame_png = [&](int w, int h, const std::vector<std::uint8_t>& data) {
+        std::vector<std::uint8_t> out(signature, signature + 8);
+        std::vector<std::uint8_t> header = ihdr.data;
+        header.erase(header.begin(), header.begin() + 8);
+        std::vector<std::uint8_t> sized;
+        put32(sized, std::uint32_t(w));
+        put32(sized, std::uint32_t(h));
+        sized.insert(sized.end(), header.begin(), header.end());
+        append_chunk(out, "IHDR", sized);
+        append_chunk(out, "IDAT", data);
+        append_chunk(out, "IEND", {});
+        return out;
+    };
+
+    struct Frame {
+        int x = 0, y = 0, w = 0, h = 0, delay = 0;
+        std::vector<std::uint8_t> data;
+    };
+    std::vector<Frame> frames;
+    std::vector<std::uint8_t> idat;
+    bool animated = false;
+    for (const Chunk& c : chunks) {
+        if (c.type == "acTL") animated = true;
+        if (c.type == "fcTL") {
+            if (c.data.size() != 26) throw std::runtime_error(where + ": an fcTL chunk of the wrong size");
+            if (c.data[24] != 0 || c.data[25] != 0)
+                throw std::runtime_error(where + ": a frame disposed or blended otherwise than this reader knows");
+            Frame fr;
+            fr.w = int(get32(&c.data[4]));
+            fr.h = int(get32(&c.data[8]));
+            fr.x = int(get32(&c.data[12]));
+            fr.y = int(get32(&c.data[16]));
+            const int num = c.data[20] << 8 | c.data[21], den = c.data[22] << 8 | c.data[23];
+            fr.delay = 1000 * num / (den == 0 ? 100 : den);
+            if (fr.w < 1 || fr.h < 1 || fr.x + fr.w > width || fr.y + fr.h > height)
+                throw std::runtime_error(where + ": a frame outside the image");
+            frames.push_back(std::move(fr));
+        } else if (c.type == "IDAT") {
+            idat.insert(idat.end(), c.data.begin(), c.data.end());
+        } else if (c.type == "fdAT") {
+            if (frames.empty() || c.data.size() < 4) throw std::runtime_error(where + ": fdAT before any fcTL");
+            frames.back().data.insert(frames.back().data.end(), c.data.begin() + 4, c.data.end());
+        }
+    }
+    std::vector<Image> images;
+    if (!animated || frames.empty()) {
+        images.push_back(decode(frame_png(width, height, idat), where));
+        if (delays_ms) *delays_ms = {0};
+        return images;
+    }
+    frames[0].data = idat;
+    Image canvas(width, height);
+    if (delays_ms) delays_ms->clear();
+    for (const Frame& fr : frames) {
+        const Image part = decode(frame_png(fr.w, fr.h, fr.data), where);
+        for (int y = 0; y < fr.h; ++y) std::memcpy(canvas.at(fr.x, fr.y + y), part.at(0, y), std::size_t(fr.w) * 3);
+        images.push_back(canvas);
+        if (delays_ms) delays_ms->push_back(fr.delay);
+    }
+    return images;
+}
+
+}  // namespace plot
