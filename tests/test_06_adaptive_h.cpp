@@ -108,11 +108,20 @@ TEST_CASE("h = m/rho with grad-h terms converges where fixed h stalls, and conse
     CHECK(e < 3e-3);
     CHECK(e < 0.5 * e_fixed);
     // The grad-h force and its P dV energy conserve total energy but for the
-    // leap-frog's time error: measured 2.5e-5 of E0 at N = 1000; bound 1e-4.
+    // leap-frog's time error: lesson 06 prints 1.2e-5 of E0 at N = 1000;
+    // bound 1e-4.
     const sph::Particles start =
         sph::make_particles(sph::equal_mass_lattice(sph::regions(sph::worksheet_tube), 500), sph::grad_h_model());
     const double E0 = sph::total_energy(start, start.v);
     CHECK(std::abs(sph::total_energy(run.p, run.v) - E0) < 1e-4 * E0);
+    // The run counts the solve's work (Run::h_work): at least one density sum
+    // a particle a step, and, Newton starting from the step before's h, under
+    // two on average (lesson 06 prints 1.24 at N = 1000); fixed h makes none.
+    const double per_step = double(run.h_work.sums) / (double(run.p.real_count()) * double(run.steps));
+    CHECK(per_step >= 1.0);
+    CHECK(per_step < 2.0);
+    CHECK(run.h_work.most_iterations >= 2);
+    CHECK(fixed.h_work.sums == 0);
 }
 
 TEST_CASE("the book's table: L1 at t = 0.2 for N = 250 ... 2000, fixed h and grad-h") {

@@ -64,7 +64,8 @@ double half_unit(const std::string& quoted) {
     return 0.5 * std::pow(10.0, exponent - decimals);
 }
 
-void check_quotes(const std::string& command, const std::vector<Quote>& quotes) {
+// Returns what the command printed, for checks of other kinds.
+std::string check_quotes(const std::string& command, const std::vector<Quote>& quotes) {
     const std::string printed = run(command);
     for (const auto& q : quotes) {
         INFO(q.file << ": \"" << q.context << "\" against `" << command << "`");
@@ -78,6 +79,7 @@ void check_quotes(const std::string& command, const std::vector<Quote>& quotes) 
         INFO("printed " << m[1].str() << ", quoted " << q.number);
         CHECK(std::abs(got - quoted) <= half_unit(q.number) * (1 + 1e-9));
     }
+    return printed;
 }
 
 }  // namespace
@@ -100,6 +102,12 @@ TEST_CASE("lesson 05: the L1 table and the energy") {
 }
 
 TEST_CASE("lesson 06: the Try command and equal spacing") {
+    const std::string printed = check_quotes("lesson06_adaptive_h", {
+        {"06_adaptive_h.md", "takes 1.24 sums a particle a step", "1.24", R"(: ([0-9.]+) density sums a particle)"},
+        {"06_adaptive_h.md", "(at most 4, and no bisection", "4", R"(\(at most ([0-9]+), )"},
+        {"06_adaptive_h.md", "1.2e-05 of the starting energy", "1.2e-05", R"(grad-h, N = 1000:.*energy drift ([0-9.e-]+))"},
+    });
+    CHECK(printed.find(", 0 bisection steps)") != std::string::npos);   // "and no bisection was needed"
     const std::string lesson = "sph run worksheet --quiet --set physics.smoothing=grad_h --set physics.h_over_dx=";
     const std::string rest = " --set physics.timestep=signal --set physics.energy=pdv";
     check_quotes(lesson + "1" + rest + " --set layout=equal_mass", {

@@ -17,6 +17,7 @@
 #include "course/lesson_main.hpp"
 #include "course/worksheet_runs.hpp"
 #include "plot/figure.hpp"
+#include "sph/conserved.hpp"
 #include "sph/errors.hpp"
 #include "sph/model.hpp"
 #include "sph/riemann.hpp"
@@ -81,5 +82,15 @@ int main(int argc, char** argv) {
         plot::save_png(fig, figures / "lesson06_adaptive_h.png");
         std::printf("lesson06: N = 1000: fixed h %ld steps, grad-h %ld steps (%.3f s)\n", fixed.steps, adaptive.steps,
                     adaptive.seconds);
+        // The solve's work (Newton from the step before's h) and the energy
+        // that the grad-h forces keep: E0 is the start's (no motion yet).
+        const auto& work = adaptive.h_work;
+        const sph::Particles start = sph::make_particles(sph::lattice(sph::regions(sph::worksheet_tube), 1000,
+                                                                      sph::Layout::equal_mass), grad_h);
+        const double E0 = sph::total_energy(start, start.v);
+        std::printf("lesson06: grad-h, N = 1000: %.3g density sums a particle a step (at most %d, %ld bisection "
+                    "steps); energy drift %.2g of E0\n",
+                    double(work.sums) / (double(adaptive.p.real_count()) * double(adaptive.steps)),
+                    work.most_iterations, work.bisections, (sph::total_energy(adaptive.p, adaptive.v) - E0) / E0);
     });
 }

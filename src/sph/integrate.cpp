@@ -24,7 +24,7 @@ Pairs update_density(Particles& p, const Model& model) {
 // step: the fixed point converges fast, because rho depends weakly on h.
 constexpr int adaptive_h_passes = 2;
 
-void update_density(Particles& p, const Model& model, Pairs& pairs) {
+SmoothingStats update_density(Particles& p, const Model& model, Pairs& pairs) {
     const Index f = p.first, n = p.real_count();
     const double eta = model.h_over_dx;
     // Lesson 06: h and rho solved together, particle by particle; then the
@@ -34,12 +34,12 @@ void update_density(Particles& p, const Model& model, Pairs& pairs) {
     if (model.smoothing == Smoothing::grad_h) {
         rebuild_ghosts(p, model.boundary);
         find_pairs(p.x, p.h, pairs, model.threads);   // with the h before the solve: its first sums
-        solve_smoothing_lengths(p, model, pairs);
+        const SmoothingStats work = solve_smoothing_lengths(p, model, pairs);
         rebuild_ghosts(p, model.boundary);
         find_pairs(p.x, p.h, pairs, model.threads);
         apply_equation_of_state(p, model.gamma);
         copy_state_to_ghosts(p, model.boundary);
-        return;
+        return work;
     }
     // Lagged adaptive h: h from the density of the step before, and one sum.
     // Cheap, but a step behind where the density changes fast.
@@ -58,6 +58,7 @@ void update_density(Particles& p, const Model& model, Pairs& pairs) {
     p.c_s.resize(p.size());
     for_each_piece(0, p.size(), model.threads, [&](Index b, Index e) { apply_equation_of_state(p, model.gamma, b, e); });
     copy_state_to_ghosts(p, model.boundary);
+    return {};
 }
 
 void drift_boundary_particles(Particles& p, const Model& model, double dt) {

@@ -15,13 +15,15 @@
 #include "sph/model.hpp"
 #include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
+#include "sph/smoothing_length.hpp"
 
 namespace sph {
 
 // rho (summation), P and c_s at the current positions, with h as the model
 // finds it (lesson 06 and the hard cases let it follow the density), into
-// pairs (no allocation once sized).
-void update_density(Particles& p, const Model& model, Pairs& pairs);
+// pairs (no allocation once sized). Returns the work of lesson 06's solve
+// for h (nothing for the other models).
+SmoothingStats update_density(Particles& p, const Model& model, Pairs& pairs);
 // The same, returning the pairs.
 Pairs update_density(Particles& p, const Model& model);
 
@@ -44,6 +46,7 @@ struct Run {
     double t = 0.0;
     long steps = 0;
     double seconds = 0.0;   // wall time of the stepping
+    SmoothingStats h_work;  // lesson 06's solve for h over all steps (not the start's)
     std::optional<std::string> stopped;   // why the run stopped before its end time, if it did
 };
 

@@ -53,7 +53,7 @@ double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double
 }
 
 std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs& pairs, double dt,
-                                         double dt_before) {
+                                         double dt_before, SmoothingStats* h_work) {
     p.v_n.resize(p.size());   // no allocation once sized
     for_each_piece(0, p.size(), model.threads, [&](Index b, Index e) {
         p.v_n.segment(b, e - b) = p.v.segment(b, e - b) + 0.5 * dt * p.a.segment(b, e - b);   // (9)
@@ -73,7 +73,8 @@ std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs
     });
     drift_boundary_particles(p, model, dt);
     try {
-        update_density(p, model, pairs);
+        const SmoothingStats work = update_density(p, model, pairs);
+        if (h_work) *h_work += work;
     } catch (const std::runtime_error& e) {
         // Particles out of order (breakdown() names them), or no smoothing
         // length found for one (the solve names it).
@@ -110,7 +111,7 @@ std::optional<std::string> advance_to(Particles& p, const Model& model, Pairs& p
         }
         const bool lands = clock.t + clock.dt_old >= t_out;
         const double dt = lands ? t_out - clock.t : clock.dt_old;   // the last step lands on t_out
-        if (auto why = leapfrog_step(p, model, pairs, dt, clock.steps > 0 ? clock.dt_last : 0.0)) {
+        if (auto why = leapfrog_step(p, model, pairs, dt, clock.steps > 0 ? clock.dt_last : 0.0, &clock.h_work)) {
             char when[160];
             std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.6g (last good state: t = %.6g): ",
                           clock.steps + 1, clock.t + dt, t_good);
@@ -159,6 +160,7 @@ Run run_leapfrog(const Particles& start, const Model& model, const std::vector<d
         run.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         run.t = clock.t;
         run.steps = clock.steps;
+        run.h_work = clock.h_work;
         run.v = velocity_at_time(run.p, clock);
         if (why) {
             run.stopped = *why;

@@ -34,6 +34,7 @@ struct LeapFrog {
     double dt_old = std::numeric_limits<double>::infinity();   // the dt of eq. (4)
     double dt_last = 0.0;                                       // the step just taken
     long steps = 0;
+    SmoothingStats h_work;   // lesson 06's solve for h, summed over the steps
 };
 
 // (4)
@@ -55,8 +56,9 @@ double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double
 // Lesson 08 adds the switch (model.viscosity_switch), whose alpha_i step
 // after the forces. dt_before is the step before this one (0 for the first):
 // the trapezoid energy update (Model::energy_update) corrects that step's eps.
+// h_work, if given, adds up lesson 06's solve for h.
 std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs& pairs, double dt,
-                                         double dt_before = 0.0);
+                                         double dt_before = 0.0, SmoothingStats* h_work = nullptr);
 
 // Steps until clock.t == t_out exactly, each step's length from the model
 // (eq. (4) or the signal step). p must have rho, P, c_s up to date. On

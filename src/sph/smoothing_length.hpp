@@ -41,6 +41,13 @@ struct SmoothingStats {
     long sums = 0;         // density sums made, over all particles
     int most_iterations = 0;
     long bisections = 0;
+
+    SmoothingStats& operator+=(const SmoothingStats& o) {
+        sums += o.sums;
+        most_iterations = most_iterations > o.most_iterations ? most_iterations : o.most_iterations;
+        bisections += o.bisections;
+        return *this;
+    }
 };
 
 // Solves h, rho and Omega of every real particle (eta = model.h_over_dx,
