@@ -200,7 +200,11 @@ endforeach()
 
 # `cmake --build build --target figures` regenerates every figure in figures/:
 # the lessons', and for each preset scene its final state and its space-time
-# image (figures/scene_NAME.png, figures/scene_NAME_spacetime.png).
+# image (figures/scene_NAME.png, figures/scene_NAME_spacetime.png), and for
+# the scenes whose motion the book shows, their animation
+# (figures/scene_NAME_animation.png, about 1 MB each: not all eleven, to keep
+# the clone small).
+set(SPH_ANIMATED_SCENES blast_waves leblanc)
 add_custom_target(figures)
 foreach(lesson IN LISTS SPH_LESSONS)
   add_custom_command(TARGET figures POST_BUILD
@@ -213,12 +217,24 @@ list(SORT scene_files)
 foreach(scene_file IN LISTS scene_files)
   get_filename_component(scene ${scene_file} NAME_WE)
   set(run_dir ${CMAKE_BINARY_DIR}/scene-runs/${scene})
+  # A scene with no exact solution may have a converged run of our own to
+  # draw against (scenes/reference/NAME_nN.csv, made by the command in
+  # scenes/reference/README.md).
+  file(GLOB reference CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/reference/${scene}_n*.csv)
+  set(reference_args "")
+  if(reference)
+    set(reference_args --reference ${reference})
+  endif()
   add_custom_command(TARGET figures POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E rm -rf ${run_dir}
     COMMAND ${CMAKE_COMMAND} -E env MESA_SHADER_CACHE_DISABLE=true $<TARGET_FILE:sph_command> run ${scene} --quiet
-            --png ${SPH_FIGURES_DIR}/scene_${scene}.png --out ${run_dir}
+            --png ${SPH_FIGURES_DIR}/scene_${scene}.png --out ${run_dir} ${reference_args}
     COMMAND ${CMAKE_COMMAND} -E copy ${run_dir}/${scene}_spacetime.png ${SPH_FIGURES_DIR}/scene_${scene}_spacetime.png
     COMMENT "Running the ${scene} scene")
+  if(scene IN_LIST SPH_ANIMATED_SCENES)
+    add_custom_command(TARGET figures POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -E copy ${run_dir}/${scene}_animation.png ${SPH_FIGURES_DIR}/scene_${scene}_animation.png)
+  endif()
 endforeach()
 add_dependencies(figures sph_command)
 

@@ -146,6 +146,41 @@ TEST_CASE("sph run --csv --png --out: the files, complete and right") {
     CHECK(film_text["Source"] == "scenes/sod.toml");
 }
 
+TEST_CASE("sph run --reference: another run drawn on the figure, under the particles") {
+    // A run at N = 400 as the reference of one at N = 100: its line (orange)
+    // in each of the four panels, its file named (without a folder) in the
+    // legend's text chunk.
+    REQUIRE(run_sph("run sod --n 400 --quiet --csv ref400.csv").status == 0);
+    const Result r = run_sph("run sod --n 100 --quiet --png with_ref.png --reference ref400.csv");
+    REQUIRE(r.status == 0);
+    plot::PngText text;
+    const plot::Image png = plot::read_png(work_dir() / "with_ref.png", &text);
+    CHECK(text["Reference"] == "reference: ref400.csv");
+    for (int panel = 0; panel < 4; ++panel) {
+        const int x0 = (panel % 2) * png.width / 2, y0 = (panel / 2) * png.height / 2;
+        CAPTURE(panel);
+        CHECK(count_colour(png, x0, y0, png.width / 2, png.height / 2, plot::orange) > 200);
+    }
+    REQUIRE(run_sph("run sod --n 100 --quiet --png without.png").status == 0);
+    CHECK(count_colour(plot::read_png(work_dir() / "without.png"), 0, 0, png.width, png.height, plot::orange) == 0);
+}
+
+TEST_CASE("sph compare: the L1 distance of two runs' densities over the x both cover") {
+    // rho = x on [0, 1] against rho = 0 on [0, 2]: the mean of x over the
+    // common [0, 1], 1/2 (the midpoint rule is exact for a linear function);
+    // against itself, 0.
+    std::ofstream(work_dir() / "ramp.csv") << "x,rho\n0,0\n0.5,0.5\n1,1\n";
+    std::ofstream(work_dir() / "zero.csv") << "x,v,rho\n0,7,0\n2,7,0\n";
+    Result r = run_sph("compare ramp.csv zero.csv");
+    CHECK(r.status == 0);
+    CHECK(r.out == "sph compare: L1(rho) = 0.5 between ramp.csv (3 rows) and zero.csv (2 rows), over [0, 1]\n");
+    r = run_sph("compare ramp.csv ramp.csv");
+    CHECK(r.out.find("L1(rho) = 0 between") != std::string::npos);
+    r = run_sph("compare ramp.csv missing.csv");
+    CHECK(r.status == 2);
+    CHECK(r.err == "sph: error: compare missing.csv: missing.csv: cannot be read\n");
+}
+
 TEST_CASE("sph run FILE --set: a user's scene, overridden") {
     const std::string file = scene_with("user", "n = 1000", "n = 64");
     const Result r = run_sph("run '" + file + "' --set physics.alpha=0.5 --set physics.cfl=0.2 --t-end 0.05 --quiet --png user.png");

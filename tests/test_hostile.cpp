@@ -201,6 +201,22 @@ TEST_CASE("an interrupted write leaves no temporary file, and a killed one's is 
     CHECK(temporaries() == 0);
 }
 
+TEST_CASE("--reference: a CSV that cannot be drawn is refused before the run, naming the flag and the file") {
+    file_with("no_rho.csv", "x,v\n0.1,0\n0.2,0\n");
+    file_with("backwards.csv", "x,rho\n0.2,1\n0.1,1\n");
+    file_with("ragged.csv", "x,rho\n0.1,1\n0.2\n");
+    file_with("words.csv", "x,rho\n0.1,one\n");
+    file_with("one_row.csv", "x,rho\n0.1,1\n");
+    file_with("good.csv", "x,rho\n0.1,1\n0.2,1\n");
+    check_refused("run sod --png r.png --reference nowhere.csv", "--reference nowhere.csv: nowhere.csv: cannot be read");
+    check_refused("run sod --png r.png --reference no_rho.csv", "--reference no_rho.csv: needs columns x and rho");
+    check_refused("run sod --png r.png --reference backwards.csv", "--reference backwards.csv: x must increase down the file (line 3)");
+    check_refused("run sod --png r.png --reference ragged.csv", "--reference ragged.csv: ragged.csv: line 3 is not 2 finite numbers");
+    check_refused("run sod --png r.png --reference words.csv", "--reference words.csv: words.csv: line 2 is not 2 finite numbers");
+    check_refused("run sod --png r.png --reference one_row.csv", "--reference one_row.csv: needs two rows at least");
+    check_refused("run sod --reference good.csv", "--reference good.csv: needs --png");
+}
+
 TEST_CASE("messages say what is wrong") {
     fs::create_directories(work_dir() / "a_folder.toml");
     fs::remove(work_dir() / "a_fifo.toml");

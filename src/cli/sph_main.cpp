@@ -1,7 +1,7 @@
 // The `sph` command: any shock tube from a scene file, with the lessons' solver.
 //
 //   sph run [SCENE] [--n N] [--t-end T] [--out DIR] [--csv FILE] [--png FILE]
-//           [--set KEY=VALUE]... [--quiet]
+//           [--reference FILE] [--set KEY=VALUE]... [--quiet]
 //   sph list
 //
 // Exit status: 0 done; 2 bad input (nothing written); 3 the flow broke down
@@ -10,11 +10,13 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +27,7 @@
 #include "plot/figure.hpp"
 #include "course/figures.hpp"
 #include "io/atomic_file.hpp"
+#include "io/csv.hpp"
 #include "io/text.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_run.hpp"
@@ -157,8 +160,73 @@ private:
     int rows_ = 0;
 };
 
+// A run to compare with, from a CSV that sph run --csv wrote (a converged
+// high-N run, say): x and rho, and v, P, eps where it has them.
+struct Reference {
+    std::string label;
+    std::vector<double> x;
+    std::map<sph::Quantity, std::vector<double>> values;
+};
+
+Reference load_reference(const std::string& file, const std::string& flag = "--reference") {
+    const auto fail = [&](const std::string& why) {
+        return BadInput(flag + " " + sph::printable(file) + ": " + why);
+    };
+    std::vector<sph::Column> columns;
+    try {
+        columns = sph::read_csv(file);
+    } catch (const std::runtime_error& e) {
+        throw fail(e.what());
+    }
+    Reference ref;
+    ref.label = "reference: " + fs::path(file).filename().string();
+    const std::pair<const char*, sph::Quantity> names[] = {
+        {"rho", sph::Quantity::rho}, {"v", sph::Quantity::v}, {"P", sph::Quantity::P}, {"eps", sph::Quantity::eps}};
+    for (const auto& c : columns) {
+        if (c.name == "x") ref.x = c.values;
+        for (const auto& [name, q] : names)
+            if (c.name == name) ref.values[q] = c.values;
+    }
+    if (ref.x.empty() || !ref.values.count(sph::Quantity::rho)) throw fail("needs columns x and rho (as sph run --csv writes)");
+    if (ref.x.size() < 2) throw fail("needs two rows at least");
+    for (std::size_t k = 1; k < ref.x.size(); ++k)
+        if (!(ref.x[k] > ref.x[k - 1])) throw fail("x must increase down the file (line " + std::to_string(k + 2) + ")");
+    return ref;
+}
+
+// The density of a run between its rows, linear in x.
+double rho_at(const Reference& r, double x) {
+    const auto it = std::lower_bound(r.x.begin(), r.x.end(), x);
+    if (it == r.x.begin()) return r.values.at(sph::Quantity::rho).front();
+    if (it == r.x.end()) return r.values.at(sph::Quantity::rho).back();
+    const std::size_t k = std::size_t(it - r.x.begin());
+    const auto& rho = r.values.at(sph::Quantity::rho);
+    const double f = (x - r.x[k - 1]) / (r.x[k] - r.x[k - 1]);
+    return rho[k - 1] + f * (rho[k] - rho[k - 1]);
+}
+
+// sph compare A.csv B.csv: the L1 distance of two runs' densities, the mean
+// of |rho_A(x) - rho_B(x)| over the x both cover (each linear between its
+// particles; the midpoint rule on 20000 points, far finer than any run's
+// spacing), as for the convergence of a scene with no exact solution.
+int compare_command(const std::string& a_file, const std::string& b_file) {
+    const Reference a = load_reference(a_file, "compare"), b = load_reference(b_file, "compare");
+    const double lo = std::max(a.x.front(), b.x.front()), hi = std::min(a.x.back(), b.x.back());
+    if (!(hi > lo)) throw BadInput("compare " + sph::printable(a_file) + " " + sph::printable(b_file) + ": no x in common");
+    constexpr int points = 20000;
+    double sum = 0.0;
+    for (int k = 0; k < points; ++k) {
+        const double x = lo + (hi - lo) * (k + 0.5) / points;
+        sum += std::abs(rho_at(a, x) - rho_at(b, x));
+    }
+    std::printf("sph compare: L1(rho) = %.4g between %s (%zu rows) and %s (%zu rows), over [%.4g, %.4g]\n",
+                sum / points, sph::printable(fs::path(a_file).filename().string()).c_str(), a.x.size(),
+                sph::printable(fs::path(b_file).filename().string()).c_str(), b.x.size(), lo, hi);
+    return 0;
+}
+
 void four_panels(const sph::Scene& sc, const sph::Run& run, const sph::ExactRiemann* exact, const fs::path& png,
-                 const std::string& note) {
+                 const std::string& note, const Reference* ref = nullptr) {
     plot::Figure fig(1400, 1100, 2);
     fig.title = sph::printf_string("%s at t = %.4g%s", sc.name.c_str(), run.t, note.c_str());
     fig.metadata = {{"Scene", sc.name}, {"Source", sc.source},
@@ -172,11 +240,15 @@ void four_panels(const sph::Scene& sc, const sph::Run& run, const sph::ExactRiem
     for (int k = 0; k < 4; ++k) {
         auto& panel = sph::add_solution_panel(fig, names[k], qs[k], run.p, run.v, exact, run.t, lo, hi);
         panel.series.back().size = run.p.real_count() > 2000 ? 3.0f : 4.0f;
-        if (!exact) panel.series.back().label.clear();   // one kind of data: no legend needed
+        if (ref && ref->values.count(qs[k]))   // under the particles
+            panel.series.insert(panel.series.begin(),
+                                plot::line(ref->label, ref->x, ref->values.at(qs[k]), plot::orange, 4.0f));   // wider than a marker: it shows beside them
+        else if (!exact) panel.series.back().label.clear();   // one kind of data: no legend needed
         panel.legend = plot::Corner::best;
         panel.log_y_if_wide();   // LeBlanc's rho = 1e-3, the strong shock's P = 0.01
         panel.legend_room = true;
     }
+    if (ref) fig.metadata["Reference"] = ref->label;
     plot::save_png(fig, png);
 }
 
@@ -215,7 +287,8 @@ int exit_status_of(Command command) {
 constexpr int animation_frames = 60;
 
 int run_command(const std::string& scene_name, const sph::SceneOverrides& overrides, const std::string& out_dir,
-                const std::string& csv, const std::string& png, bool quiet, int threads) {
+                const std::string& csv, const std::string& png, bool quiet, int threads,
+                const std::string& reference) {
     sph::Scene sc = sph::load_scene(scene_name, overrides);
     sc.model.threads = threads;
     // Every output its own file: --csv and --png apart, and neither one of
@@ -242,6 +315,8 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
                 throw BadInput(flag + " " + sph::printable(file) + ": the same file as one of --out's");
     if (!csv.empty()) check_writable_file("--csv", csv);
     if (!png.empty()) check_writable_file("--png", png);
+    if (!reference.empty() && png.empty()) throw BadInput("--reference " + sph::printable(reference) + ": needs --png (it is drawn there)");
+    const std::optional<Reference> ref = reference.empty() ? std::nullopt : std::optional(load_reference(reference));
     if (!out_dir.empty()) check_writable_dir("--out", out_dir);
     if (!out_dir.empty()) fs::create_directories(out_dir);
 
@@ -277,7 +352,7 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
         four_panels(sc, run, ex, stem + "_" + tag + "_last_good.png", note);
     }
     if (!csv.empty()) sph::write_snapshot_csv(csv, run.p, run.v, ex, run.t);
-    if (!png.empty()) four_panels(sc, run, ex, png, note);
+    if (!png.empty()) four_panels(sc, run, ex, png, note, ref ? &*ref : nullptr);
     if (recording) {
         plot::Figure fig(1200, 820);
         fig.metadata = {{"Scene", sc.name}, {"Source", sc.source}};
@@ -329,7 +404,7 @@ int sph_main(int argc, char** argv) {
     });
 
     auto* run = app.add_subcommand("run", "run a scene to its end time and print a one-line summary");
-    std::string scene = "worksheet", out_dir, csv, png;
+    std::string scene = "worksheet", out_dir, csv, png, reference;
     int n = 0;
     double t_end = 0.0;
     std::vector<std::string> sets;
@@ -340,6 +415,8 @@ int sph_main(int argc, char** argv) {
     run->add_option("--out", out_dir, "folder for every output time's CSV and PNG, the space-time image and the animation (NAME_animation.png)");
     run->add_option("--csv", csv, "the final snapshot as CSV (x, rho, v, eps, P, h, m, exact values)");
     run->add_option("--png", png, "the final state as a four-panel figure (rho, v, P, eps)");
+    run->add_option("--reference", reference,
+                    "a CSV of another run (sph run --csv: x, rho, v, P, eps) drawn on --png's figure as a line, e.g. a converged high-N run");
     run->add_option("--set", sets, "override a scene key, e.g. --set physics.alpha=0.5 (repeatable)");
     run->add_flag("--quiet", quiet, "no progress bar");
     int threads = 1;
@@ -347,6 +424,11 @@ int sph_main(int argc, char** argv) {
         ->check(CLI::Range(1, 256));
 
     auto* list = app.add_subcommand("list", "list the preset scenes");
+
+    auto* compare = app.add_subcommand("compare", "the L1 distance of two runs' densities (CSVs of sph run --csv), over the x both cover");
+    std::string compare_a, compare_b;
+    compare->add_option("A", compare_a, "a CSV of sph run --csv")->required();
+    compare->add_option("B", compare_b, "another")->required();
 
     auto* bench = app.add_subcommand("bench", "speed against error on the worksheet problem (writes speed_vs_error.*)");
     bool quick = false;
@@ -393,6 +475,7 @@ int sph_main(int argc, char** argv) {
             return sph_cli::report(report_out, report_sets,   // creates the folder once the scenes load
                                    *report_n_opt ? std::optional<int>(report_n) : std::nullopt);
         });
+    if (compare->parsed()) return exit_status_of([&] { return compare_command(compare_a, compare_b); });
     if (list->parsed()) {
         for (const auto& [name, description] : sph::list_presets())
             std::printf("%-22s %s\n", sph::printable(name).c_str(), sph::printable(description).c_str());
@@ -403,7 +486,7 @@ int sph_main(int argc, char** argv) {
         if (*n_opt) overrides.n = n;
         if (*t_opt) overrides.t_end = t_end;
         overrides.set = sets;
-        return run_command(scene, overrides, out_dir, csv, png, quiet, threads);
+        return run_command(scene, overrides, out_dir, csv, png, quiet, threads, reference);
     });
 }
 

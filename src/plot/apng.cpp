@@ -71,9 +71,12 @@ void append_chunk(std::vector<std::uint8_t>& out, const char* type, const std::v
     put32(out, std::uint32_t(crc32(0, &out[start], uInt(out.size() - start))));
 }
 
-// The zlib stream libpng makes of the rectangle (x, y, w, h) of image: the
-// concatenated data of the IDAT chunks of a PNG of just that rectangle.
-std::vector<std::uint8_t> compressed_rows(const Image& image, int x, int y, int w, int h) {
+// The zlib stream libpng makes of the rectangle (x, y, w, h) of image as RGBA:
+// the concatenated data of the IDAT chunks of a PNG of just that rectangle.
+// Where `before` is given, a pixel equal to its pixel there is left
+// transparent (0, 0, 0, 0), so that the frame draws only what changed (and
+// the runs of zeros compress to almost nothing); the others are opaque.
+std::vector<std::uint8_t> compressed_rows(const Image& image, const Image* before, int x, int y, int w, int h) {
     const std::string where = "APNG frame";
     std::vector<std::uint8_t> png_bytes;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, (void*)&where, on_error, on_warning);
@@ -90,11 +93,23 @@ std::vector<std::uint8_t> compressed_rows(const Image& image, int x, int y, int 
             out->insert(out->end(), data, data + n);
         },
         [](png_structp) {});
-    png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+    png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_set_compression_level(png, compression_level);
     png_write_info(png, info);
-    for (int row = y; row < y + h; ++row) png_write_row(png, const_cast<png_bytep>(image.at(x, row)));
+    std::vector<std::uint8_t> rgba(std::size_t(w) * 4);
+    for (int row = y; row < y + h; ++row) {
+        for (int col = 0; col < w; ++col) {
+            const std::uint8_t* c = image.at(x + col, row);
+            std::uint8_t* o = &rgba[std::size_t(col) * 4];
+            if (before && std::memcmp(c, before->at(x + col, row), 3) == 0) {
+                o[0] = o[1] = o[2] = o[3] = 0;
+            } else {
+                o[0] = c[0], o[1] = c[1], o[2] = c[2], o[3] = 255;
+            }
+        }
+        png_write_row(png, rgba.data());
+    }
     png_write_end(png, nullptr);
     std::vector<std::uint8_t> data;
     for (const Chunk& c : chunks_of(png_bytes, where))
@@ -112,12 +127,12 @@ std::vector<std::uint8_t> frame_control(std::uint32_t sequence, int w, int h, in
     put16(d, std::uint16_t(delay_ms));   // the delay as delay_ms / 1000 s
     put16(d, 1000);
     d.push_back(0);   // dispose: none (the next frame draws over this one)
-    d.push_back(0);   // blend: source (the rectangle replaces what was there)
+    d.push_back(1);   // blend: over (its transparent pixels keep what was there)
     return d;
 }
 
-// Decodes a one-frame PNG in memory.
-Image decode(const std::vector<std::uint8_t>& bytes, const std::string& where) {
+// Decodes a one-frame RGBA PNG in memory: w * h * 4 bytes, rows top down.
+std::vector<std::uint8_t> decode(const std::vector<std::uint8_t>& bytes, const std::string& where) {
     struct Reader {
         const std::vector<std::uint8_t>* bytes;
         std::size_t at;
@@ -135,11 +150,12 @@ Image decode(const std::vector<std::uint8_t>& bytes, const std::string& where) {
         r->at += n;
     });
     png_read_info(png, info);
-    if (png_get_bit_depth(png, info) != 8 || png_get_color_type(png, info) != PNG_COLOR_TYPE_RGB)
-        throw std::runtime_error(where + ": not an 8-bit RGB animation");
-    Image image(int(png_get_image_width(png, info)), int(png_get_image_height(png, info)));
-    for (int y = 0; y < image.height; ++y) png_read_row(png, image.at(0, y), nullptr);
-    return image;
+    if (png_get_bit_depth(png, info) != 8 || png_get_color_type(png, info) != PNG_COLOR_TYPE_RGB_ALPHA)
+        throw std::runtime_error(where + ": not an 8-bit RGBA animation");
+    const int w = int(png_get_image_width(png, info)), h = int(png_get_image_height(png, info));
+    std::vector<std::uint8_t> rgba(std::size_t(w) * h * 4);
+    for (int y = 0; y < h; ++y) png_read_row(png, &rgba[std::size_t(y) * w * 4], nullptr);
+    return rgba;
 }
 
 }  // namespace
@@ -168,7 +184,7 @@ void Animation::add(const Image& frame) {
             }
     if (x1 < 0) x0 = y0 = x1 = y1 = 0;
     const int w = x1 - x0 + 1, h = y1 - y0 + 1;
-    encoded_.push_back({x0, y0, w, h, compressed_rows(frame, x0, y0, w, h)});
+    encoded_.push_back({x0, y0, w, h, compressed_rows(frame, &last_, x0, y0, w, h)});
     last_ = frame;
 }
 
@@ -184,7 +200,7 @@ void Animation::save(const std::filesystem::path& path, int frame_ms, int last_m
             ~Guard() { png_destroy_write_struct(&p, &i); }
         } guard{png, info};
         png_init_io(png, f);
-        png_set_IHDR(png, info, png_uint_32(first_.width), png_uint_32(first_.height), 8, PNG_COLOR_TYPE_RGB,
+        png_set_IHDR(png, info, png_uint_32(first_.width), png_uint_32(first_.height), 8, PNG_COLOR_TYPE_RGB_ALPHA,
                      PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
         png_set_compression_level(png, compression_level);
         std::vector<png_text> chunks;
@@ -207,7 +223,11 @@ void Animation::save(const std::filesystem::path& path, int frame_ms, int last_m
         std::uint32_t sequence = 0;
         const auto fctl0 = frame_control(sequence++, first_.width, first_.height, 0, 0, delay(0));
         png_write_chunk(png, reinterpret_cast<png_const_bytep>("fcTL"), fctl0.data(), fctl0.size());
-        for (int y = 0; y < first_.height; ++y) png_write_row(png, const_cast<png_bytep>(first_.at(0, y)));
+        std::vector<std::uint8_t> rgba(std::size_t(first_.width) * 4, 255);
+        for (int y = 0; y < first_.height; ++y) {
+            for (int x = 0; x < first_.width; ++x) std::memcpy(&rgba[std::size_t(x) * 4], first_.at(x, y), 3);
+            png_write_row(png, rgba.data());
+        }
         for (int k = 1; k < n; ++k) {
             const Encoded& e = encoded_[std::size_t(k)];
             const auto fctl = frame_control(sequence++, e.width, e.height, e.x, e.y, delay(k));
@@ -248,7 +268,7 @@ std::vector<Image> read_apng(const std::filesystem::path& path, std::vector<int>
     };
 
     struct Frame {
-        int x = 0, y = 0, w = 0, h = 0, delay = 0;
+        int x = 0, y = 0, w = 0, h = 0, delay = 0, blend = 0;
         std::vector<std::uint8_t> data;
     };
     std::vector<Frame> frames;
@@ -258,8 +278,8 @@ std::vector<Image> read_apng(const std::filesystem::path& path, std::vector<int>
         if (c.type == "acTL") animated = true;
         if (c.type == "fcTL") {
             if (c.data.size() != 26) throw std::runtime_error(where + ": an fcTL chunk of the wrong size");
-            if (c.data[24] != 0 || c.data[25] != 0)
-                throw std::runtime_error(where + ": a frame disposed or blended otherwise than this reader knows");
+            if (c.data[24] != 0)
+                throw std::runtime_error(where + ": a frame disposed otherwise than this reader knows");
             Frame fr;
             fr.w = int(get32(&c.data[4]));
             fr.h = int(get32(&c.data[8]));
@@ -267,6 +287,7 @@ std::vector<Image> read_apng(const std::filesystem::path& path, std::vector<int>
             fr.y = int(get32(&c.data[16]));
             const int num = c.data[20] << 8 | c.data[21], den = c.data[22] << 8 | c.data[23];
             fr.delay = 1000 * num / (den == 0 ? 100 : den);
+            fr.blend = c.data[25];
             if (fr.w < 1 || fr.h < 1 || fr.x + fr.w > width || fr.y + fr.h > height)
                 throw std::runtime_error(where + ": a frame outside the image");
             frames.push_back(std::move(fr));
@@ -279,7 +300,7 @@ std::vector<Image> read_apng(const std::filesystem::path& path, std::vector<int>
     }
     std::vector<Image> images;
     if (!animated || frames.empty()) {
-        images.push_back(decode(frame_png(width, height, idat), where));
+        images.push_back(read_png(path));
         if (delays_ms) *delays_ms = {0};
         return images;
     }
@@ -287,8 +308,16 @@ std::vector<Image> read_apng(const std::filesystem::path& path, std::vector<int>
     Image canvas(width, height);
     if (delays_ms) delays_ms->clear();
     for (const Frame& fr : frames) {
-        const Image part = decode(frame_png(fr.w, fr.h, fr.data), where);
-        for (int y = 0; y < fr.h; ++y) std::memcpy(canvas.at(fr.x, fr.y + y), part.at(0, y), std::size_t(fr.w) * 3);
+        const std::vector<std::uint8_t> part = decode(frame_png(fr.w, fr.h, fr.data), where);
+        // Source: the rectangle replaces the canvas; over: alpha-composited
+        // onto it (this file's pixels are opaque or fully transparent).
+        for (int y = 0; y < fr.h; ++y)
+            for (int x = 0; x < fr.w; ++x) {
+                const std::uint8_t* s = &part[(std::size_t(y) * fr.w + x) * 4];
+                std::uint8_t* d = canvas.at(fr.x + x, fr.y + y);
+                const int a = fr.blend == 0 ? 255 : s[3];
+                for (int c = 0; c < 3; ++c) d[c] = std::uint8_t((s[c] * a + d[c] * (255 - a) + 127) / 255);
+            }
         images.push_back(canvas);
         if (delays_ms) delays_ms->push_back(fr.delay);
     }

@@ -10,8 +10,10 @@
 // for each frame an fcTL (its rectangle and how long it shows) and its image
 // data, IDAT for the first frame and fdAT (a sequence number before the same
 // bytes) for the rest. Each frame after the first stores only the rectangle
-// of pixels that differ from the frame before, drawn over it: the axes and
-// labels that stay put cost nothing. The file is deterministic, like
+// of pixels that differ from the frame before, and in it the pixels that did
+// not change are transparent, so that it is drawn over the frame before
+// (blend "over"): the axes and labels that stay put cost nothing. The pixels
+// are RGBA, opaque or transparent. The file is deterministic, like
 // write_png's.
 #pragma once
 
@@ -36,15 +38,15 @@ public:
 private:
     struct Encoded {
         int x = 0, y = 0, width = 0, height = 0;   // the rectangle this frame replaces
-        std::vector<std::uint8_t> data;          // its zlib stream, as in IDAT
+        std::vector<std::uint8_t> data;          // its zlib stream (RGBA rows), as in IDAT
     };
     Image first_, last_;
     std::vector<Encoded> encoded_;
 };
 
 // Reads an APNG back, every frame composed on the canvas as a player shows
-// it (this file's own subset: dispose none, blend source). A plain PNG gives
-// one frame. Throws naming the file.
+// it (8-bit RGBA frames, dispose none, blend source or over: what
+// Animation writes). A plain PNG gives one frame. Throws naming the file.
 std::vector<Image> read_apng(const std::filesystem::path& path, std::vector<int>* delays_ms = nullptr);
 
 }  // namespace plot
