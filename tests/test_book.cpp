@@ -86,6 +86,23 @@ std::string check_quotes(const std::string& command, const std::vector<Quote>& q
 
 TEST_SUITE("book") {
 
+TEST_CASE("lessons 02-04: the boundary, the breakdown without viscosity, the viscous run") {
+    check_quotes("lesson02_density", {
+        {"02_density.md", "(k dx < 2h: 3 per side", "3", R"(boundary particles: ([0-9]+) on the left)"},
+        {"02_density.md", "(k dx < 2h: 3 per side", "3", R"(on the left, ([0-9]+) on the right)"},
+        {"02_density.md", "prints 0.6667)", "0.6667", R"(ambient: ([0-9.]+) and)"},
+    });
+    check_quotes("lesson03_pressure", {
+        {"03_pressure.md", "Eight steps in (t = 0.0034)", "0.0034", R"(broke down in step 8, at t = ([0-9.]+))"},
+    });
+    check_quotes("lesson04_viscosity", {
+        {"04_viscosity.md", "Measured at N = 1000: 474 steps, L1 density error 7.00e-3", "474", R"(([0-9]+) steps to t)"},
+        {"04_viscosity.md", "Measured at N = 1000: 474 steps, L1 density error 7.00e-3", "7.00e-3",
+         R"(L1\(rho\) on \[-0.4, 0.4\] = ([0-9.e-]+))"},
+        {"04_viscosity.md", "drifts by 1.06e-3 of its initial value", "1.06e-3", R"(energy drift ([0-9.e-]+))"},
+    });
+}
+
 TEST_CASE("lesson 05: the L1 table and the energy") {
     check_quotes("lesson05_leapfrog", {
         {"05_leapfrog.md", "| L1 | 1.90e-3 | 2.88e-3 | 4.70e-3 | 6.77e-3 |", "1.90e-3", R"(t = 0.025 .*= ([0-9.e-]+))"},
@@ -96,8 +113,8 @@ TEST_CASE("lesson 05: the L1 table and the energy") {
         {"05_leapfrog.md", "The total energy is conserved to 6e-5", "6e-5", R"(energy drift ([0-9.e-]+))"},
         {"05_leapfrog.md", "gains energy all along, 1.06e-3 of E0", "1.06e-3", R"(t = 0.2: ([0-9.e-]+) with symplectic)"},
         {"05_leapfrog.md", "(6.31e-05 at t = 0.2 when it lands", "6.31e-05", R"(([0-9.e-]+) with the leap-frog seen)"},
-        {"05_leapfrog.md", "51 frames and 0.65 MB", "51", R"(([0-9]+) frames, )"},
-        {"05_leapfrog.md", "51 frames and 0.65 MB", "0.65", R"(frames, ([0-9.]+) MB)"},
+        {"05_leapfrog.md", "51 frames and 0.63 MB", "51", R"(([0-9]+) frames, )"},
+        {"05_leapfrog.md", "51 frames and 0.63 MB", "0.63", R"(frames, ([0-9.]+) MB)"},
     });
 }
 
@@ -127,6 +144,15 @@ TEST_CASE("lesson 06: the Try command and equal spacing") {
     const std::string book = slurp(fs::path(SPH_SOURCE_DIR) / "worksheet" / "06_adaptive_h.md");
     CHECK(book.find("at η = 2 it breaks down in step 136") != std::string::npos);
     CHECK(slurp(out).find("broke down in step 136,") != std::string::npos);
+}
+
+TEST_CASE("lesson 07: the blip and the error, without and with conductivity") {
+    check_quotes("lesson07_conductivity", {
+        {"07_conductivity.md", "| lesson 06, no conductivity | 4.8 % | 1.41e-3 |", "4.8", R"(contact ([0-9.]+) % without)"},
+        {"07_conductivity.md", "| lesson 06, no conductivity | 4.8 % | 1.41e-3 |", "1.41e-3", R"(L1\(rho\) ([0-9.e-]+) and)"},
+        {"07_conductivity.md", "| with α_u = 1 | 0.50 % | 1.42e-3 |", "0.50", R"(, ([0-9.]+) % with;)"},
+        {"07_conductivity.md", "| with α_u = 1 | 0.50 % | 1.42e-3 |", "1.42e-3", R"(L1\(rho\) [0-9.e-]+ and ([0-9.e-]+))"},
+    });
 }
 
 TEST_CASE("lesson 08: the switch's run") {
