@@ -13,10 +13,12 @@
 // numbers the book reads off a CSV (lesson 07's contact dip).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -217,6 +219,81 @@ TEST_CASE("lesson 10: its tables") {
     quotes.push_back({"09_wendland.md", "stays within 0.60 % of p*", "0.60",
                       R"(worksheet_accurate +L1 [0-9.e-]+, blip ([0-9.]+) %)"});
     check_quotes("lesson10_godunov", quotes);
+}
+
+// The cells of a Markdown table's rows (those that start with "| "), trimmed.
+std::vector<std::vector<std::string>> table_rows(const std::string& text) {
+    std::vector<std::vector<std::string>> rows;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("| ", 0) != 0 || line.rfind("|---", 0) == 0) continue;
+        std::vector<std::string> cells;
+        std::size_t at = 1;
+        for (std::size_t bar; (bar = line.find('|', at)) != std::string::npos; at = bar + 1) {
+            std::string cell = line.substr(at, bar - at);
+            cell.erase(0, cell.find_first_not_of(' '));
+            cell.erase(cell.find_last_not_of(' ') + 1);
+            cells.push_back(cell);
+        }
+        rows.push_back(cells);
+    }
+    return rows;
+}
+
+// The numbers written in a cell, as written ("−0.9" with the book's minus
+// sign read as "-0.9").
+std::vector<std::string> numbers_in(std::string cell) {
+    for (std::size_t at; (at = cell.find("\u2212")) != std::string::npos;) cell.replace(at, 3, "-");
+    std::vector<std::string> out;
+    const std::regex number(R"([-+]?[0-9]+(\.[0-9]+)?(e[-+]?[0-9]+)?)");
+    for (auto it = std::sregex_iterator(cell.begin(), cell.end(), number); it != std::sregex_iterator(); ++it)
+        out.push_back(it->str());
+    return out;
+}
+
+TEST_CASE("hard cases: the book's table is the committed report's (sph report --out figures)") {
+    // No run: `sph report` takes minutes. The book's table quotes the
+    // committed report, figures/hard_cases.md, which that command wrote: each
+    // number must round to the report's, half a unit in the book's last
+    // figure. Columns: L1, the blip (or the centre's eps), the shock.
+    const std::string book = slurp(fs::path(SPH_SOURCE_DIR) / "worksheet" / "hard_cases.md");
+    const auto report = table_rows(slurp(fs::path(SPH_SOURCE_DIR) / "figures" / "hard_cases.md"));
+    REQUIRE(!report.empty());
+    const auto& header = report.front();
+    const auto column = [&](const std::string& name) {
+        const auto it = std::find(header.begin(), header.end(), name);
+        REQUIRE_MESSAGE(it != header.end(), "the report has no column " << name);
+        return std::size_t(it - header.begin());
+    };
+    const std::size_t c_N = column("N"), c_L1 = column("L1, middle 80 %"), c_blip = column("contact blip"),
+                      c_centre = column("eps at centre"), c_shock = column("shock position");
+    int checked = 0;
+    for (const auto& row : table_rows(book)) {
+        if (row.size() < 5 || row[0].find(" (") == std::string::npos || row[0] == "preset (N)") continue;
+        const std::string preset = row[0].substr(0, row[0].find(" ("));
+        const std::string N = row[0].substr(row[0].find(" (") + 2, row[0].find(')') - row[0].find(" (") - 2);
+        const auto it = std::find_if(report.begin(), report.end(), [&](const auto& r) {
+            return r.size() > c_shock && r[0] == preset && r[1] == "default";
+        });
+        INFO("the book's row: " << row[0]);
+        REQUIRE(it != report.end());
+        CHECK((*it)[c_N] == N);
+        const bool centre = row[2].find("centre") != std::string::npos;
+        const std::pair<std::string, std::string> cells[] = {
+            {row[1], (*it)[c_L1]}, {row[2], (*it)[centre ? c_centre : c_blip]}, {row[3], (*it)[c_shock]}};
+        for (const auto& [quoted, reported] : cells) {
+            const auto q = numbers_in(quoted), r = numbers_in(reported);
+            INFO("book: " << quoted << ", report: " << reported);
+            REQUIRE(q.size() == r.size());
+            for (std::size_t k = 0; k < q.size(); ++k)
+                CHECK(std::abs(std::stod(r[k]) - std::stod(q[k])) <= half_unit(q[k]) * (1 + 1e-9));
+            ++checked;
+        }
+    }
+    CHECK(checked == 18);   // six rows, three columns each
+    CHECK(book.find("(68 s of runs on the machine that made the committed report)") != std::string::npos);
+    CHECK(slurp(fs::path(SPH_SOURCE_DIR) / "figures" / "hard_cases.md").find("(68 s of runs on the machine") !=
+          std::string::npos);
 }
 
 }  // TEST_SUITE
