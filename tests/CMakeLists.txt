@@ -26,6 +26,13 @@ function(sph_lesson_test target source course lesson)
   endif()
 endfunction()
 
+# An APNG decoder written by others (Debian's apngdis), to check our
+# animations against: .ci/setup installs it.
+find_program(SPH_APNGDIS apngdis)
+if(NOT SPH_APNGDIS)
+  set(SPH_APNGDIS "")
+endif()
+
 file(GLOB test_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS test_[0-9][0-9]_*.cpp)
 list(SORT test_sources)
 foreach(source IN LISTS test_sources)
@@ -33,6 +40,7 @@ foreach(source IN LISTS test_sources)
   set(number ${CMAKE_MATCH_1})
   set(topic ${CMAKE_MATCH_2})
   sph_lesson_test(test_lesson${number} ${source} sph_course lesson${number}_${topic})
+  target_compile_definitions(test_lesson${number} PRIVATE SPH_APNGDIS="${SPH_APNGDIS}")
   doctest_discover_tests(test_lesson${number}
     TEST_PREFIX "lesson${number}: "
     PROPERTIES LABELS lesson${number} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true"

@@ -148,7 +148,7 @@ TEST_CASE("renderer: same figure, same bytes, and markers land where the data sa
     CHECK(sy[0] / n[0] > sy[1] / n[1]);        // image y grows downwards
 }
 
-TEST_CASE("animated PNG: every frame read back as written, the first one what a plain PNG reader sees") {
+TEST_CASE("animated PNG: every frame read back as written (by our reader and by apngdis), the first what a plain PNG reader sees") {
     // Three frames: a pattern; the same with a 7 x 5 block changed (the
     // file stores just that rectangle); the same again (nothing changed).
     plot::Image a(64, 48);
@@ -187,6 +187,16 @@ TEST_CASE("animated PNG: every frame read back as written, the first one what a 
     CHECK(size == std::filesystem::file_size(dir / "two.png"));
     plot::write_png(dir / "a.png", a);
     CHECK(size < 2 * std::filesystem::file_size(dir / "a.png"));
+
+    // A decoder written by others reads the same three frames: Debian's
+    // apngdis composes each frame as a player would and writes it as a PNG.
+    REQUIRE_MESSAGE(std::string(SPH_APNGDIS) != "", "apngdis is not installed (bash .ci/setup installs it)");
+    for (const char* f : {"frame1.png", "frame2.png", "frame3.png"}) std::filesystem::remove(dir / f);
+    const std::string command = "cd '" + dir.string() + "' && '" SPH_APNGDIS "' one.png frame > apngdis.txt 2>&1";
+    REQUIRE(std::system(command.c_str()) == 0);
+    CHECK(plot::read_png(dir / "frame1.png").rgb == a.rgb);
+    CHECK(plot::read_png(dir / "frame2.png").rgb == b.rgb);
+    CHECK(plot::read_png(dir / "frame3.png").rgb == b.rgb);
 }
 
 TEST_CASE("renderer: the marker shapes are the shapes they are named") {
