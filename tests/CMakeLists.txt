@@ -15,23 +15,24 @@ target_compile_definitions(test_support PUBLIC
 # running anything: such a test fails instead.
 set(no_case_ran "test cases: 0 ")
 
-# A lesson's test executable, built against a course library (the real one,
-# or a perturbed copy), whose figure checks run the given lesson executable.
-function(sph_lesson_test target source course lesson)
-  add_executable(${target} ${source})
-  target_link_libraries(${target} PRIVATE test_support ${course})
-  if(TARGET ${lesson})
-    add_dependencies(${target} ${lesson})
-    target_compile_definitions(${target} PRIVATE SPH_LESSON_EXECUTABLE="$<TARGET_FILE:${lesson}>")
-  endif()
-endfunction()
-
 # An APNG decoder written by others (Debian's apngdis), to check our
 # animations against: .ci/setup installs it.
 find_program(SPH_APNGDIS apngdis)
 if(NOT SPH_APNGDIS)
   set(SPH_APNGDIS "")
 endif()
+
+# A lesson's test executable, built against a course library (the real one,
+# or a perturbed copy), whose figure checks run the given lesson executable.
+function(sph_lesson_test target source course lesson)
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE test_support ${course})
+  target_compile_definitions(${target} PRIVATE SPH_APNGDIS="${SPH_APNGDIS}")
+  if(TARGET ${lesson})
+    add_dependencies(${target} ${lesson})
+    target_compile_definitions(${target} PRIVATE SPH_LESSON_EXECUTABLE="$<TARGET_FILE:${lesson}>")
+  endif()
+endfunction()
 
 file(GLOB test_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS test_[0-9][0-9]_*.cpp)
 list(SORT test_sources)
@@ -40,7 +41,6 @@ foreach(source IN LISTS test_sources)
   set(number ${CMAKE_MATCH_1})
   set(topic ${CMAKE_MATCH_2})
   sph_lesson_test(test_lesson${number} ${source} sph_course lesson${number}_${topic})
-  target_compile_definitions(test_lesson${number} PRIVATE SPH_APNGDIS="${SPH_APNGDIS}")
   doctest_discover_tests(test_lesson${number}
     TEST_PREFIX "lesson${number}: "
     PROPERTIES LABELS lesson${number} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true"
