@@ -11,17 +11,12 @@
 #include <string>
 
 #include "io/atomic_file.hpp"
+#include "plot/libpng_shared.hpp"
 
 namespace plot {
 namespace {
 
-[[noreturn]] void on_error(png_structp png, png_const_charp message) {
-    auto* where = static_cast<const std::string*>(png_get_error_ptr(png));
-    throw std::runtime_error(*where + ": " + message);
-}
-void on_warning(png_structp, png_const_charp) {}
-
-constexpr int compression_level = 9;   // as write_png
+using libpng::compression_level;
 
 void put32(std::vector<std::uint8_t>& out, std::uint32_t v) {
     for (int shift = 24; shift >= 0; shift -= 8) out.push_back(std::uint8_t(v >> shift));
@@ -79,13 +74,9 @@ void append_chunk(std::vector<std::uint8_t>& out, const char* type, const std::v
 std::vector<std::uint8_t> compressed_rows(const Image& image, const Image* before, int x, int y, int w, int h) {
     const std::string where = "APNG frame";
     std::vector<std::uint8_t> png_bytes;
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, (void*)&where, on_error, on_warning);
-    if (!png) throw std::runtime_error("libpng cannot start");
-    png_infop info = png_create_info_struct(png);
-    struct Guard {
-        png_structp& p; png_infop& i;
-        ~Guard() { png_destroy_write_struct(&p, &i); }
-    } guard{png, info};
+    libpng::Writer writer(where);
+    png_structp png = writer.png;
+    png_infop info = writer.info;
     png_set_write_fn(
         png, &png_bytes,
         [](png_structp s, png_bytep data, size_t n) {
@@ -133,18 +124,15 @@ std::vector<std::uint8_t> frame_control(std::uint32_t sequence, int w, int h, in
 
 // Decodes a one-frame RGBA PNG in memory: w * h * 4 bytes, rows top down.
 std::vector<std::uint8_t> decode(const std::vector<std::uint8_t>& bytes, const std::string& where) {
-    struct Reader {
+    struct Source {
         const std::vector<std::uint8_t>* bytes;
         std::size_t at;
-    } reader{&bytes, 0};
-    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, (void*)&where, on_error, on_warning);
-    png_infop info = png_create_info_struct(png);
-    struct Guard {
-        png_structp& p; png_infop& i;
-        ~Guard() { png_destroy_read_struct(&p, &i, nullptr); }
-    } guard{png, info};
-    png_set_read_fn(png, &reader, [](png_structp s, png_bytep data, size_t n) {
-        auto* r = static_cast<Reader*>(png_get_io_ptr(s));
+    } source{&bytes, 0};
+    libpng::Reader reader(where);
+    png_structp png = reader.png;
+    png_infop info = reader.info;
+    png_set_read_fn(png, &source, [](png_structp s, png_bytep data, size_t n) {
+        auto* r = static_cast<Source*>(png_get_io_ptr(s));
         if (n > r->bytes->size() - r->at) png_error(s, "truncated frame");
         std::memcpy(data, r->bytes->data() + r->at, n);
         r->at += n;
@@ -192,27 +180,14 @@ void Animation::save(const std::filesystem::path& path, int frame_ms, int last_m
     if (encoded_.empty()) throw std::runtime_error(path.string() + ": an animation with no frames");
     const std::string where = path.string();
     sph::write_file_atomically_c(path, [&](std::FILE* f) {
-        png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, (void*)&where, on_error, on_warning);
-        if (!png) throw std::runtime_error(where + ": libpng cannot start");
-        png_infop info = png_create_info_struct(png);
-        struct Guard {
-            png_structp& p; png_infop& i;
-            ~Guard() { png_destroy_write_struct(&p, &i); }
-        } guard{png, info};
+        libpng::Writer writer(where);
+        png_structp png = writer.png;
+        png_infop info = writer.info;
         png_init_io(png, f);
         png_set_IHDR(png, info, png_uint_32(first_.width), png_uint_32(first_.height), 8, PNG_COLOR_TYPE_RGB_ALPHA,
                      PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
         png_set_compression_level(png, compression_level);
-        std::vector<png_text> chunks;
-        for (const auto& [key, value] : text) {
-            png_text t{};
-            t.compression = PNG_TEXT_COMPRESSION_NONE;
-            t.key = const_cast<char*>(key.c_str());
-            t.text = const_cast<char*>(value.c_str());
-            t.text_length = value.size();
-            chunks.push_back(t);
-        }
-        if (!chunks.empty()) png_set_text(png, info, chunks.data(), int(chunks.size()));
+        libpng::set_text(png, info, text);
         png_write_info(png, info);
         const int n = frames();
         auto delay = [&](int k) { return k == n - 1 ? last_ms : frame_ms; };
