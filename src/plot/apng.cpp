@@ -10,13 +10,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "io/atomic_file.hpp"
 #include "plot/libpng_shared.hpp"
 
 namespace plot {
 namespace {
-
-using libpng::compression_level;
 
 void put32(std::vector<std::uint8_t>& out, std::uint32_t v) {
     for (int shift = 24; shift >= 0; shift -= 8) out.push_back(std::uint8_t(v >> shift));
@@ -66,28 +63,11 @@ void append_chunk(std::vector<std::uint8_t>& out, const char* type, const std::v
     put32(out, std::uint32_t(crc32(0, &out[start], uInt(out.size() - start))));
 }
 
-// The zlib stream libpng makes of the rectangle (x, y, w, h) of image as RGBA:
-// the concatenated data of the IDAT chunks of a PNG of just that rectangle.
-// Where `before` is given, a pixel equal to its pixel there is left
-// transparent (0, 0, 0, 0), so that the frame draws only what changed (and
-// the runs of zeros compress to almost nothing); the others are opaque.
-std::vector<std::uint8_t> compressed_rows(const Image& image, const Image* before, int x, int y, int w, int h) {
-    const std::string where = "APNG frame";
-    std::vector<std::uint8_t> png_bytes;
-    libpng::Writer writer(where);
-    png_structp png = writer.png;
-    png_infop info = writer.info;
-    png_set_write_fn(
-        png, &png_bytes,
-        [](png_structp s, png_bytep data, size_t n) {
-            auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(s));
-            out->insert(out->end(), data, data + n);
-        },
-        [](png_structp) {});
-    png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_set_compression_level(png, compression_level);
-    png_write_info(png, info);
+// Writes the rows of the rectangle (x, y, w, h) of image as RGBA. Where
+// `before` is given, a pixel equal to its pixel there is left transparent
+// (0, 0, 0, 0), so that the frame draws only what changed (and the runs of
+// zeros compress to almost nothing); the others are opaque.
+void write_rgba_rows(png_structp png, const Image& image, const Image* before, int x, int y, int w, int h) {
     std::vector<std::uint8_t> rgba(std::size_t(w) * 4);
     for (int row = y; row < y + h; ++row) {
         for (int col = 0; col < w; ++col) {
@@ -101,6 +81,26 @@ std::vector<std::uint8_t> compressed_rows(const Image& image, const Image* befor
         }
         png_write_row(png, rgba.data());
     }
+}
+
+// The zlib stream libpng makes of the rectangle (x, y, w, h) of image as RGBA:
+// the concatenated data of the IDAT chunks of a PNG of just that rectangle
+// (pixels as write_rgba_rows leaves them).
+std::vector<std::uint8_t> compressed_rows(const Image& image, const Image* before, int x, int y, int w, int h) {
+    const std::string where = "APNG frame";
+    std::vector<std::uint8_t> png_bytes;
+    libpng::Writer writer(where);
+    png_structp png = writer.png;
+    png_infop info = writer.info;
+    png_set_write_fn(
+        png, &png_bytes,
+        [](png_structp s, png_bytep data, size_t n) {
+            auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(s));
+            out->insert(out->end(), data, data + n);
+        },
+        [](png_structp) {});
+    libpng::write_header(png, info, w, h, PNG_COLOR_TYPE_RGB_ALPHA);
+    write_rgba_rows(png, image, before, x, y, w, h);
     png_write_end(png, nullptr);
     std::vector<std::uint8_t> data;
     for (const Chunk& c : chunks_of(png_bytes, where))
@@ -178,17 +178,8 @@ void Animation::add(const Image& frame) {
 
 void Animation::save(const std::filesystem::path& path, int frame_ms, int last_ms, const PngText& text) const {
     if (encoded_.empty()) throw std::runtime_error(path.string() + ": an animation with no frames");
-    const std::string where = path.string();
-    sph::write_file_atomically_c(path, [&](std::FILE* f) {
-        libpng::Writer writer(where);
-        png_structp png = writer.png;
-        png_infop info = writer.info;
-        png_init_io(png, f);
-        png_set_IHDR(png, info, png_uint_32(first_.width), png_uint_32(first_.height), 8, PNG_COLOR_TYPE_RGB_ALPHA,
-                     PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-        png_set_compression_level(png, compression_level);
-        libpng::set_text(png, info, text);
-        png_write_info(png, info);
+    libpng::write_file(path, [&](png_structp png, png_infop info) {
+        libpng::write_header(png, info, first_.width, first_.height, PNG_COLOR_TYPE_RGB_ALPHA, text);
         const int n = frames();
         auto delay = [&](int k) { return k == n - 1 ? last_ms : frame_ms; };
         std::vector<std::uint8_t> actl;
@@ -198,11 +189,7 @@ void Animation::save(const std::filesystem::path& path, int frame_ms, int last_m
         std::uint32_t sequence = 0;
         const auto fctl0 = frame_control(sequence++, first_.width, first_.height, 0, 0, delay(0));
         png_write_chunk(png, reinterpret_cast<png_const_bytep>("fcTL"), fctl0.data(), fctl0.size());
-        std::vector<std::uint8_t> rgba(std::size_t(first_.width) * 4, 255);
-        for (int y = 0; y < first_.height; ++y) {
-            for (int x = 0; x < first_.width; ++x) std::memcpy(&rgba[std::size_t(x) * 4], first_.at(x, y), 3);
-            png_write_row(png, rgba.data());
-        }
+        write_rgba_rows(png, first_, nullptr, 0, 0, first_.width, first_.height);
         for (int k = 1; k < n; ++k) {
             const Encoded& e = encoded_[std::size_t(k)];
             const auto fctl = frame_control(sequence++, e.width, e.height, e.x, e.y, delay(k));

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "io/atomic_file.hpp"
 #include "plot/png.hpp"
 
 namespace plot::libpng {
@@ -50,6 +51,18 @@ struct Reader {
     Reader& operator=(const Reader&) = delete;
 };
 
+// Writes a PNG file atomically (sph::write_file_atomically_c): body(png,
+// info) writes its chunks through libpng, errors naming the file.
+template <class Body>
+void write_file(const std::filesystem::path& path, Body body) {
+    const std::string where = path.string();
+    sph::write_file_atomically_c(path, [&](std::FILE* f) {
+        Writer writer(where);
+        png_init_io(writer.png, f);
+        body(writer.png, writer.info);
+    });
+}
+
 // Stores text as uncompressed tEXt chunks, which png_write_info writes (the
 // strings of text must live until then).
 inline void set_text(png_structp png, png_infop info, const PngText& text) {
@@ -63,6 +76,18 @@ inline void set_text(png_structp png, png_infop info, const PngText& text) {
         chunks.push_back(t);
     }
     if (!chunks.empty()) png_set_text(png, info, chunks.data(), int(chunks.size()));   // libpng copies them
+}
+
+// The header of an 8-bit, non-interlaced image of width x height of the
+// given colour type (PNG_COLOR_TYPE_RGB, ..._RGB_ALPHA), at compression_level,
+// with text: IHDR and the chunks before the image data, written now.
+inline void write_header(png_structp png, png_infop info, int width, int height, int colour_type,
+                         const PngText& text = {}) {
+    png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), 8, colour_type, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_compression_level(png, compression_level);
+    set_text(png, info, text);
+    png_write_info(png, info);
 }
 
 }  // namespace plot::libpng

@@ -7,23 +7,13 @@
 #include <stdexcept>
 #include <vector>
 
-#include "io/atomic_file.hpp"
 #include "plot/libpng_shared.hpp"
 
 namespace plot {
 
 void write_png(const std::filesystem::path& path, const Image& image, const PngText& text) {
-    const std::string where = path.string();
-    sph::write_file_atomically_c(path, [&](std::FILE* f) {
-        libpng::Writer writer(where);
-        png_structp png = writer.png;
-        png_infop info = writer.info;
-        png_init_io(png, f);
-        png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB,
-                     PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-        png_set_compression_level(png, libpng::compression_level);
-        libpng::set_text(png, info, text);
-        png_write_info(png, info);
+    libpng::write_file(path, [&](png_structp png, png_infop info) {
+        libpng::write_header(png, info, image.width, image.height, PNG_COLOR_TYPE_RGB, text);
         for (int y = 0; y < image.height; ++y)
             png_write_row(png, const_cast<png_bytep>(image.at(0, y)));
         png_write_end(png, nullptr);
