@@ -126,6 +126,7 @@ set(SPH_SOLVER_SOURCES
   src/sph/riemann.cpp
   src/sph/riemann_solvers.cpp
   src/sph/smoothing_length.cpp
+  src/sph/steps.cpp
   src/sph/viscosity_switch.cpp
 )
 # The solver library (a function, so that tests/ can build a deliberately
@@ -159,7 +160,7 @@ add_library(sph_lesson_main src/course/lesson_main.cpp)   # every lesson's main:
 sph_layer(sph_lesson_main course)
 target_compile_definitions(sph_lesson_main PRIVATE SPH_OUTPUT_DIR="${SPH_OUTPUT_DIR}")
 function(sph_course_library target solver)
-  add_library(${target} ${CMAKE_SOURCE_DIR}/src/course/figures.cpp ${CMAKE_SOURCE_DIR}/src/course/worksheet_runs.cpp)
+  add_library(${target} ${CMAKE_SOURCE_DIR}/src/course/figures.cpp)
   sph_layer(${target} course)
   target_link_libraries(${target} PUBLIC ${solver} sph_plot sph_io)
 endfunction()
@@ -175,26 +176,83 @@ add_executable(sph_command src/cli/main.cpp)
 set_target_properties(sph_command PROPERTIES OUTPUT_NAME sph)
 target_link_libraries(sph_command PRIVATE sph_cli)
 
-# One executable per lesson: lessons/01_kernel/main.cpp -> build/bin/lesson01_kernel,
-# linking only the layers it uses: lesson 01 the kernel and the plotter,
-# lesson 02 also CSV files, the others the course's shared figures. (A
-# function, for the perturbed copies of tests/perturbations.cmake.)
-function(sph_lesson target dir solver course)
-  add_executable(${target} ${CMAKE_SOURCE_DIR}/lessons/${dir}/main.cpp)
-  if(dir STREQUAL "01_kernel")
-    target_link_libraries(${target} PRIVATE sph_lesson_main ${solver} sph_plot)
-  elseif(dir STREQUAL "02_density")
-    target_link_libraries(${target} PRIVATE sph_lesson_main ${solver} sph_plot sph_io)
-  else()
-    target_link_libraries(${target} PRIVATE sph_lesson_main ${course})
-  endif()
-endfunction()
 file(GLOB SPH_LESSON_DIRS RELATIVE ${CMAKE_SOURCE_DIR}/lessons CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lessons/*/main.cpp)
 list(TRANSFORM SPH_LESSON_DIRS REPLACE "/main.cpp$" "")
 list(SORT SPH_LESSON_DIRS)
+
+# The lessons' own functions: beside each lesson's main.cpp, the plain
+# function of each equation it teaches (lessons/NN_topic/*.cpp, declared in
+# the .hpp beside it), what the lesson programs run. Each lesson's headers
+# are reachable from its own functions and the later lessons' only: every
+# lesson has an include root of its own holding one link, to its folder,
+# and its functions see the roots of the lessons up to theirs
+# (#include "lessons/01_kernel/kernel.hpp"). A lesson's functions are an
+# object library (sph_functionsNN): the programs and tests link the objects
+# they are given, these or a learner's copy of them (learner.cmake), so the
+# choice is made when linking and an edit recompiles one file.
+set(SPH_LESSON_NUMBERS "")
+set(previous "")
+foreach(dir IN LISTS SPH_LESSON_DIRS)
+  string(SUBSTRING ${dir} 0 2 number)
+  list(APPEND SPH_LESSON_NUMBERS ${number})
+  set(SPH_LESSON_DIR_${number} ${dir})
+  set(root ${SPH_INCLUDE_ROOTS}/lesson${number})
+  file(MAKE_DIRECTORY ${root}/lessons)
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/lessons/${dir} ${root}/lessons/${dir} SYMBOLIC)
+  add_library(sph_lesson${number}_headers INTERFACE)
+  target_include_directories(sph_lesson${number}_headers INTERFACE ${root})
+  target_link_libraries(sph_lesson${number}_headers INTERFACE ${previous})
+  set(previous sph_lesson${number}_headers)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lessons/${dir}/*.cpp)
+  list(FILTER sources EXCLUDE REGEX "/main\\.cpp$")
+  set(SPH_LESSON_SOURCES_${number} ${sources})
+endforeach()
+# sph_functions(target number solver sources...): one lesson's functions,
+# compiled against a solver (the real one, or a perturbed copy).
+function(sph_functions target number solver)
+  add_library(${target} OBJECT ${ARGN})
+  target_link_libraries(${target} PUBLIC sph_lesson${number}_headers ${solver})
+endfunction()
+set(SPH_FUNCTIONS "")   # the lessons' own, one object library each, in lesson order
+foreach(number IN LISTS SPH_LESSON_NUMBERS)
+  sph_functions(sph_functions${number} ${number} sph_solver ${SPH_LESSON_SOURCES_${number}})
+  list(APPEND SPH_FUNCTIONS sph_functions${number})
+endforeach()
+# What puts them together into sums and steps (src/course/plain_steps.hpp):
+# the lesson programs from lesson 03 on run it, with whichever functions
+# they link; it calls only those whose option the lesson's model switches on.
+function(sph_plain_steps target solver)
+  add_library(${target} OBJECT ${CMAKE_SOURCE_DIR}/src/course/plain_steps.cpp)
+  target_include_directories(${target} PUBLIC ${SPH_INCLUDE_ROOTS}/course)
+  list(GET SPH_LESSON_NUMBERS -1 last)
+  target_link_libraries(${target} PUBLIC sph_lesson${last}_headers ${solver})
+endfunction()
+sph_plain_steps(sph_plain_steps sph_solver)
+
+# One executable per lesson: lessons/01_kernel/main.cpp -> build/bin/lesson01_kernel,
+# linking only the layers it uses: lesson 01 its kernel and the plotter,
+# lesson 02 also lesson 01's kernel and CSV files, the others the course's
+# shared figures, the steps and every lesson's functions.
+# sph_lesson(target dir solver course plain functions...): the functions
+# (one object library per lesson, in order) and the steps (plain) are those
+# given, for the perturbed copies of tests/perturbations.cmake and the
+# learner's build (learner.cmake).
+function(sph_lesson target dir solver course plain)
+  set(functions ${ARGN})
+  add_executable(${target} ${CMAKE_SOURCE_DIR}/lessons/${dir}/main.cpp)
+  if(dir MATCHES "^01_")
+    list(SUBLIST functions 0 1 functions)
+    target_link_libraries(${target} PRIVATE sph_lesson_main ${solver} sph_plot ${functions})
+  elseif(dir MATCHES "^02_")
+    list(SUBLIST functions 0 2 functions)
+    target_link_libraries(${target} PRIVATE sph_lesson_main ${solver} sph_plot sph_io ${functions})
+  else()
+    target_link_libraries(${target} PRIVATE sph_lesson_main ${course} ${plain} ${functions})
+  endif()
+endfunction()
 set(SPH_LESSONS "")
 foreach(dir IN LISTS SPH_LESSON_DIRS)
-  sph_lesson(lesson${dir} ${dir} sph_solver sph_course)
+  sph_lesson(lesson${dir} ${dir} sph_solver sph_course sph_plain_steps ${SPH_FUNCTIONS})
   list(APPEND SPH_LESSONS lesson${dir})
 endforeach()
 

@@ -22,11 +22,12 @@ if(NOT SPH_APNGDIS)
   set(SPH_APNGDIS "")
 endif()
 
-# A lesson's test executable, built against a course library (the real one,
-# or a perturbed copy), whose figure checks run the given lesson executable.
-function(sph_lesson_test target source course lesson)
+# A lesson's test executable, built against a course library, the steps and
+# the lessons' functions (the real ones, or perturbed copies), whose figure
+# checks run the given lesson executable.
+function(sph_lesson_test target source course plain lesson)
   add_executable(${target} ${source})
-  target_link_libraries(${target} PRIVATE test_support ${course})
+  target_link_libraries(${target} PRIVATE test_support ${course} ${plain} ${ARGN})
   target_compile_definitions(${target} PRIVATE SPH_APNGDIS="${SPH_APNGDIS}")
   if(TARGET ${lesson})
     add_dependencies(${target} ${lesson})
@@ -40,7 +41,7 @@ foreach(source IN LISTS test_sources)
   string(REGEX MATCH "^test_([0-9][0-9])_([a-z0-9_]+)\\.cpp$" _ ${source})
   set(number ${CMAKE_MATCH_1})
   set(topic ${CMAKE_MATCH_2})
-  sph_lesson_test(test_lesson${number} ${source} sph_course lesson${number}_${topic})
+  sph_lesson_test(test_lesson${number} ${source} sph_course sph_plain_steps lesson${number}_${topic} ${SPH_FUNCTIONS})
   doctest_discover_tests(test_lesson${number}
     TEST_PREFIX "lesson${number}: "
     PROPERTIES LABELS lesson${number} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true"
@@ -63,7 +64,7 @@ list(SORT other_sources)
 foreach(source IN LISTS other_sources)
   string(REGEX REPLACE "^test_([a-z_]+)\\.cpp$" "\\1" topic ${source})
   add_executable(test_${topic} ${source})
-  target_link_libraries(test_${topic} PRIVATE test_support sph_scene sph_course)
+  target_link_libraries(test_${topic} PRIVATE test_support sph_scene sph_course sph_plain_steps ${SPH_FUNCTIONS})
   if(topic STREQUAL "fuzz")
     # It runs the command in forked children of one process; with every
     # symbol bound at start-up, they need not each look up the same ones.

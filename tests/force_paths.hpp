@@ -2,6 +2,10 @@
 // the same particles, and how far apart their results are.
 #pragma once
 
+#include <sstream>
+#include <string>
+
+#include "course/plain_steps.hpp"
 #include "sph/forces.hpp"
 #include "sph/model.hpp"
 #include "sph/neighbours.hpp"
@@ -11,11 +15,29 @@ namespace sph::test {
 
 inline double largest(const Array& a) { return a.abs().maxCoeff(); }
 
-// The fast path (sph::compute_forces on the neighbour search's pairs) and the
-// reference loop on copies of p with the model: the particles after each,
-// and the largest difference in a and in deps, each over its largest value.
+// The options of a force test's model by name, for its failure messages.
+inline std::string describe(const Model& m, Layout layout) {
+    const char* smoothing[] = {"fixed", "adaptive", "lagged", "grad_h"};
+    std::ostringstream s;
+    s << (layout == Layout::equal_mass ? "equal_mass" : "equal_spacing") << " particles, smoothing = "
+      << smoothing[int(m.smoothing)] << ", kernel = " << (m.kernel == Kernel::m4 ? "m4" : "wendland_c2")
+      << ", energy = " << (m.energy == EnergyEquation::pdv ? "pdv" : "symmetric") << ", alpha = " << m.viscosity.alpha
+      << ", beta = " << m.viscosity.beta << ", viscosity_switch = " << (m.viscosity_switch.on ? "on" : "off")
+      << ", conductivity = " << m.conductivity.alpha_u;
+    if (m.scheme == Scheme::gsph) {
+        const char* solver[] = {"exact", "hllc", "two_rarefaction"};
+        s << ", scheme = gsph, riemann = " << solver[int(m.godunov.solver)] << ", order = " << m.godunov.order;
+    }
+    return s.str();
+}
+
+// The fast path (sph::compute_forces) and the lessons' plain sums
+// (sph::plain_forces, made of the lessons' own functions) on copies of p
+// with the model, both over the neighbour search's pairs: the particles
+// after each, and the largest difference in a and in deps, each over its
+// largest value.
 struct ForcePaths {
-    Particles fast, reference;
+    Particles fast, plain;
     double da = 0, de = 0;
 };
 
@@ -23,9 +45,9 @@ inline ForcePaths run_both_force_paths(const Particles& p, const Model& model) {
     ForcePaths r{p, p};
     Pairs pairs = find_pairs(r.fast.x, r.fast.h);
     compute_forces(r.fast, model, pairs, r.fast.v);
-    compute_forces_reference(r.reference, model, r.reference.v);
-    r.da = largest(r.fast.a - r.reference.a) / largest(r.reference.a);
-    r.de = largest(r.fast.deps - r.reference.deps) / largest(r.reference.deps);
+    plain_forces(r.plain, model, pairs, r.plain.v);
+    r.da = largest(r.fast.a - r.plain.a) / largest(r.plain.a);
+    r.de = largest(r.fast.deps - r.plain.deps) / largest(r.plain.deps);
     return r;
 }
 

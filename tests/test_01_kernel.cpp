@@ -15,11 +15,13 @@
 #include "plot/apng.hpp"
 #include "plot/canvas.hpp"
 #include "plot/figure.hpp"
+#include "lessons/01_kernel/kernel.hpp"
 #include "plot/png.hpp"
 #include "sph/kernel.hpp"
 
-using sph::dW;
-using sph::W;
+// The lesson's own kernel (lessons/01_kernel/kernel.cpp), what the lessons run.
+using sph::plain::dW;
+using sph::plain::W;
 
 namespace {
 
@@ -99,6 +101,18 @@ TEST_CASE("uniform lattice sum for h/dx = 1.2, 1.5, 2") {
     // At h = 2 dx the sum is one to round-off (ten terms: 1e-12), at every
     // offset, not only at the particles.
     for (double offset : {0.0, 0.1, 0.25, 0.5}) CHECK_RELATIVE(lattice_sum(2.0, offset), 1.0, 1e-12);
+}
+
+TEST_CASE("(10) the solver's branch-free M4 is the lesson's two-branch W, and its dW") {
+    // src/sph/kernel.hpp writes eq. (10) without branches, from 1/h, for the
+    // vectorised pair loops: the same polynomial pieces, rounded otherwise,
+    // so the two agree to a few ulps of the kernel's peak 2/(3h): 1e-14 of it.
+    for (double h : {0.01, 1.0, 3.7})
+        for (int k = -2600; k <= 2600; ++k) {
+            const double r = 2.6 * h * k / 2600;
+            CHECK(std::abs(sph::M4::W(r, 1.0 / h) - W(r, h)) <= 1e-14 * 2.0 / (3.0 * h));
+            CHECK(std::abs(sph::M4::dW(r, 1.0 / h) - dW(r, h)) <= 1e-14 * 2.0 / (h * h));
+        }
 }
 
 TEST_CASE("nice-number ticks and their labels") {

@@ -10,7 +10,9 @@
 #include <utility>
 
 #include "checks.hpp"
+#include "course/plain_steps.hpp"
 #include "figure_check.hpp"
+#include "lessons/01_kernel/kernel.hpp"
 #include "sph/density.hpp"
 #include "sph/kernel.hpp"
 #include "sph/kernels.hpp"
@@ -24,10 +26,12 @@ constexpr int N = 1000;   // the lesson's
 
 sph::Model model(double h_over_dx, sph::Boundary b) { return {.h_over_dx = h_over_dx, .boundary = b}; }
 
+// The lesson's particles with the lesson's own density sum
+// (lessons/02_density/density.cpp, as the lessons run it).
 sph::Particles worksheet(double h_over_dx, sph::Boundary b, int n = N) {
     sph::Particles p = sph::make_particles(sph::worksheet_tube, n, model(h_over_dx, b));
     sph::Pairs pairs = sph::find_pairs(p.x, p.h);
-    sph::summation_density(p, model(h_over_dx, b), pairs);
+    sph::plain_summation_density(p, model(h_over_dx, b), pairs);
     return p;
 }
 
@@ -56,11 +60,11 @@ TEST_CASE("uniform lattice: rho = rho0 times the lattice sum") {
     const sph::ShockTube uniform{-0.5, 0.5, 0.0, {0.8, 0.0, 1.0}, {0.8, 0.0, 1.0}};
     for (double h_over_dx : {1.2, 1.5, 2.0}) {
         double sum = 0.0;
-        for (int j = -4; j <= 4; ++j) sum += sph::W(j, h_over_dx);
+        for (int j = -4; j <= 4; ++j) sum += sph::plain::W(j, h_over_dx);
         const sph::Model m = model(h_over_dx, sph::Boundary::fixed);
         auto p = sph::make_particles(uniform, 200, m);
         sph::Pairs pairs = sph::find_pairs(p.x, p.h);
-        sph::summation_density(p, m, pairs);
+        sph::plain_summation_density(p, m, pairs);
         for (sph::Index i = p.first; i < p.last; ++i) CHECK_RELATIVE(p.rho[i], 0.8 * sum, 1e-12);
     }
 }
@@ -104,7 +108,7 @@ TEST_CASE("summation density conserves mass: the interpolant integrates to sum m
     for (int k = 0; k <= n; ++k) {
         const double x = a + (b - a) * k / n;
         double rho = 0.0;
-        for (sph::Index j = 0; j < p.size(); ++j) rho += p.m[j] * sph::W(x - p.x[j], p.h[j]);
+        for (sph::Index j = 0; j < p.size(); ++j) rho += p.m[j] * sph::plain::W(x - p.x[j], p.h[j]);
         integral += (k == 0 || k == n ? 0.5 : 1.0) * rho * (b - a) / n;
     }
     CHECK_RELATIVE(integral, p.m.sum(), 1e-8);
@@ -148,10 +152,11 @@ TEST_CASE("the neighbour search refuses particles out of order") {
     CHECK_THROWS_WITH_AS(sph::find_pairs(x, h), doctest::Contains("out of order: x[2]"), std::runtime_error);
 }
 
-TEST_CASE("summation density: the fast sum equals the reference loop, for each kernel, one h or many") {
-    // The fast path adds the pairs offset by offset, the reference every j
-    // for each i: the same terms in another order, so the densities agree to
-    // round-off of a sum of ten positive terms, 1e-13. Equal spacing with
+TEST_CASE("summation density: the fast sum equals the lesson's, for each kernel, one h or many") {
+    // The fast path adds the pairs offset by offset in vector loops, the
+    // lesson's sum pair by pair from the neighbour list, with the kernel in
+    // another form: the same terms in another order, so the densities agree
+    // to round-off of a sum of ten positive terms, 1e-13. Equal spacing with
     // fixed h has one h (the fast path's one-kernel-value loop); equal masses
     // have two spacings, and so two h; lesson 06's solve gives each its own.
     for (const sph::Kernel kernel : {sph::Kernel::m4, sph::Kernel::wendland_c2})
@@ -167,12 +172,12 @@ TEST_CASE("summation density: the fast sum equals the reference loop, for each k
                     // Some disorder, so that no two pairs are alike.
                     for (sph::Index i = fast.first; i < fast.last; ++i)
                         fast.x[i] += 0.1 * (fast.h[i] / h_over_dx) * std::sin(12.9898 * double(i));
-                    sph::Particles reference = fast;
+                    sph::Particles plain = fast;
                     sph::Pairs pairs = sph::find_pairs(fast.x, fast.h);
                     CHECK(pairs.one_h == (layout == sph::Layout::equal_spacing));
                     sph::summation_density(fast, m, pairs);
-                    sph::summation_density_reference(reference, m);
-                    for (sph::Index i = 0; i < fast.size(); ++i) REQUIRE_RELATIVE(fast.rho[i], reference.rho[i], 1e-13);
+                    sph::plain_summation_density(plain, m, pairs);
+                    for (sph::Index i = 0; i < fast.size(); ++i) REQUIRE_RELATIVE(fast.rho[i], plain.rho[i], 1e-13);
                 }
 }
 

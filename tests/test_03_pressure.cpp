@@ -12,6 +12,7 @@
 #include "checks.hpp"
 #include "figure_check.hpp"
 #include "force_paths.hpp"
+#include "lessons/03_pressure/pressure.hpp"
 #include "sph/conserved.hpp"
 #include "sph/eos.hpp"
 #include "sph/errors.hpp"
@@ -107,29 +108,38 @@ TEST_CASE("exact Riemann solver: vacuum and bad states give clear errors") {
 }
 
 TEST_CASE("(6), (5) pressure and sound speed of known states") {
-    // Two or three roundings each: 1e-15 relative.
-    CHECK_RELATIVE(sph::pressure_from_density_energy(1.4, 1.0, 2.5), 1.0, 1e-15);
-    CHECK_RELATIVE(sph::pressure_from_density_energy(1.4, 0.25, 1.795), 0.1795, 1e-15);
-    CHECK_RELATIVE(sph::sound_speed(1.4, 1.0, 1.0), std::sqrt(1.4), 1e-15);
+    // The lesson's own functions; two or three roundings each: 1e-15 relative.
+    CHECK_RELATIVE(sph::plain::pressure(1.4, 1.0, 2.5), 1.0, 1e-15);
+    CHECK_RELATIVE(sph::plain::pressure(1.4, 0.25, 1.795), 0.1795, 1e-15);
+    CHECK_RELATIVE(sph::plain::sound_speed(1.4, 1.0, 1.0), std::sqrt(1.4), 1e-15);
     // Eq. (5) in its long form, (gamma-1) eps + P/rho^2 (gamma-1) rho, is the same number.
     const double rho = 0.25, eps = 1.795, P = 0.4 * rho * eps;
-    CHECK_RELATIVE(sph::sound_speed(1.4, rho, P), std::sqrt(0.4 * eps + P / (rho * rho) * 0.4 * rho), 1e-15);
+    CHECK_RELATIVE(sph::plain::sound_speed(1.4, rho, P), std::sqrt(0.4 * eps + P / (rho * rho) * 0.4 * rho), 1e-15);
+    // The solver's (src/sph/eos.hpp, for its vector loops) are the same numbers.
+    for (const double r : {0.01, 0.25, 1.0, 7.5})
+        for (const double e : {0.1, 1.795, 2500.0}) {
+            CHECK(sph::pressure_from_density_energy(1.4, r, e) == sph::plain::pressure(1.4, r, e));
+            const double p = sph::plain::pressure(1.4, r, e);
+            CHECK(sph::sound_speed(1.4, r, p) == sph::plain::sound_speed(1.4, r, p));
+        }
 }
 
 TEST_CASE("(8), (12) each pair's forces are equal and opposite: momentum to round-off") {
-    // No boundary particles, so nothing outside the pair loop acts: sum m a is
-    // a sum of +-terms that cancel, to round-off of the largest term
-    // (m |a| ~ 1e-3 x 1e2): 1e-14 absolute.
+    // The lesson's own functions (lessons/03_pressure/pressure.cpp), as the
+    // lesson runs them. No boundary particles, so nothing outside the pair
+    // loop acts: sum m a is a sum of +-terms that cancel, to round-off of the
+    // largest term (m |a| ~ 1e-3 x 1e2): 1e-14 absolute.
     const sph::Model model{.boundary = sph::Boundary::none};
+    const sph::Steps& steps = sph::plain_steps();
     auto p = sph::make_particles(sph::worksheet_tube, 400, model);
-    auto pairs = sph::update_density(p, model);
+    auto pairs = sph::update_density(p, model, steps);
     p.v = sph::Array::LinSpaced(p.size(), -0.3, 0.2).sin();   // any velocities
-    sph::compute_forces(p, model, pairs, p.v);
+    sph::plain_forces(p, model, pairs, p.v);
     CHECK(std::abs((p.m * p.a).sum()) < 1e-14);
     CHECK((p.m * p.a.abs()).maxCoeff() > 1e-2);   // the forces are not trivially zero
     // And over 20 symplectic Euler steps the momentum does not change.
     const double before = sph::total_momentum(p, p.v);
-    const auto run = sph::run_symplectic_euler(p, model, 1e-4, 2e-3);
+    const auto run = sph::run_symplectic_euler(p, model, 1e-4, 2e-3, steps);
     CHECK_FALSE(run.stopped);
     CHECK(run.steps == 20);
     CHECK(std::abs(sph::total_momentum(run.p, run.p.v) - before) < 1e-14);
@@ -142,17 +152,18 @@ TEST_CASE("(8) a uniform state has zero interior acceleration") {
     const sph::ShockTube uniform{-0.5, 0.5, 0.0, {1.0, 0.0, 2.5}, {1.0, 0.0, 2.5}};
     const sph::Model model;
     auto p = sph::make_particles(uniform, 500, model);
-    auto pairs = sph::update_density(p, model);
-    sph::compute_forces(p, model, pairs, p.v);
+    auto pairs = sph::update_density(p, model, sph::plain_steps());
+    sph::plain_forces(p, model, pairs, p.v);
     CHECK(p.a.abs().maxCoeff() < 1e-10);
     CHECK(p.deps.abs().maxCoeff() == 0.0);   // v = 0: no work, exactly
 }
 
 TEST_CASE("without viscosity the run stops cleanly and says why") {
     const sph::Model model;   // lesson 03's: no viscosity
+    const sph::Steps& steps = sph::plain_steps();   // as the lesson runs it
     auto p = sph::make_particles(sph::worksheet_tube, 1000, model);
-    sph::update_density(p, model);
-    const auto run = sph::run_symplectic_euler(p, model, sph::cfl_time_step(p, model.cfl), 0.2);
+    sph::update_density(p, model, steps);
+    const auto run = sph::run_symplectic_euler(p, model, sph::cfl_time_step(p, model.cfl), 0.2, steps);
     REQUIRE(run.stopped);
     CHECK(run.stopped->find("crossed") != std::string::npos);
     CHECK(run.t < 0.01);
@@ -236,18 +247,12 @@ sph::Particles disturbed(const sph::Model& model, sph::Layout layout) {
     return p;
 }
 
-std::string describe(const sph::Model& m, sph::Layout layout) {
-    return "layout " + std::to_string(int(layout)) + ", smoothing " + std::to_string(int(m.smoothing)) + ", kernel " +
-           std::to_string(int(m.kernel)) + ", energy " + std::to_string(int(m.energy)) + ", alpha " +
-           std::to_string(m.viscosity.alpha) + ", switch " + std::to_string(m.viscosity_switch.on) + ", alpha_u " +
-           std::to_string(m.conductivity.alpha_u);
-}
-
 using sph::test::largest;
 
-TEST_CASE("(8), (12) every fast force path equals the reference loop, for every combination of the model's switches") {
-    // The fast paths add the same pair terms as the reference, offset by
-    // offset instead of pair by pair, and Pi_ij with one division instead
+TEST_CASE("(8), (12) every fast force path equals the lessons' plain sums, for every combination of the model's switches") {
+    // The fast paths add the same pair terms as the lessons' functions put
+    // together (sph::plain_forces), offset by offset instead of pair by
+    // pair, the kernel without branches and Pi_ij with one division instead
     // of two: a, deps and div v agree to round-off, 1e-13 of the largest
     // value of each (a single term is ~1e-16 of itself off; a particle sums
     // ~10 of them, each at most ~100 times the result where forces cancel).
@@ -255,11 +260,11 @@ TEST_CASE("(8), (12) every fast force path equals the reference loop, for every 
     double worst = 0.0;   // the largest difference seen, as a fraction of its tolerance's scale
     for (const auto layout : {sph::Layout::equal_spacing, sph::Layout::equal_mass})
         for (const sph::Model& model : every_force_model(sph::Boundary::fixed)) {
-            CAPTURE(describe(model, layout));
+            CAPTURE(sph::test::describe(model, layout));
             const auto paths = sph::test::run_both_force_paths(disturbed(model, layout), model);
             const sph::Particles& fast = paths.fast;
-            const sph::Particles& reference = paths.reference;
-            REQUIRE(largest(reference.a) > 0.0);
+            const sph::Particles& plain = paths.plain;
+            REQUIRE(largest(plain.a) > 0.0);
             REQUIRE(paths.da <= 1e-13);
             REQUIRE(paths.de <= 1e-13);
             worst = std::max({worst, paths.da, paths.de});
@@ -267,14 +272,14 @@ TEST_CASE("(8), (12) every fast force path equals the reference loop, for every 
             // lessons 06-09 give it.
             if (model.viscosity_switch.on) {
                 const auto real = [&](const sph::Array& q) { return q.segment(fast.first, fast.real_count()); };
-                const double dd = largest(real(fast.div_v) - real(reference.div_v)) / largest(real(reference.div_v));
+                const double dd = largest(real(fast.div_v) - real(plain.div_v)) / largest(real(plain.div_v));
                 REQUIRE(dd <= 1e-13);
                 worst = std::max(worst, dd);
             }
             ++compared;
         }
     CHECK(compared == 2 * 96);
-    MESSAGE("largest difference between the fast paths and the reference: " << worst << " of the largest value");
+    MESSAGE("largest difference between the fast paths and the lessons' sums: " << worst << " of the largest value");
 }
 
 TEST_CASE("(8), (12) the pair sums conserve energy: sum_i m_i (v_i a_i + deps_i/dt) = 0, for every force variant") {
@@ -282,21 +287,21 @@ TEST_CASE("(8), (12) the pair sums conserve energy: sum_i m_i (v_i a_i + deps_i/
     // not counted), the rate of change of the total energy is a sum over
     // pairs of terms that cancel exactly: zero to round-off, 1e-13 of the
     // sum of the magnitudes of the terms. Both the fast path and the
-    // reference. (A one-sided heating or a misplaced factor 1/2 breaks it
-    // by the size of the terms.)
+    // lessons' plain sums. (A one-sided heating or a misplaced factor 1/2
+    // breaks it by the size of the terms.)
     double worst = 0.0;
     for (const auto layout : {sph::Layout::equal_spacing, sph::Layout::equal_mass})
         for (const sph::Model& model : every_force_model(sph::Boundary::none)) {
-            CAPTURE(describe(model, layout));
+            CAPTURE(sph::test::describe(model, layout));
             sph::Particles p = disturbed(model, layout);
             sph::Pairs pairs = sph::find_pairs(p.x, p.h);
-            for (const bool reference : {false, true}) {
-                if (reference) sph::compute_forces_reference(p, model, p.v);
+            for (const bool plain : {false, true}) {
+                if (plain) sph::plain_forces(p, model, pairs, p.v);
                 else sph::compute_forces(p, model, pairs, p.v);
                 const sph::Array power = p.m * (p.v * p.a + p.deps);
                 const double scale = (p.m * ((p.v * p.a).abs() + p.deps.abs())).sum();
                 REQUIRE(scale > 0.0);
-                CAPTURE(reference);
+                CAPTURE(plain);
                 REQUIRE(std::abs(power.sum()) <= 1e-13 * scale);
                 worst = std::max(worst, std::abs(power.sum()) / scale);
             }

@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "checks.hpp"
+#include "course/plain_steps.hpp"
 #include "figure_check.hpp"
+#include "lessons/04_viscosity/viscosity.hpp"
 #include "sph/conserved.hpp"
 #include "sph/errors.hpp"
 #include "sph/integrate.hpp"
@@ -15,15 +17,16 @@
 
 namespace {
 
-// Lesson 04's run: N = 1000, h = 2 dx, CFL 0.25, symplectic Euler, to t = 0.2.
+// Lesson 04's run: N = 1000, h = 2 dx, CFL 0.25, symplectic Euler, to t = 0.2,
+// with the lessons' own functions, as the lesson runs it.
 struct ViscousRun {
     sph::Particles start;
     sph::Run run;
     ViscousRun() {
         const sph::Model model{.viscosity = sph::monaghan_viscosity};
         start = sph::make_particles(sph::worksheet_tube, 1000, model);
-        sph::update_density(start, model);
-        run = sph::run_symplectic_euler(start, model, sph::cfl_time_step(start, model.cfl), 0.2);
+        sph::update_density(start, model, sph::plain_steps());
+        run = sph::run_symplectic_euler(start, model, sph::cfl_time_step(start, model.cfl), 0.2, sph::plain_steps());
     }
 };
 
@@ -40,30 +43,30 @@ TEST_CASE("Pi_ij is zero for receding pairs and positive for approaching ones") 
     const auto& visc = sph::monaghan_viscosity;
     const double h = 0.002, c = 1.2, rho = 0.5;
     // i right of j (x_ij > 0) and faster (v_ij > 0): receding.
-    CHECK(sph::Pi_ij(visc, 0.001, 0.3, h, c, rho) == 0.0);
-    CHECK(sph::Pi_ij(visc, -0.001, -0.3, h, c, rho) == 0.0);
-    CHECK(sph::Pi_ij(visc, 0.001, 0.0, h, c, rho) == 0.0);   // at rest relative to each other
+    CHECK(sph::plain::Pi_ij(visc, 0.001, 0.3, h, c, rho) == 0.0);
+    CHECK(sph::plain::Pi_ij(visc, -0.001, -0.3, h, c, rho) == 0.0);
+    CHECK(sph::plain::Pi_ij(visc, 0.001, 0.0, h, c, rho) == 0.0);   // at rest relative to each other
     // Approaching, from either side.
-    CHECK(sph::Pi_ij(visc, 0.001, -0.3, h, c, rho) > 0.0);
-    CHECK(sph::Pi_ij(visc, -0.001, 0.3, h, c, rho) > 0.0);
+    CHECK(sph::plain::Pi_ij(visc, 0.001, -0.3, h, c, rho) > 0.0);
+    CHECK(sph::plain::Pi_ij(visc, -0.001, 0.3, h, c, rho) > 0.0);
     // Symmetric in i and j (x_ij, v_ij -> -x_ij, -v_ij), as eq. (8) needs.
-    CHECK(sph::Pi_ij(visc, 0.001, -0.3, h, c, rho) == sph::Pi_ij(visc, -0.001, 0.3, h, c, rho));
+    CHECK(sph::plain::Pi_ij(visc, 0.001, -0.3, h, c, rho) == sph::plain::Pi_ij(visc, -0.001, 0.3, h, c, rho));
     // The value: mu = h v x / (x^2 + 0.01 h^2) = -0.3 x 0.002 x 0.001 / (1e-6 + 4e-8);
     // Pi = (alpha c (-mu) + beta mu^2) / rho.
     const double mu = -0.3 * h * 0.001 / (1e-6 + 0.01 * h * h);
-    CHECK_RELATIVE(sph::Pi_ij(visc, 0.001, -0.3, h, c, rho), (-1.0 * c * mu + 2.0 * mu * mu) / rho, 1e-14);
+    CHECK_RELATIVE(sph::plain::Pi_ij(visc, 0.001, -0.3, h, c, rho), (-1.0 * c * mu + 2.0 * mu * mu) / rho, 1e-14);
     // Off (lesson 03) is off.
-    CHECK(sph::Pi_ij(sph::no_viscosity, 0.001, -0.3, h, c, rho) == 0.0);
+    CHECK(sph::plain::Pi_ij(sph::no_viscosity, 0.001, -0.3, h, c, rho) == 0.0);
 }
 
-TEST_CASE("Pi_ij with one division (the pair loops') is Pi_ij as written") {
+TEST_CASE("Pi_ij with one division (the pair loops') is the lesson's Pi_ij") {
     // The same formula rearranged: a few roundings apart, 1e-14 relative.
     // Pairs approaching and receding, near and far, slow and fast.
     int approaching = 0;
     for (int k = 0; k < 2000; ++k) {
         const double x = 0.004 * std::sin(1.3 * k), v = 2.0 * std::sin(0.7 * k + 1.0), h = 0.001 + 0.002 * (k % 7) / 7.0;
         const double c = 0.5 + (k % 5), rho = 0.2 + (k % 3);
-        const double written = sph::Pi_ij(sph::monaghan_viscosity, x, v, h, c, rho);
+        const double written = sph::plain::Pi_ij(sph::monaghan_viscosity, x, v, h, c, rho);
         const double fast = sph::Pi_ij_one_division(sph::monaghan_viscosity, x, v, h, c, rho);
         if (written == 0.0) {
             CHECK(fast == 0.0);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "checks.hpp"
+#include "course/plain_steps.hpp"
 #include "course/worksheet_runs.hpp"
 #include "figure_check.hpp"
 #include "sph/conserved.hpp"
@@ -20,7 +21,8 @@ namespace {
 constexpr double figure_times[] = {0.025, 0.063, 0.127, 0.2};
 
 // Lesson 05's run (N = 1000, h = 2 dx, CFL 0.25, alpha = 1, beta = 2),
-// stopped at each figure time.
+// stopped at each figure time, with the lessons' own functions, as the
+// lesson runs it.
 struct Snapshot {
     sph::Particles p;
     sph::Array v;
@@ -35,11 +37,11 @@ struct WorksheetRun {
     WorksheetRun() {
         const sph::Model model = sph::worksheet_model();
         sph::Particles p = sph::make_particles(sph::worksheet_tube, 1000, model);
-        sph::Pairs pairs = sph::update_density(p, model);
+        sph::Pairs pairs = sph::update_density(p, model, sph::plain_steps());
         start = p;
         sph::LeapFrog clock;
         for (double t : figure_times) {
-            stopped = sph::advance_to(p, model, pairs, clock, t);
+            stopped = sph::advance_to(p, model, pairs, clock, t, {}, sph::plain_steps());
             if (stopped) return;
             snapshots.push_back({p, sph::velocity_at_time(p, clock), clock.t, clock.steps});
         }
@@ -165,7 +167,7 @@ TEST_CASE("(11) as printed is first order in time, and the trapezoid energy upda
         m.cfl = cfl;
         sph::Particles p = sph::make_particles(sph::ShockTube{0.0, 1.0, 0.5, gas, gas}, 200, m);
         for (sph::Index i = p.first; i < p.last; ++i) p.v[i] = 0.01 * std::sin(2.0 * M_PI * p.x[i]);
-        const sph::Run r = sph::run_leapfrog(p, m, {0.3});
+        const sph::Run r = sph::run_leapfrog(p, m, {0.3}, {}, {}, sph::plain_steps());
         REQUIRE_FALSE(r.stopped);
         return sph::Array(r.p.eps);
     };

@@ -5,8 +5,11 @@
 #include <cmath>
 
 #include "checks.hpp"
+#include "course/plain_steps.hpp"
 #include "course/worksheet_runs.hpp"
 #include "figure_check.hpp"
+#include "lessons/01_kernel/kernel.hpp"
+#include "lessons/06_adaptive_h/smoothing_length.hpp"
 #include "sph/conserved.hpp"
 #include "sph/errors.hpp"
 #include "sph/integrate.hpp"
@@ -16,13 +19,24 @@
 
 namespace {
 
-// The worksheet's start, equal masses, h and rho solved: the particles at the
-// membrane see neighbours of two spacings, so h varies there.
+// The worksheet's start, equal masses, h and rho solved by the lesson's own
+// solve: the particles at the membrane see neighbours of two spacings, so h
+// varies there.
 sph::Particles solved_start() {
     const sph::Model model = sph::grad_h_model();
     sph::Particles p = sph::make_particles(sph::equal_mass_lattice(sph::regions(sph::worksheet_tube), 400), model);
-    sph::update_density(p, model);
+    sph::update_density(p, model, sph::plain_steps());
     return p;
+}
+
+// The lesson's sum at particle i with h, M4.
+double rho_at(const sph::Particles& p, sph::Index i, double h) {
+    return sph::plain::density_at(p, i, h, sph::plain::W, sph::plain::dW).rho;
+}
+
+// The lesson's solve, M4 and eta = 1 (lesson 06's model).
+sph::SmoothingStats plain_solve(sph::Particles& p) {
+    return sph::plain::solve_smoothing_lengths(p, sph::grad_h_model().h_over_dx, sph::plain::W, sph::plain::dW);
 }
 
 }  // namespace
@@ -35,7 +49,7 @@ TEST_CASE("every real particle ends with rho_i = eta m_i / h_i to the stated tol
         REQUIRE(std::abs(p.rho[i] - p.m[i] / p.h[i]) <= sph::h_tolerance * p.rho[i]);   // eta = 1
     // and the density is the sum taken with that h, to round-off of ten terms
     for (sph::Index i = p.first; i < p.last; ++i)
-        REQUIRE_RELATIVE(sph::density_at(p, sph::Kernel::m4, i, p.h[i]).rho, p.rho[i], 1e-12);
+        REQUIRE_RELATIVE(rho_at(p, i, p.h[i]), p.rho[i], 1e-12);
 }
 
 TEST_CASE("Omega_i agrees with a finite difference of the density sum") {
@@ -46,8 +60,7 @@ TEST_CASE("Omega_i agrees with a finite difference of the density sum") {
     int varied = 0;
     for (sph::Index i = p.first; i < p.last; ++i) {
         const double h = p.h[i], d = 1e-4 * h;
-        const double fd = (sph::density_at(p, sph::Kernel::m4, i, h + d).rho -
-                           sph::density_at(p, sph::Kernel::m4, i, h - d).rho) / (2 * d);
+        const double fd = (rho_at(p, i, h + d) - rho_at(p, i, h - d)) / (2 * d);
         const double Omega_fd = 1.0 + h / p.rho[i] * fd;
         REQUIRE_RELATIVE(p.Omega[i], Omega_fd, 1e-5);
         if (std::abs(p.Omega[i] - 1.0) > 0.01) ++varied;
@@ -60,7 +73,7 @@ TEST_CASE("from a start 30 times too large or too small, the solve finds the sam
     for (double factor : {30.0, 1.0 / 30.0}) {
         sph::Particles p = good;
         p.h.segment(p.first, p.real_count()) *= factor;
-        const auto stats = sph::solve_smoothing_lengths(p, sph::grad_h_model());
+        const auto stats = plain_solve(p);
         MESSAGE("h x " << factor << ": " << stats.sums << " density sums for " << p.real_count() << " particles, "
                        << stats.most_iterations << " iterations at most, " << stats.bisections << " bisection steps");
         // From 30 times too large, Newton's steps leave the bracket (measured:
@@ -73,7 +86,7 @@ TEST_CASE("from a start 30 times too large or too small, the solve finds the sam
     }
 }
 
-TEST_CASE("the fast solve (first sums in the pair loops) finds the plain solve's h, rho and Omega") {
+TEST_CASE("the fast solve (first sums in the pair loops) finds the lesson's h, rho and Omega") {
     // From the solved state with every h 30 % off, up and down, so that each
     // particle needs Newton steps after its first sum. The two make the same
     // sums in another order, so they agree to round-off: 1e-12 of each value
@@ -83,7 +96,7 @@ TEST_CASE("the fast solve (first sums in the pair loops) finds the plain solve's
         sph::Particles plain = good;
         plain.h.segment(plain.first, plain.real_count()) *= factor;
         sph::Particles fast = plain;
-        const auto s_plain = sph::solve_smoothing_lengths(plain, sph::grad_h_model());
+        const auto s_plain = plain_solve(plain);
         sph::Pairs pairs;
         sph::find_pairs(fast.x, fast.h, pairs, 1);
         const auto s_fast = sph::solve_smoothing_lengths(fast, sph::grad_h_model(), pairs);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "checks.hpp"
+#include "course/plain_steps.hpp"
 #include "course/worksheet_runs.hpp"
 #include "figure_check.hpp"
 #include "sph/conductivity.hpp"
@@ -32,12 +33,13 @@ TEST_CASE("heat flows from the hot side to the cold one, and the total is kept")
     tube.right = {0.5, 0.0, 2.0};
     sph::Model model{.energy = sph::EnergyEquation::pdv};
     sph::Particles p = sph::make_particles(tube, 200, model);
-    sph::Pairs pairs = sph::update_density(p, model);
-    sph::compute_forces(p, model, pairs, p.v);
-    const sph::Array plain = p.deps;
+    // The lessons' own functions, as lesson 07 runs them.
+    sph::Pairs pairs = sph::update_density(p, model, sph::plain_steps());
+    sph::plain_forces(p, model, pairs, p.v);
+    const sph::Array without = p.deps;
     model.conductivity = sph::price_conductivity;
-    sph::compute_forces(p, model, pairs, p.v);
-    const sph::Array heat = p.deps - plain;
+    sph::plain_forces(p, model, pairs, p.v);
+    const sph::Array heat = p.deps - without;
     double total = 0.0, scale = 0.0;
     for (sph::Index i = p.first; i < p.last; ++i) {
         if (p.x[i] < -0.01) CHECK(heat[i] >= 0.0);   // the cold side gains

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "checks.hpp"
+#include "course/plain_steps.hpp"
 #include "course/worksheet_runs.hpp"
 #include "figure_check.hpp"
 #include "sph/errors.hpp"

@@ -55,10 +55,7 @@ std::vector<sph::Model> every_godunov_model(sph::Boundary boundary) {
     return models;
 }
 
-std::string describe(const sph::Model& m) {
-    return "smoothing " + std::to_string(int(m.smoothing)) + ", kernel " + std::to_string(int(m.kernel)) + ", solver " +
-           std::to_string(int(m.godunov.solver)) + ", order " + std::to_string(m.godunov.order);
-}
+std::string describe(const sph::Model& m) { return sph::test::describe(m, sph::Layout::equal_mass); }
 
 // The worksheet's particles at t = 0, moving and heated unevenly, so that
 // every pair has a Riemann problem of its own: some approach (a shock
@@ -69,7 +66,7 @@ sph::Particles disturbed(const sph::Model& model) {
         p.v[i] = 0.3 * std::sin(40.0 * p.x[i]) + 0.05 * std::sin(977.0 * double(i));
         p.eps[i] *= 1.0 + 0.2 * std::sin(31.0 * p.x[i]);
     }
-    sph::update_density(p, model);
+    sph::update_density(p, model, sph::plain_steps());
     return p;
 }
 
@@ -139,8 +136,9 @@ TEST_CASE("every solver: equal states give P* = P and v* = v, a contact gives P*
     }
 }
 
-TEST_CASE("(8), (12) Godunov form: the fast path equals the reference loop, for every solver, order, h and kernel") {
-    // The same pair terms and slopes, summed in another order: 1e-12 of the
+TEST_CASE("(8), (12) Godunov form: the fast path equals the lesson's plain sums, for every solver, order, h and kernel") {
+    // The same pair terms and slopes as the lesson's own functions (put
+    // together by sph::plain_forces), summed in another order: 1e-12 of the
     // largest value (a pair's P* moves by round-off when its slopes do, and
     // the exact solver's Newton iteration may then stop one step apart,
     // both far below 1e-12 once it has converged).
@@ -148,12 +146,12 @@ TEST_CASE("(8), (12) Godunov form: the fast path equals the reference loop, for 
     for (const sph::Model& model : every_godunov_model(sph::Boundary::fixed)) {
         CAPTURE(describe(model));
         const auto paths = sph::test::run_both_force_paths(disturbed(model), model);
-        REQUIRE(largest(paths.reference.a) > 0.0);
+        REQUIRE(largest(paths.plain.a) > 0.0);
         REQUIRE(paths.da <= 1e-12);
         REQUIRE(paths.de <= 1e-12);
         worst = std::max({worst, paths.da, paths.de});
     }
-    MESSAGE("largest difference between the fast path and the reference: " << worst << " of the largest value");
+    MESSAGE("largest difference between the fast path and the lesson's sums: " << worst << " of the largest value");
 }
 
 TEST_CASE("(8), (12) Godunov form: momentum and energy are conserved pair by pair, to round-off") {
@@ -166,9 +164,9 @@ TEST_CASE("(8), (12) Godunov form: momentum and energy are conserved pair by pai
         CAPTURE(describe(model));
         sph::Particles p = disturbed(model);
         sph::Pairs pairs = sph::find_pairs(p.x, p.h);
-        for (const bool reference : {false, true}) {
-            CAPTURE(reference);
-            if (reference) sph::compute_forces_reference(p, model, p.v);
+        for (const bool plain : {false, true}) {
+            CAPTURE(plain);
+            if (plain) sph::plain_forces(p, model, pairs, p.v);
             else sph::compute_forces(p, model, pairs, p.v);
             const double momentum_scale = (p.m * p.a.abs()).sum();
             const double energy_scale = (p.m * ((p.v * p.a).abs() + p.deps.abs())).sum();
@@ -199,7 +197,7 @@ TEST_CASE("(8) Godunov form: where P and v are the same everywhere, it is lesson
         sph::Particles q = p;
         sph::Pairs pairs = sph::find_pairs(p.x, p.h);
         sph::compute_forces(p, model, pairs, p.v);
-        sph::compute_forces_reference(q, plain, q.v);
+        sph::plain_forces(q, plain, pairs, q.v);
         REQUIRE(largest(q.a) > 0.0);
         CHECK(largest(p.a - q.a) <= 1e-12 * largest(q.a));
         CHECK(largest(p.deps) <= 1e-12 * largest(p.a) * 0.2);
@@ -214,7 +212,7 @@ TEST_CASE("Godunov SPH keeps a uniform moving state uniform, on a ring") {
     model.boundary = sph::Boundary::periodic;
     const sph::GasState gas{0.8, 0.5, 1.7};
     const sph::ShockTube ring{-0.5, 0.5, 0.0, gas, gas};
-    const sph::Run run = sph::run_leapfrog(sph::make_particles(ring, 200, model), model, {0.1});
+    const sph::Run run = sph::run_leapfrog(sph::make_particles(ring, 200, model), model, {0.1}, {}, {}, sph::plain_steps());
     REQUIRE_FALSE(run.stopped);
     REQUIRE(run.steps >= 70);
     for (sph::Index i = run.p.first; i < run.p.last; ++i) {
@@ -244,7 +242,8 @@ TEST_CASE("the runs the book quotes: the worksheet at N = 1000, first and second
     const double e_L = 1000.0 / 0.4, e_R = 0.01 / 0.4;   // P / ((gamma - 1) rho), rho = 1
     const sph::ShockTube strong{-0.5, 0.5, 0.0, {1.0, 0.0, e_L}, {1.0, 0.0, e_R}};
     const sph::Model model = sph::godunov_model();
-    const sph::Run run = sph::run_leapfrog(sph::make_particles(strong, 500, model), model, {0.012});
+    const sph::Run run = sph::run_leapfrog(sph::make_particles(strong, 500, model), model, {0.012}, {}, {},
+                                           sph::plain_steps());
     REQUIRE_FALSE(run.stopped);
     const auto exact_strong = sph::exact_solution(strong, 1.4);
     const double blip = sph::contact_pressure_blip(run.p, exact_strong, run.t, 0.01);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "checks.hpp"
+#include "course/plain_steps.hpp"
 #include "course/worksheet_runs.hpp"
 #include "sph/conserved.hpp"
 #include "sph/errors.hpp"

@@ -1,19 +1,20 @@
 // Lesson 01: the smoothing kernel W(r, h), eq. (10), and what it does to the
-// worksheet's density step.
+// worksheet's density step. The kernel and the interpolant are this lesson's
+// own functions, in kernel.cpp beside this file.
 //
 //   build/bin/lesson01_kernel [FIGURES_DIR]
 //
 // Figures: lesson01_kernel.png (W and dW/dr, with the source's misprint),
 //          lesson01_interpolant.png (the initial density step smoothed by W).
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <tuple>
 #include <vector>
 
-#include "plot/figure.hpp"
-#include "sph/interpolant.hpp"
-#include "sph/kernel.hpp"
 #include "course/lesson_main.hpp"
+#include "lessons/01_kernel/kernel.hpp"
+#include "plot/figure.hpp"
 #include "sph/shock_tube.hpp"
 
 constexpr int N = 200;                                 // coarse, so that the smoothing is visible
@@ -26,8 +27,8 @@ int main(int argc, char** argv) {
         std::vector<double> q, Wh, dWh2, misprint;
         for (int k = 0; k < samples; ++k) {
             q.push_back(-2.5 + 5.0 * k / (samples - 1));
-            Wh.push_back(sph::W(q.back(), 1.0));
-            dWh2.push_back(sph::dW(q.back(), 1.0));
+            Wh.push_back(sph::plain::W(q.back(), 1.0));
+            dWh2.push_back(sph::plain::dW(q.back(), 1.0));
             const double a = std::abs(q.back());   // the source's second branch, (2 - q^3) / 4
             misprint.push_back(a >= 1.0 && a < 2.0 ? 2.0 / 3.0 * 0.25 * (2.0 - a * a * a) : std::nan(""));
         }
@@ -73,8 +74,8 @@ int main(int argc, char** argv) {
         for (int c = 0; c < 3; ++c) {
             const double h = h_over_dx[c] * dx;
             std::vector<double> rho_whole, rho_zoom;
-            for (double x : xs_whole) rho_whole.push_back(sph::interpolate_density(x, x_j, m_j, h));
-            for (double x : xs_zoom) rho_zoom.push_back(sph::interpolate_density(x, x_j, m_j, h));
+            for (double x : xs_whole) rho_whole.push_back(sph::plain::interpolate_density(x, x_j, m_j, h));
+            for (double x : xs_zoom) rho_zoom.push_back(sph::plain::interpolate_density(x, x_j, m_j, h));
             char label[64];
             std::snprintf(label, sizeof label, "Σ m_j W(x − x_j, h), h = %.1f dx", h_over_dx[c]);
             whole.add(plot::line("", xs_whole, rho_whole, colours[c], 2.5f));   // legend: right panel
@@ -84,7 +85,7 @@ int main(int argc, char** argv) {
                 std::vector<double> xs, ratio;
                 for (int k = 0; k < samples; ++k) {
                     xs.push_back(lo + (hi - lo) * k / (samples - 1));
-                    ratio.push_back(sph::interpolate_density(xs.back(), x_j, m_j, h) / ambient);
+                    ratio.push_back(sph::plain::interpolate_density(xs.back(), x_j, m_j, h) / ambient);
                 }
                 // h = 2 dx and 4 dx are both exactly 1: the first drawn wide, under the second.
                 panel->add(plot::line(label, xs, ratio, colours[c], c == 1 ? 7.0f : 2.5f));

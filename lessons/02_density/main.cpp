@@ -1,5 +1,6 @@
 // Lesson 02: summation density, rho_i = sum_j m_j W(x_i - x_j, h), over the
-// neighbours within 2h, and why the ends of the tube need boundary particles.
+// neighbours within 2h (the lesson's own function, density.cpp beside this
+// file), and why the ends of the tube need boundary particles.
 //
 //   build/bin/lesson02_density [FIGURES_DIR]
 //
@@ -9,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "plot/figure.hpp"
+#include "course/lesson_main.hpp"
 #include "io/csv.hpp"
 #include "io/text.hpp"
-#include "sph/density.hpp"
-#include "course/lesson_main.hpp"
-#include "sph/neighbours.hpp"
+#include "lessons/02_density/density.hpp"
+#include "plot/figure.hpp"
 #include "sph/model.hpp"
+#include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
 
 constexpr int N = 1000;              // particles on [-0.5, 0.5]
@@ -33,10 +34,11 @@ int main(int argc, char** argv) {
         const sph::Model held_ends{.h_over_dx = h_over_dx, .boundary = sph::Boundary::fixed};
         sph::Particles bare = sph::make_particles(tube, N, bare_ends);
         sph::Particles held = sph::make_particles(tube, N, held_ends);
-        sph::Pairs pairs = sph::find_pairs(bare.x, bare.h);   // neighbours within 2h
-        sph::summation_density(bare, bare_ends, pairs);
-        pairs = sph::find_pairs(held.x, held.h);
-        sph::summation_density(held, held_ends, pairs);
+        std::vector<sph::Pair> pairs;   // neighbours within 2h, each pair once
+        sph::list_pairs(sph::find_pairs(bare.x, bare.h), bare.x, bare.h, pairs);
+        sph::plain::summation_density(bare, pairs);
+        sph::list_pairs(sph::find_pairs(held.x, held.h), held.x, held.h, pairs);
+        sph::plain::summation_density(held, pairs);
 
         const std::string params = "N=" + std::to_string(N) + sph::printf_string(" h/dx=%g", h_over_dx) + " boundary=fixed t=0";
         const std::vector<double> x = values(held.x, held.first, held.last);

@@ -1,6 +1,8 @@
 // Lesson 03: pressure. The equation of state (6), the sound speed (5), the
 // pressure force (8) and the energy equation (12), without viscosity, moved by
-// the simplest integrator (symplectic Euler, one fixed step).
+// the simplest integrator (symplectic Euler, one fixed step): the lesson's
+// own functions (pressure.cpp beside this file), with lesson 01's kernel and
+// lesson 02's density, put together by src/course/plain_steps.hpp.
 //
 //   build/bin/lesson03_pressure [FIGURES_DIR]
 //
@@ -8,11 +10,12 @@
 // solution at t = 0.2, or at the last good state if the run breaks down.
 #include <cstdio>
 
+#include "course/figures.hpp"
+#include "course/lesson_main.hpp"
+#include "course/plain_steps.hpp"
 #include "plot/figure.hpp"
 #include "sph/errors.hpp"
-#include "course/figures.hpp"
 #include "sph/integrate.hpp"
-#include "course/lesson_main.hpp"
 #include "sph/model.hpp"
 #include "sph/particles.hpp"
 #include "sph/riemann.hpp"
@@ -28,8 +31,9 @@ int main(int argc, char** argv) {
     return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
         const auto& tube = sph::worksheet_tube;
         sph::Particles start = sph::make_particles(tube, N, model);
-        sph::update_density(start, model);                                    // rho, (6), (5)
-        const sph::Run run = sph::run_symplectic_euler(start, model, sph::cfl_time_step(start, model.cfl), t_end);
+        const sph::Steps& steps = sph::plain_steps();   // the lessons' functions
+        sph::update_density(start, model, steps);        // rho, (6), (5)
+        const sph::Run run = sph::run_symplectic_euler(start, model, sph::cfl_time_step(start, model.cfl), t_end, steps);
         const sph::Particles& p = run.p;
 
         // If it stopped early, look closely at the interface, where it failed.

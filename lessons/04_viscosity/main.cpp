@@ -1,5 +1,7 @@
 // Lesson 04: artificial viscosity. Lesson 03's run again, with Monaghan's
-// Pi_ij (alpha = 1, beta = 2, eta^2 = 0.01 h^2) in eqs. (8) and (12).
+// Pi_ij (alpha = 1, beta = 2, eta^2 = 0.01 h^2) in eqs. (8) and (12): the
+// lesson's own function (viscosity.cpp beside this file) with those of
+// lessons 01-03.
 //
 //   build/bin/lesson04_viscosity [FIGURES_DIR]
 //
@@ -7,12 +9,13 @@
 // one breaks down, close to the interface. Bottom: the viscous run at t = 0.2.
 #include <cstdio>
 
+#include "course/figures.hpp"
+#include "course/lesson_main.hpp"
+#include "course/plain_steps.hpp"
 #include "plot/figure.hpp"
 #include "sph/conserved.hpp"
 #include "sph/errors.hpp"
-#include "course/figures.hpp"
 #include "sph/integrate.hpp"
-#include "course/lesson_main.hpp"
 #include "sph/model.hpp"
 #include "sph/particles.hpp"
 #include "sph/riemann.hpp"
@@ -31,16 +34,17 @@ int main(int argc, char** argv) {
         const auto& tube = sph::worksheet_tube;
         const auto exact = sph::exact_solution(tube, viscous.gamma);
         sph::Particles start = sph::make_particles(tube, N, viscous);
-        sph::update_density(start, viscous);
+        const sph::Steps& steps = sph::plain_steps();   // the lessons' functions
+        sph::update_density(start, viscous, steps);
         const double dt = sph::cfl_time_step(start, viscous.cfl);
         const double E0 = sph::total_energy(start, start.v);
 
         // Without viscosity: as far as it gets.
-        const sph::Run broke = sph::run_symplectic_euler(start, unviscous, dt, t_end);
+        const sph::Run broke = sph::run_symplectic_euler(start, unviscous, dt, t_end, steps);
         const sph::Particles& bare = broke.p;
         // With viscosity, to the same moment, then to the end.
-        const sph::Particles early = sph::run_symplectic_euler(start, viscous, dt, broke.t).p;
-        const sph::Run run = sph::run_symplectic_euler(start, viscous, dt, t_end);
+        const sph::Particles early = sph::run_symplectic_euler(start, viscous, dt, broke.t, steps).p;
+        const sph::Run run = sph::run_symplectic_euler(start, viscous, dt, t_end, steps);
         const sph::Particles& p = run.p;
 
         plot::Figure fig(1400, 1680, 2);

@@ -1,6 +1,8 @@
 // Lesson 05: the worksheet's leap-frog, eqs. (4), (7), (9), (11), (13), with
-// the viscosity of lesson 04: the whole solver. It regenerates the worksheet's
-// Figures 2-5 (density at four times) and Figure 6 (the solution at t = 0.2).
+// the viscosity of lesson 04: the whole solver, made of the lessons' own
+// functions (this lesson's in leapfrog.cpp beside this file). It regenerates
+// the worksheet's Figures 2-5 (density at four times) and Figure 6 (the
+// solution at t = 0.2).
 //
 //   build/bin/lesson05_leapfrog [FIGURES_DIR]
 //
@@ -15,13 +17,14 @@
 #include <string>
 #include <vector>
 
+#include "course/figures.hpp"
+#include "course/lesson_main.hpp"
+#include "course/plain_steps.hpp"
 #include "plot/figure.hpp"
 #include "sph/conserved.hpp"
 #include "sph/errors.hpp"
-#include "course/figures.hpp"
 #include "sph/integrate.hpp"
 #include "sph/leapfrog.hpp"
-#include "course/lesson_main.hpp"
 #include "sph/model.hpp"
 #include "sph/particles.hpp"
 #include "sph/riemann.hpp"
@@ -41,7 +44,8 @@ int main(int argc, char** argv) {
         const auto& tube = sph::worksheet_tube;
         const auto exact = sph::exact_solution(tube, model.gamma);
         sph::Particles p = sph::make_particles(tube, N, model);
-        sph::Pairs pairs = sph::update_density(p, model);
+        const sph::Steps& steps = sph::plain_steps();   // the lessons' functions
+        sph::Pairs pairs = sph::update_density(p, model, steps);
         sph::LeapFrog clock;
         const double E0 = sph::total_energy(p, p.v);
         const std::string params = "N=1000 h/dx=2 CFL=0.25 leap-frog, alpha=1 beta=2 eta2=0.01h2, fixed boundary";
@@ -54,7 +58,7 @@ int main(int argc, char** argv) {
         for (int k = 0; k < 4; ++k) {
             const double t_out = figure_times[k];
             const auto started = std::chrono::steady_clock::now();
-            const auto stopped = sph::advance_to(p, model, pairs, clock, t_out, record);
+            const auto stopped = sph::advance_to(p, model, pairs, clock, t_out, record, steps);
             seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
             if (stopped) throw std::runtime_error(*stopped);
             const sph::Array v = sph::velocity_at_time(p, clock);
@@ -115,20 +119,22 @@ int main(int argc, char** argv) {
         long leap_steps = 0;
         {
             sph::Particles q = start;
-            sph::Pairs q_pairs = sph::update_density(q, model);
-            const long steps = long(std::ceil(0.2 / sph::cfl_time_step(q, model.cfl) - 1e-9));
-            for (long n = 1; n <= steps; ++n) {
-                if (const auto why = sph::symplectic_euler_step(q, model, q_pairs, 0.2 / steps)) throw std::runtime_error(*why);
-                t_euler.push_back(0.2 * n / steps);
+            sph::Pairs q_pairs = sph::update_density(q, model, steps);
+            const long n_steps = long(std::ceil(0.2 / sph::cfl_time_step(q, model.cfl) - 1e-9));
+            for (long n = 1; n <= n_steps; ++n) {
+                if (const auto why = sph::symplectic_euler_step(q, model, q_pairs, 0.2 / n_steps, steps))
+                    throw std::runtime_error(*why);
+                t_euler.push_back(0.2 * n / n_steps);
                 drift_euler.push_back((sph::total_energy(q, q.v) - E0) / E0);
             }
         }
         {
             sph::Particles q = start;
-            sph::Pairs q_pairs = sph::update_density(q, model);
+            sph::Pairs q_pairs = sph::update_density(q, model, steps);
             sph::LeapFrog c;
             for (int k = 1; k <= 80; ++k) {
-                if (const auto why = sph::advance_to(q, model, q_pairs, c, 0.2 * k / 80)) throw std::runtime_error(*why);
+                if (const auto why = sph::advance_to(q, model, q_pairs, c, 0.2 * k / 80, {}, steps))
+                    throw std::runtime_error(*why);
                 t_leap.push_back(c.t);
                 drift_leap.push_back((sph::total_energy(q, sph::velocity_at_time(q, c)) - E0) / E0);
             }

@@ -15,6 +15,7 @@
 
 #include "course/figures.hpp"
 #include "course/lesson_main.hpp"
+#include "course/plain_steps.hpp"
 #include "course/worksheet_runs.hpp"
 #include "plot/figure.hpp"
 #include "sph/conserved.hpp"
@@ -51,7 +52,7 @@ int main(int argc, char** argv) {
         conv.x.log = conv.y.log = true;
         std::vector<double> Ns, e_fixed, e_adaptive;
         for (int N : {250, 500, 1000, 2000}) {
-            const auto f = run(false, N), g = run(true, N);
+            const auto f = N == 1000 ? fixed : run(false, N), g = N == 1000 ? adaptive : run(true, N);   // 1000: run above
             Ns.push_back(N);
             e_fixed.push_back(sph::l1_density_error(f.p, exact, f.t, -0.4, 0.4));
             e_adaptive.push_back(sph::l1_density_error(g.p, exact, g.t, -0.4, 0.4));

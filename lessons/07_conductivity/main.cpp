@@ -13,6 +13,7 @@
 
 #include "course/figures.hpp"
 #include "course/lesson_main.hpp"
+#include "course/plain_steps.hpp"
 #include "course/worksheet_runs.hpp"
 #include "plot/figure.hpp"
 #include "sph/errors.hpp"
@@ -23,11 +24,11 @@ int main(int argc, char** argv) {
     return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {
         // Lesson 06's model (src/course/worksheet_runs.hpp), and the same with
         // Price's conductivity.
-        const sph::Model plain = sph::grad_h_model();
-        sph::Model conducting = plain;
+        const sph::Model without = sph::grad_h_model();
+        sph::Model conducting = without;
         conducting.conductivity.alpha_u = 1.0;   // Price's value
-        const auto exact = sph::exact_solution(sph::worksheet_tube, plain.gamma);
-        const sph::Run before = sph::run_worksheet_tube(plain, 1000, sph::Layout::equal_mass);
+        const auto exact = sph::exact_solution(sph::worksheet_tube, without.gamma);
+        const sph::Run before = sph::run_worksheet_tube(without, 1000, sph::Layout::equal_mass);
         const sph::Run after = sph::run_worksheet_tube(conducting, 1000, sph::Layout::equal_mass);
 
         plot::Figure fig(1400, 640, 2);

@@ -14,6 +14,7 @@
 
 #include "course/figures.hpp"
 #include "course/lesson_main.hpp"
+#include "course/plain_steps.hpp"
 #include "course/worksheet_runs.hpp"
 #include "io/text.hpp"
 #include "plot/figure.hpp"

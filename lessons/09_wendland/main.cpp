@@ -15,6 +15,7 @@
 
 #include "course/figures.hpp"
 #include "course/lesson_main.hpp"
+#include "course/plain_steps.hpp"
 #include "course/worksheet_runs.hpp"
 #include "plot/figure.hpp"
 #include "sph/errors.hpp"

@@ -17,6 +17,7 @@
 
 #include "course/figures.hpp"
 #include "course/lesson_main.hpp"
+#include "course/plain_steps.hpp"
 #include "course/worksheet_runs.hpp"
 #include "plot/figure.hpp"
 #include "sph/errors.hpp"
@@ -37,7 +38,8 @@ constexpr double t_strong = 0.012;
 constexpr sph::ShockTube strong_tube{-0.5, 0.5, 0.0, {1.0, 0.0, 1000.0 / 0.4}, {1.0, 0.0, 0.01 / 0.4}};
 
 sph::Run run_strong(const sph::Model& model) {
-    const sph::Run run = sph::run_leapfrog(sph::make_particles(strong_tube, N_strong, model), model, {t_strong});
+    const sph::Run run = sph::run_leapfrog(sph::make_particles(strong_tube, N_strong, model), model, {t_strong}, {}, {},
+                                           sph::plain_steps());
     if (run.stopped) throw std::runtime_error(*run.stopped);
     return run;
 }

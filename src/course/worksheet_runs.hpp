@@ -1,14 +1,11 @@
-// The models the lessons run (sph/model.hpp) and the runs of lessons 06-09
-// on the worksheet's tube, for the lessons that build on an earlier one's
-// and for the tests that check them.
+// The models the lessons run (sph/model.hpp), for the lessons that build on
+// an earlier one's and for the tests that check them. (Their runs of the
+// worksheet's tube: run_worksheet_tube, course/plain_steps.hpp.)
 #pragma once
 
-#include <functional>
 #include <vector>
 
-#include "sph/integrate.hpp"
 #include "sph/model.hpp"
-#include "sph/particles.hpp"
 #include "sph/viscosity.hpp"
 
 namespace sph {
@@ -68,11 +65,5 @@ inline Model godunov_model() {
     m.godunov = {.solver = RiemannSolver::exact, .order = 2};
     return m;
 }
-
-// The worksheet's tube on N particles, evenly spaced (the worksheet's) or of
-// equal mass, with the model, to t = 0.2 by the leap-frog, stopping at the
-// worksheet's figure times on the way (at_output sees each). Throws
-// std::runtime_error with the diagnosis if the flow breaks down.
-Run run_worksheet_tube(const Model& model, int N, Layout layout, const std::function<void(const Run&)>& at_output = {});
 
 }  // namespace sph

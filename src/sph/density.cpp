@@ -5,21 +5,10 @@
 
 namespace sph {
 
-void summation_density_reference(Particles& p, const Model& model) {
-    with_kernel(model.kernel, [&](auto kernel) {
-        using K = decltype(kernel);
-        for (Index i = p.first; i < p.last; ++i) {   // boundary particles keep theirs
-            double rho_i = 0.0;
-            for (Index j = 0; j < p.size(); ++j) rho_i += p.m[j] * K::W(p.x[i] - p.x[j], 1.0 / p.h[i]);
-            p.rho[i] = rho_i;
-        }
-    });
-}
-
 // ---------------------------------------------------------------------------
-// The fast path: the same sums, pair by pair from the neighbour search's
+// The fast path: lesson 02's sums, pair by pair from the neighbour search's
 // ranges, in loops over contiguous arrays that the compiler vectorises. The
-// lesson 02 tests hold it to the reference above.
+// lesson 02 tests hold it to the lesson's plain sum.
 
 namespace {
 

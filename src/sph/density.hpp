@@ -10,13 +10,10 @@
 
 namespace sph {
 
-// The sum as written: every particle j for every particle i. The kernel
-// (model.kernel) is zero beyond 2h, so the far pairs add nothing; O(N^2),
-// and the definition that the fast sum below is tested against.
-void summation_density_reference(Particles& p, const Model& model);
-
-// The same sums over the pairs that the neighbour search found (lesson 02),
-// in loops that vectorise; pairs lends its scratch arrays.
+// The sums over the pairs that the neighbour search found (lesson 02), in
+// loops that vectorise, with the model's kernel; pairs lends its scratch
+// arrays. The lesson's own sum, pair by pair
+// (lessons/02_density/density.cpp), is the definition it is tested against.
 void summation_density(Particles& p, const Model& model, Pairs& pairs);
 
 }  // namespace sph

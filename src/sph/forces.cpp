@@ -13,10 +13,6 @@
 
 namespace sph {
 
-namespace {
-
-// Boundary particles are held fixed: they push, but nothing moves or heats
-// them. Ghosts (reflecting and periodic ends) follow their sources.
 void hold_boundary_particles(Particles& p, const Model& model) {
     p.a.head(p.first).setZero();
     p.deps.head(p.first).setZero();
@@ -25,80 +21,16 @@ void hold_boundary_particles(Particles& p, const Model& model) {
     copy_acceleration_to_ghosts(p, model.boundary);
 }
 
-}  // namespace
-
 // ---------------------------------------------------------------------------
-// The reference: eqs. (8) and (12) pair by pair, as lessons 03-05 and the
-// book write them, with what later lessons add marked where it enters.
-
-void compute_forces_reference(Particles& p, const Model& model, const Array& v_n) {
-    if (model.scheme == Scheme::gsph) {   // lesson 10
-        compute_godunov_forces_reference(p, model, v_n);
-        hold_boundary_particles(p, model);
-        return;
-    }
-    const Index n = p.size();
-    p.a.setZero(n);
-    p.deps.setZero(n);
-    p.div_v.setZero(n);
-    const bool grad_h = model.smoothing == Smoothing::grad_h;          // lesson 06
-    const bool pdv = model.energy == EnergyEquation::pdv;              // the hard cases
-    const bool switched = model.viscosity_switch.on;                   // lesson 08
-    const double alpha_u = model.conductivity.alpha_u;                 // lesson 07
-    with_kernel(model.kernel, [&](auto kernel) {                       // lesson 09
-        using K = decltype(kernel);
-        for (Index i = 0; i < n; ++i) {
-            for (Index j = i + 1; j < n; ++j) {
-                if (!interacting(p.x, p.h, i, j)) continue;   // W and dW vanish beyond 2h
-                const double x_ij = p.x[i] - p.x[j];
-                const double v_ij = v_n[i] - v_n[j];
-                const double h_ij = 0.5 * (p.h[i] + p.h[j]);
-                const double c_ij = 0.5 * (p.c_s[i] + p.c_s[j]);
-                const double rho_ij = 0.5 * (p.rho[i] + p.rho[j]);
-                // The kernel gradient nabla_i W_ij at h_ij; with grad-h each
-                // side takes its own h, and dW_ij is their mean.
-                const double dW_i = grad_h ? K::dW(x_ij, 1.0 / p.h[i]) : K::dW(x_ij, 1.0 / h_ij);
-                const double dW_j = grad_h ? K::dW(x_ij, 1.0 / p.h[j]) : dW_i;
-                const double dW_ij = 0.5 * (dW_i + dW_j);
-                // Each side's pressure term P/rho^2 (Omega = 1 but with grad-h).
-                const double A_i = p.P[i] / (p.Omega[i] * p.rho[i] * p.rho[i]);
-                const double A_j = p.P[j] / (p.Omega[j] * p.rho[j] * p.rho[j]);
-                // Lesson 04's viscosity; with the switch, the pair's own alpha_ij.
-                const Viscosity visc =
-                    switched ? switched_pair(model.viscosity, 0.5 * (p.alpha[i] + p.alpha[j])) : model.viscosity;
-                const double Pi_ij = sph::Pi_ij(visc, x_ij, v_ij, h_ij, c_ij, rho_ij);
-                // What j does to i, and i to j: (P_i/rho_i^2 + P_j/rho_j^2 +
-                // Pi_ij) dW_ij when both sides share dW_ij.
-                const double F_ij = A_i * dW_i + A_j * dW_j + Pi_ij * dW_ij;
-                p.a[i] -= p.m[j] * F_ij;   // (8)
-                p.a[j] += p.m[i] * F_ij;   // (8), dW_ji = -dW_ij
-                // The pair's work, v_ij F_ij, as heat: half each (12), or each
-                // its own P dV and half of the viscous part.
-                const double heat_i = pdv ? (A_i * dW_i + 0.5 * Pi_ij * dW_ij) * v_ij : 0.5 * F_ij * v_ij;
-                const double heat_j = pdv ? (A_j * dW_j + 0.5 * Pi_ij * dW_ij) * v_ij : 0.5 * F_ij * v_ij;
-                // Lesson 07: heat flows from the hotter particle to the colder.
-                const double v_sig = conductivity_signal_speed(p.P[i], p.P[j], rho_ij);
-                const double C_ij = alpha_u * v_sig * (p.eps[i] - p.eps[j]) / rho_ij * std::copysign(1.0, x_ij) * dW_ij;
-                p.deps[i] += p.m[j] * (heat_i + C_ij);   // (12)
-                p.deps[j] += p.m[i] * (heat_j - C_ij);   // (12), v_ji dW_ji = v_ij dW_ij
-                // Lesson 08: the velocity divergence, each side with its own gradient.
-                p.div_v[i] += p.m[j] * v_ij * dW_i;
-                p.div_v[j] += p.m[i] * v_ij * dW_j;
-            }
-        }
-    });
-    p.div_v = -p.div_v / (p.Omega * p.rho);   // div v_i = -1/(Omega_i rho_i) sum_j m_j v_ij dW_ij(h_i)
-    hold_boundary_particles(p, model);
-}
-
-// ---------------------------------------------------------------------------
-// The fast path: the same sums. The pairs come offset by offset from the
-// neighbour search (lesson 02), so each of the loops below runs over
-// contiguous arrays, and the compiler turns it into vector instructions:
-// each range's pair terms are worked out once, then added to i and to j in
-// two loops. What the model switches on or off is a template parameter, so
-// that each combination compiles to its own loop without branches. The
-// lesson 03 tests hold every combination to the reference above.
+// The fast path: the sums of eqs. (8) and (12) as the lessons write them
+// pair by pair (lessons/03_pressure/pressure.cpp and the lessons after it),
+// made otherwise. The pairs come offset by offset from the neighbour search
+// (lesson 02), so each of the loops below runs over contiguous arrays, and
+// the compiler turns it into vector instructions: each range's pair terms
+// are worked out once, then added to i and to j in two loops. What the
+// model switches on or off is a template parameter, so that each
+// combination compiles to its own loop without branches. The lesson 03
+// tests hold every combination to the lessons' plain sums.
 
 namespace {
 
@@ -109,8 +41,8 @@ using Out = double* __restrict;
 
 // The loops vectorise only when the kernel and Pi_ij are inlined into them.
 // GCC stops inlining once a file has grown by a set fraction, and this one
-// holds the reference and 136 versions of the fast loops, so each fast loop
-// says "flatten": inline everything it calls.
+// holds 136 versions of the fast loops, so each fast loop says "flatten":
+// inline everything it calls.
 
 // Lessons 03-05, the worksheet's form: one dW_ij per pair. One range of pairs
 // (i, j = i + k), begin <= i < end, in two plain loops. The first works out

@@ -29,19 +29,19 @@
 
 namespace sph {
 
-// The sums as written, pair by pair (the loop of lessons 03-05 and the book):
-// fills p.a, p.deps and p.div_v; zero a and deps for the boundary particles,
-// which are held fixed. v_n is the velocity at the time of the force: p.v for
-// lesson 03's integrator, the estimate of eq. (9) for lesson 05's leap-frog.
-// It visits every pair (i, j) once, skipping those out of reach, without the
-// neighbour search: slow (N^2 / 2 pairs), and the definition that the fast
-// path below is tested against.
-void compute_forces_reference(Particles& p, const Model& model, const Array& v_n);
-
-// The same sums over the pairs the neighbour search found, in loops that
-// vectorise (src/sph/forces.cpp says how); what the integrators call. pairs
-// lends its scratch arrays. p.div_v is filled when a later lesson's option
-// is on (the switch needs it).
+// The sums over the pairs the neighbour search found, in loops that
+// vectorise (src/sph/forces.cpp says how): fills p.a, p.deps (and p.div_v
+// when a later lesson's option is on: the switch needs it); zero a and deps
+// for the boundary particles, which are held fixed. v_n is the velocity at
+// the time of the force: p.v for lesson 03's integrator, the estimate of eq.
+// (9) for lesson 05's leap-frog. pairs lends its scratch arrays. The plain
+// sums the lessons run, pair by pair (src/course/plain_steps.hpp), are the
+// definition these loops are tested against.
 void compute_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v_n);
+
+// Boundary particles are held fixed: they push, but nothing moves or heats
+// them (a = deps = 0). Ghosts (reflecting and periodic ends) follow their
+// sources. What every force sum does last.
+void hold_boundary_particles(Particles& p, const Model& model);
 
 }  // namespace sph

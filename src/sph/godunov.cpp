@@ -100,28 +100,6 @@ void add_pair_forces(Particles& p, const Model& model, const Array& v, const Slo
 
 }  // namespace
 
-void compute_godunov_forces_reference(Particles& p, const Model& model, const Array& v_n) {
-    const Index n = p.size();
-    const bool grad_h = model.smoothing == Smoothing::grad_h;
-    std::array<Array, 8> sums;
-    std::array<Array, 3> slopes;
-    const SlopeSums s{sums.data(), slopes.data()};
-    zero(s, p);
-    with_kernel(model.kernel, [&](auto kernel) {
-        using K = decltype(kernel);
-        if (model.godunov.order == 2) {   // the slopes first: every pair's needs both sides'
-            for (Index i = 0; i < n; ++i)
-                for (Index j = i + 1; j < n; ++j)
-                    if (interacting(p.x, p.h, i, j)) add_pair_slopes<K>(p, v_n, grad_h, i, j, s);
-            finish_slopes(s);
-        }
-        for (Index i = 0; i < n; ++i)   // the particles are ordered by x: i < j is i left of j
-            for (Index j = i + 1; j < n; ++j)
-                if (interacting(p.x, p.h, i, j)) add_pair_forces<K>(p, model, v_n, s, grad_h, i, j);
-    });
-    p.div_v = -p.div_v / (p.Omega * p.rho);
-}
-
 void compute_godunov_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v_n) {
     const bool grad_h = model.smoothing == Smoothing::grad_h;
     auto& scratch = pairs.scratch;

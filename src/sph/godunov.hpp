@@ -80,13 +80,10 @@ inline Star pair_star(const Godunov& g, double gamma, const Side& l, const Side&
     return star_state(g.solver, gamma, L, R);
 }
 
-// The sums as written, pair by pair over all N^2/2 pairs (the definition
-// the fast path below is tested against): p.a, p.deps and p.div_v, with
-// the slopes found first the same way. What compute_forces_reference calls
-// when the model's scheme is gsph.
-void compute_godunov_forces_reference(Particles& p, const Model& model, const Array& v_n);
-
-// The same over the neighbour search's pairs; what compute_forces calls.
+// The sums of lesson 10 over the neighbour search's pairs: p.a, p.deps and
+// p.div_v, with the slopes found first the same way; what compute_forces
+// calls when the model's scheme is gsph. The lesson's own plain sums
+// (lessons/10_godunov/godunov.cpp) are the definition it is tested against.
 void compute_godunov_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v_n);
 
 }  // namespace sph

@@ -4,19 +4,17 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 
-#include "sph/density.hpp"
-#include "sph/eos.hpp"
-#include "sph/forces.hpp"
 #include "sph/ghosts.hpp"
 #include "sph/parallel.hpp"
 #include "sph/smoothing_length.hpp"
 
 namespace sph {
 
-Pairs update_density(Particles& p, const Model& model) {
+Pairs update_density(Particles& p, const Model& model, const Steps& steps) {
     Pairs pairs;
-    update_density(p, model, pairs);
+    update_density(p, model, pairs, steps);
     return pairs;
 }
 
@@ -24,7 +22,7 @@ Pairs update_density(Particles& p, const Model& model) {
 // step: the fixed point converges fast, because rho depends weakly on h.
 constexpr int adaptive_h_passes = 2;
 
-SmoothingStats update_density(Particles& p, const Model& model, Pairs& pairs) {
+SmoothingStats update_density(Particles& p, const Model& model, Pairs& pairs, const Steps& steps) {
     const Index f = p.first, n = p.real_count();
     const double eta = model.h_over_dx;
     // Lesson 06: h and rho solved together, particle by particle; then the
@@ -34,10 +32,10 @@ SmoothingStats update_density(Particles& p, const Model& model, Pairs& pairs) {
     if (model.smoothing == Smoothing::grad_h) {
         rebuild_ghosts(p, model.boundary);
         find_pairs(p.x, p.h, pairs, model.threads);   // with the h before the solve: its first sums
-        const SmoothingStats work = solve_smoothing_lengths(p, model, pairs);
+        const SmoothingStats work = steps.solve_smoothing_lengths(p, model, pairs);
         rebuild_ghosts(p, model.boundary);
         find_pairs(p.x, p.h, pairs, model.threads);
-        apply_equation_of_state(p, model.gamma);
+        steps.equation_of_state(p, model);
         copy_state_to_ghosts(p, model.boundary);
         return work;
     }
@@ -46,17 +44,15 @@ SmoothingStats update_density(Particles& p, const Model& model, Pairs& pairs) {
     if (model.smoothing == Smoothing::lagged) p.h.segment(f, n) = eta * p.m.segment(f, n) / p.rho.segment(f, n);
     rebuild_ghosts(p, model.boundary);   // reflecting or periodic ends; nothing for the lessons
     find_pairs(p.x, p.h, pairs, model.threads);
-    summation_density(p, model, pairs);
+    steps.summation_density(p, model, pairs);
     // Adaptive h: h = eta m / rho and the density again.
     for (int pass = 0; pass < adaptive_h_passes && model.smoothing == Smoothing::adaptive; ++pass) {
         p.h.segment(f, n) = eta * p.m.segment(f, n) / p.rho.segment(f, n);
         rebuild_ghosts(p, model.boundary);   // ghosts take their sources' new h
         find_pairs(p.x, p.h, pairs, model.threads);
-        summation_density(p, model, pairs);
+        steps.summation_density(p, model, pairs);
     }
-    p.P.resize(p.size());   // no allocation once sized
-    p.c_s.resize(p.size());
-    for_each_piece(0, p.size(), model.threads, [&](Index b, Index e) { apply_equation_of_state(p, model.gamma, b, e); });
+    steps.equation_of_state(p, model);
     copy_state_to_ghosts(p, model.boundary);
     return {};
 }
@@ -118,28 +114,35 @@ std::optional<std::string> breakdown(const Particles& p, int threads) {
     return std::nullopt;
 }
 
-std::optional<std::string> symplectic_euler_step(Particles& p, const Model& model, Pairs& pairs, double dt) {
-    compute_forces(p, model, pairs, p.v);
-    const Index f = p.first, n = p.real_count();
-    p.v.segment(f, n) += dt * p.a.segment(f, n);
-    p.x.segment(f, n) += dt * p.v.segment(f, n);
-    p.eps.segment(f, n) += dt * p.deps.segment(f, n);   // (11)
-    drift_boundary_particles(p, model, dt);
-    if (auto why = breakdown(p)) return why;
-    update_density(p, model, pairs);
-    return breakdown(p);
+std::optional<std::string> symplectic_euler_step(Particles& p, const Model& model, Pairs& pairs, double dt,
+                                                 const Steps& steps) {
+    const Sums sums{
+        .forces = [&](Particles& q, const Array& v_n) { steps.forces(q, model, pairs, v_n); },
+        .density = [&](Particles& q) {
+            drift_boundary_particles(q, model, dt);
+            update_density(q, model, pairs, steps);
+        }};
+    try {
+        steps.symplectic_euler(p, model, dt, sums);
+    } catch (const std::runtime_error& e) {
+        // Particles out of order (breakdown() names them), or no smoothing
+        // length found for one (the solve names it).
+        if (auto why = breakdown(p, model.threads)) return why;
+        return std::string(e.what());
+    }
+    return breakdown(p, model.threads);
 }
 
-Run run_symplectic_euler(const Particles& start, const Model& model, double dt, double t_end) {
-    const long steps = long(std::ceil(t_end / dt - 1e-9));
-    dt = t_end / steps;
+Run run_symplectic_euler(const Particles& start, const Model& model, double dt, double t_end, const Steps& steps) {
+    const long steps_to_take = long(std::ceil(t_end / dt - 1e-9));
+    dt = t_end / steps_to_take;
     Run run;
     run.p = start;
     Particles p = start;
     Pairs pairs = find_pairs(p.x, p.h, model.threads);
     const auto started = std::chrono::steady_clock::now();
-    for (; run.steps < steps; ++run.steps) {
-        if (auto why = symplectic_euler_step(p, model, pairs, dt)) {
+    for (; run.steps < steps_to_take; ++run.steps) {
+        if (auto why = symplectic_euler_step(p, model, pairs, dt, steps)) {
             char when[64];
             std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.6g: ", run.steps + 1, run.t + dt);
             run.stopped = when + *why;

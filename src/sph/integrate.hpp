@@ -7,6 +7,10 @@
 //
 // then rho, P and c_s at the new positions. Lesson 05 replaces it with the
 // worksheet's leap-frog. Both stop cleanly when the flow breaks down.
+//
+// Each function takes the Steps whose sums and updates it runs
+// (sph/steps.hpp): the solver's fast loops unless told otherwise; the lesson
+// programs pass the lessons' plain functions (src/course/plain_steps.hpp).
 #pragma once
 
 #include <optional>
@@ -16,6 +20,7 @@
 #include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
 #include "sph/smoothing_length.hpp"
+#include "sph/steps.hpp"
 
 namespace sph {
 
@@ -23,9 +28,9 @@ namespace sph {
 // finds it (lesson 06 and the hard cases let it follow the density), into
 // pairs (no allocation once sized). Returns the work of lesson 06's solve
 // for h (nothing for the other models).
-SmoothingStats update_density(Particles& p, const Model& model, Pairs& pairs);
+SmoothingStats update_density(Particles& p, const Model& model, Pairs& pairs, const Steps& steps = fast_steps());
 // The same, returning the pairs.
-Pairs update_density(Particles& p, const Model& model);
+Pairs update_density(Particles& p, const Model& model, const Steps& steps = fast_steps());
 
 // Boundary particles keep their state, and so their velocity: they move with
 // it as the undisturbed gas beyond the ends would (at rest in the lessons).
@@ -37,7 +42,8 @@ void drift_boundary_particles(Particles& p, const Model& model, double dt);
 std::optional<std::string> breakdown(const Particles& p, int threads = 1);
 
 // One step; on breakdown returns the diagnosis, and p holds the broken state.
-std::optional<std::string> symplectic_euler_step(Particles& p, const Model& model, Pairs& pairs, double dt);
+std::optional<std::string> symplectic_euler_step(Particles& p, const Model& model, Pairs& pairs, double dt,
+                                                 const Steps& steps = fast_steps());
 
 // What a run ends with.
 struct Run {
@@ -54,7 +60,8 @@ struct Run {
 // until t_end, with dt shortened so that a whole number of steps lands on
 // t_end. If the flow breaks down, the run ends in the last good state and
 // Run::stopped says when and why.
-Run run_symplectic_euler(const Particles& start, const Model& model, double dt, double t_end);
+Run run_symplectic_euler(const Particles& start, const Model& model, double dt, double t_end,
+                         const Steps& steps = fast_steps());
 
 // The largest stable step for sound waves: CFL h / max c_s (eq. (4) without
 // dt_old), over the real particles.

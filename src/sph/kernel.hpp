@@ -1,9 +1,9 @@
-// Lesson 01: the smoothing kernel.
-// Implements worksheet eq. (10), the M4 cubic spline in one dimension, and
-// its derivative. The source prints the second branch as (2 - q^3); that is a
-// typo. It matches the first branch at q = 1, but it is -1/h instead of 0
-// at q = 2, negative beyond q = 1.26, and the kernel would integrate to 1/3:
-// only (2 - q)^3 reaches zero at 2h and integrates to one.
+// Lesson 01: the smoothing kernel, as the solver's fast loops evaluate it.
+// Worksheet eq. (10), the M4 cubic spline in one dimension, and its
+// derivative, in the two-branch form of the worksheet, are lesson 01's own
+// functions (lessons/01_kernel/kernel.cpp), which the lessons run; this is
+// the same function written for the vectorised pair loops (no branches,
+// 1/h given), and lesson 01's tests hold the two equal.
 #pragma once
 
 #include <algorithm>
@@ -38,9 +38,5 @@ struct M4 {
         return 2.0 / 3.0 * std::copysign(1.0, r) * inv_h * inv_h * (-0.75 * a * a + 3.0 * b * b);
     }
 };
-
-// The same with h itself, as eq. (10) is written.
-inline double W(double r, double h) { return M4::W(r, 1.0 / h); }
-inline double dW(double r, double h) { return M4::dW(r, 1.0 / h); }
 
 }  // namespace sph

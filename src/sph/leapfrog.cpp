@@ -7,7 +7,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "sph/forces.hpp"
 #include "sph/integrate.hpp"
 #include "sph/parallel.hpp"
 #include "sph/viscosity_switch.hpp"
@@ -53,28 +52,28 @@ double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double
 }
 
 std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs& pairs, double dt,
-                                         double dt_before, SmoothingStats* h_work) {
-    p.v_n.resize(p.size());   // no allocation once sized
-    for_each_piece(0, p.size(), model.threads, [&](Index b, Index e) {
-        p.v_n.segment(b, e - b) = p.v.segment(b, e - b) + 0.5 * dt * p.a.segment(b, e - b);   // (9)
-    });
+                                         double dt_before, SmoothingStats* h_work, const Steps& steps) {
     const bool trapezoid = model.energy_update == EnergyUpdate::trapezoid && dt_before > 0.0;
     Array& deps_before = pairs.scratch.deps_before;
-    if (trapezoid) deps_before = p.deps;        // d eps/dt of the step before
-    compute_forces(p, model, pairs, p.v_n);     // (8), (12)
-    if (model.viscosity_switch.on) update_viscosity_switch(p, model, dt);
-    for_each_piece(p.first, p.last, model.threads, [&](Index b, Index e) {   // the real particles
-        const Index n = e - b;
-        p.v.segment(b, n) += dt * p.a.segment(b, n);         // (7)
-        p.eps.segment(b, n) += dt * p.deps.segment(b, n);    // (11)
-        if (trapezoid)   // eps^n had the step before's rate for all of that step: now the mean of the two
-            p.eps.segment(b, n) += 0.5 * dt_before * (p.deps.segment(b, n) - deps_before.segment(b, n));
-        p.x.segment(b, n) += dt * p.v.segment(b, n);         // (13)
-    });
-    drift_boundary_particles(p, model, dt);
+    if (trapezoid) deps_before = p.deps;   // d eps/dt of the step before
+    const Sums sums{
+        .forces = [&](Particles& q, const Array& v_n) {
+            steps.forces(q, model, pairs, v_n);   // (8), (12)
+            if (model.viscosity_switch.on) steps.viscosity_switch(q, model, dt);
+        },
+        .density = [&](Particles& q) {
+            // eps^n had the step before's rate for all of that step: now the
+            // mean of the two (the real particles; eq. (11) has just added dt deps^n).
+            if (trapezoid)
+                for_each_piece(q.first, q.last, model.threads, [&](Index b, Index e) {
+                    q.eps.segment(b, e - b) += 0.5 * dt_before * (q.deps.segment(b, e - b) - deps_before.segment(b, e - b));
+                });
+            drift_boundary_particles(q, model, dt);
+            const SmoothingStats work = update_density(q, model, pairs, steps);
+            if (h_work) *h_work += work;
+        }};
     try {
-        const SmoothingStats work = update_density(p, model, pairs);
-        if (h_work) *h_work += work;
+        steps.leapfrog(p, model, dt, sums);
     } catch (const std::runtime_error& e) {
         // Particles out of order (breakdown() names them), or no smoothing
         // length found for one (the solve names it).
@@ -91,7 +90,8 @@ constexpr long snapshot_interval = 32;
 }  // namespace
 
 std::optional<std::string> advance_to(Particles& p, const Model& model, Pairs& pairs, LeapFrog& clock, double t_out,
-                                      const std::function<void(const Particles&, const LeapFrog&)>& after_step) {
+                                      const std::function<void(const Particles&, const LeapFrog&)>& after_step,
+                                      const Steps& steps) {
     Particles last_good = p;
     double t_good = clock.t;
     while (clock.t < t_out) {
@@ -102,7 +102,7 @@ std::optional<std::string> advance_to(Particles& p, const Model& model, Pairs& p
         }
         clock.dt_old = model.time_step == TimeStep::signal
                            ? signal_time_step(p, pairs, p.v, model.cfl)
-                           : worksheet_time_step(p, model.cfl, clock.dt_old, model.threads);
+                           : steps.time_step(p, model, clock.dt_old);   // (4)
         if (!(clock.dt_old > model.dt_min)) {
             char why[160];
             std::snprintf(why, sizeof why, "at t = %.6g the time step fell to %.3g, below its floor %.3g", clock.t,
@@ -111,7 +111,7 @@ std::optional<std::string> advance_to(Particles& p, const Model& model, Pairs& p
         }
         const bool lands = clock.t + clock.dt_old >= t_out;
         const double dt = lands ? t_out - clock.t : clock.dt_old;   // the last step lands on t_out
-        if (auto why = leapfrog_step(p, model, pairs, dt, clock.steps > 0 ? clock.dt_last : 0.0, &clock.h_work)) {
+        if (auto why = leapfrog_step(p, model, pairs, dt, clock.steps > 0 ? clock.dt_last : 0.0, &clock.h_work, steps)) {
             char when[160];
             std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.6g (last good state: t = %.6g): ",
                           clock.steps + 1, clock.t + dt, t_good);
@@ -138,12 +138,12 @@ Array velocity_at_time(const Particles& p, const LeapFrog& clock) {
 
 Run run_leapfrog(const Particles& start, const Model& model, const std::vector<double>& outputs,
                  const std::function<void(const Run&)>& at_output,
-                 const std::function<void(const Particles&, double)>& after_step) {
+                 const std::function<void(const Particles&, double)>& after_step, const Steps& steps) {
     Run run;
     run.p = start;
     Pairs pairs;
     try {
-        update_density(run.p, model, pairs);
+        update_density(run.p, model, pairs, steps);
     } catch (const std::runtime_error& e) {   // the start itself: no smoothing length, particles out of order
         run.stopped = std::string("at t = 0: ") + e.what();
         run.v = run.p.v;
@@ -156,7 +156,7 @@ Run run_leapfrog(const Particles& start, const Model& model, const std::vector<d
     };
     for (double t_out : outputs) {
         const auto started = std::chrono::steady_clock::now();
-        const auto why = advance_to(run.p, model, pairs, clock, t_out, step_seen);
+        const auto why = advance_to(run.p, model, pairs, clock, t_out, step_seen, steps);
         run.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         run.t = clock.t;
         run.steps = clock.steps;

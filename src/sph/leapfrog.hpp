@@ -25,6 +25,7 @@
 #include "sph/model.hpp"
 #include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
+#include "sph/steps.hpp"
 
 namespace sph {
 
@@ -57,8 +58,10 @@ double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double
 // after the forces. dt_before is the step before this one (0 for the first):
 // the trapezoid energy update (Model::energy_update) corrects that step's eps.
 // h_work, if given, adds up lesson 06's solve for h.
+// steps: whose sums and updates (sph/steps.hpp).
 std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs& pairs, double dt,
-                                         double dt_before = 0.0, SmoothingStats* h_work = nullptr);
+                                         double dt_before = 0.0, SmoothingStats* h_work = nullptr,
+                                         const Steps& steps = fast_steps());
 
 // Steps until clock.t == t_out exactly, each step's length from the model
 // (eq. (4) or the signal step). p must have rho, P, c_s up to date. On
@@ -66,7 +69,8 @@ std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs
 // steps earlier), and the diagnosis says when and why. after_step, if given,
 // sees every step (progress, recording).
 std::optional<std::string> advance_to(Particles& p, const Model& model, Pairs& pairs, LeapFrog& clock, double t_out,
-                                      const std::function<void(const Particles&, const LeapFrog&)>& after_step = {});
+                                      const std::function<void(const Particles&, const LeapFrog&)>& after_step = {},
+                                      const Steps& steps = fast_steps());
 
 // The velocity at the current time, v^n ~ v^{n-1/2} + dt/2 a^{n-1}: the one to plot.
 Array velocity_at_time(const Particles& p, const LeapFrog& clock);
@@ -78,6 +82,7 @@ Array velocity_at_time(const Particles& p, const LeapFrog& clock);
 // good state, with Run::stopped saying when and why.
 Run run_leapfrog(const Particles& start, const Model& model, const std::vector<double>& outputs,
                  const std::function<void(const Run&)>& at_output = {},
-                 const std::function<void(const Particles&, double t)>& after_step = {});
+                 const std::function<void(const Particles&, double t)>& after_step = {},
+                 const Steps& steps = fast_steps());
 
 }  // namespace sph

@@ -62,6 +62,7 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs, int threads) {
         count += my_count;
     }, Pairs::block);
     pairs.count = count;
+    ++pairs.generation;
     pairs.k_max = 0;
     pairs.ranges.clear();
     pairs.block_ranges.assign(1, 0);
@@ -77,6 +78,22 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs, int threads) {
                 throw std::runtime_error("particles out of order: x[" + std::to_string(i) + "] = " +
                                          std::to_string(x[i]) + " < x[" + std::to_string(i - 1) +
                                          "] = " + std::to_string(x[i - 1]));
+}
+
+void list_pairs(const Pairs& pairs, const Array& x, const Array& h, std::vector<Pair>& list) {
+    list.clear();
+    for (const auto [k, begin, end] : pairs.ranges)
+        for (Index i = begin; i < end; ++i)
+            if (interacting(x, h, i, i + k)) list.push_back({i, i + k});
+}
+
+const std::vector<Pair>& pair_list(Pairs& pairs, const Array& x, const Array& h) {
+    auto& s = pairs.scratch;
+    if (s.pair_list_generation != pairs.generation) {
+        list_pairs(pairs, x, h, s.pair_list);
+        s.pair_list_generation = pairs.generation;
+    }
+    return s.pair_list;
 }
 
 }  // namespace sph

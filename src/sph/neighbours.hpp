@@ -22,6 +22,12 @@
 
 namespace sph {
 
+// One interacting pair, i < j (so x_i < x_j): what the lessons' plain sums
+// loop over, each pair once, adding to both particles.
+struct Pair {
+    Index i, j;
+};
+
 struct Pairs {
     // The band's width varies along the tube (compressed gas has more
     // neighbours), so it is worked out per block of particles, and the loops
@@ -35,6 +41,7 @@ struct Pairs {
     Index k_max = 0;    // the widest band
     Index count = 0;    // how many pairs interact
     bool one_h = false; // every particle has the same h (the loops then share one kernel value)
+    long generation = 0;   // how many times find_pairs has filled these (so that a list made from them knows when it is old)
 
     // What the loops that use these pairs keep from call to call, so that a
     // step allocates nothing. Per particle:
@@ -54,6 +61,8 @@ struct Pairs {
         Array pair_div_v_j;  // v_ij dW_ij(h_j), j's part of the velocity divergence
         Array pair_v_sig;    // the pair's signal speed
         Array deps_before;   // per particle: d eps/dt of the step before (the trapezoid energy update)
+        std::vector<Pair> pair_list;       // the pairs one by one, for the lessons' plain sums (list_pairs below),
+        long pair_list_generation = -1;    // ... made from the pairs of this generation
     } scratch;
 
     // Calls work(range) for every range, chunk by chunk (32 blocks, 2048
@@ -86,6 +95,14 @@ struct Pairs {
 inline bool interacting(const Array& x, const Array& h, Index i, Index j) {
     return std::abs(x[i] - x[j]) < kernel_support * std::max(h[i], h[j]);
 }
+
+// The interacting pairs of the band `pairs` (found with these x and h), one
+// by one, in the band's order, into `list` (no allocation once sized).
+void list_pairs(const Pairs& pairs, const Array& x, const Array& h, std::vector<Pair>& list);
+
+// The same in pairs.scratch.pair_list, made once for each time find_pairs
+// filled `pairs` (the density sum and the forces of a step share it).
+const std::vector<Pair>& pair_list(Pairs& pairs, const Array& x, const Array& h);
 
 // Throws std::runtime_error naming the first out-of-order particle when x is
 // not sorted (particles that overtook each other: the flow broke down).

@@ -11,6 +11,13 @@ namespace sph {
 
 namespace {
 
+// The density sum at particle i with smoothing length h, and its derivative
+// with respect to h at fixed positions (all particles, real or not, count).
+struct DensityAt {
+    double rho = 0.0;
+    double drho_dh = 0.0;
+};
+
 // The sums over the neighbours of i within 2h, found by walking out from i
 // along the sorted positions in both directions (1D: no search structure).
 template <class K>
@@ -32,13 +39,6 @@ DensityAt density_at(const Particles& p, Index i, double h) {
     return d;
 }
 
-}  // namespace
-
-DensityAt density_at(const Particles& p, Kernel kernel, Index i, double h) {
-    return with_kernel(kernel, [&](auto k) { return density_at<decltype(k)>(p, i, h); });
-}
-
-namespace {
 
 // Newton-Raphson for particle i, from its current h; `first` is the sum at
 // that h where it has been made already (the fast path's pair loops).
@@ -92,14 +92,6 @@ void add_pair_trials(const double* __restrict x, const double* __restrict m, con
 }
 
 }  // namespace
-
-SmoothingStats solve_smoothing_lengths(Particles& p, const Model& model) {
-    SmoothingStats stats;
-    with_kernel(model.kernel, [&](auto kernel) {
-        for (Index i = p.first; i < p.last; ++i) solve_one<decltype(kernel)>(p, i, model.h_over_dx, stats, nullptr);
-    });
-    return stats;
-}
 
 SmoothingStats solve_smoothing_lengths(Particles& p, const Model& model, Pairs& pairs) {
     SmoothingStats stats;

@@ -29,14 +29,6 @@ namespace sph {
 // errors measured (1e-4 and up) and far above round-off.
 constexpr double h_tolerance = 1e-6;
 
-// The density sum at particle i with smoothing length h, and its derivative
-// with respect to h at fixed positions (all particles, real or not, count).
-struct DensityAt {
-    double rho = 0.0;
-    double drho_dh = 0.0;
-};
-DensityAt density_at(const Particles& p, Kernel kernel, Index i, double h);
-
 struct SmoothingStats {
     long sums = 0;         // density sums made, over all particles
     int most_iterations = 0;
@@ -51,17 +43,15 @@ struct SmoothingStats {
 };
 
 // Solves h, rho and Omega of every real particle (eta = model.h_over_dx,
-// with model.kernel), starting from their current h. Boundary particles and
+// with model.kernel), starting from their current h; boundary particles and
 // ghosts keep theirs. Throws std::runtime_error naming the particle if no
-// root is found.
-SmoothingStats solve_smoothing_lengths(Particles& p, const Model& model);
-
-// The same, the fast way: the first sum of every particle, at its current h,
-// in the pair loops of `pairs` (found with those h, so every neighbour
-// within 2h is among them); Newton goes on from there particle by particle
-// only where that sum is not yet within tolerance. The lesson 06 tests hold
-// it to the plain solve above (round-off apart, the sums being made in
-// another order).
+// root is found. The fast way: the first sum of every particle, at its
+// current h, in the pair loops of `pairs` (found with those h, so every
+// neighbour within 2h is among them); Newton goes on from there particle by
+// particle only where that sum is not yet within tolerance. The lesson's own
+// solve, particle by particle (lessons/06_adaptive_h/smoothing_length.cpp),
+// is the definition it is tested against (round-off apart, the sums being
+// made in another order).
 SmoothingStats solve_smoothing_lengths(Particles& p, const Model& model, Pairs& pairs);
 
 }  // namespace sph

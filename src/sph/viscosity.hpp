@@ -1,6 +1,7 @@
 // Lesson 04: Monaghan's artificial viscosity Pi_ij (Monaghan 1992, Annu. Rev.
-// Astron. Astrophys. 30, 543, eq. 4.1), the term of eqs. (8) and (12) that
-// turns the kinetic energy of colliding particles into heat at a shock:
+// Astron. Astrophys. 30, 543, eq. 4.1), as the solver's pair loops take it:
+// the term of eqs. (8) and (12) that turns the kinetic energy of colliding
+// particles into heat at a shock:
 //
 //   mu_ij = h_ij v_ij x_ij / (x_ij^2 + eta^2)
 //   Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij   when v_ij x_ij < 0,
@@ -21,16 +22,12 @@ inline constexpr Viscosity no_viscosity{};
 // The usual choice, and the worksheet's (the source does not state one).
 inline constexpr Viscosity monaghan_viscosity{.alpha = 1.0, .beta = 2.0};
 
-// Pi_ij as written above.
-inline double Pi_ij(const Viscosity& visc, double x_ij, double v_ij, double h_ij, double c_ij, double rho_ij) {
-    if (!(v_ij * x_ij < 0.0)) return 0.0;   // receding, or passing at equal speed: no viscosity
-    const double mu_ij = h_ij * v_ij * x_ij / (x_ij * x_ij + visc.eta2_over_h2 * h_ij * h_ij);
-    return (-visc.alpha * c_ij * mu_ij + visc.beta * mu_ij * mu_ij) / rho_ij;
-}
-
-// The same number with one division instead of two, for the pair loops (a
+// Pi_ij as written above is lesson 04's own function
+// (lessons/04_viscosity/viscosity.cpp), what the lessons run. The pair loops
+// of the solver take the same number with one division instead of two (a
 // division costs several multiplications, and those loops are limited by
-// them). With d = x_ij^2 + eta^2, mu_ij = h_ij vx / d (vx = v_ij x_ij), so
+// them); lesson 04's tests hold the two equal. With d = x_ij^2 + eta^2,
+// mu_ij = h_ij vx / d (vx = v_ij x_ij), so
 //   Pi_ij = mu_ij (-alpha c_ij + beta mu_ij) / rho_ij
 //         = h_ij vx (-alpha c_ij d + beta h_ij vx) / (d^2 rho_ij).
 // Branch-free, so that the loops vectorise.
