@@ -12,7 +12,10 @@
 namespace sph::test {
 
 std::string run_lesson(const std::string& executable, const std::string& lesson) {
-    const std::filesystem::path dir = std::filesystem::path(SPH_TEST_OUTPUT_DIR) / lesson;
+    // A folder of the program's own (lesson05_leapfrog, lesson05_leapfrog_kernel, ...):
+    // the checks of two programs may run at once.
+    const std::filesystem::path dir = std::filesystem::path(SPH_TEST_OUTPUT_DIR) / lesson /
+                                      std::filesystem::path(executable).filename();
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     const std::string command = "MESA_SHADER_CACHE_DISABLE=true '" + executable + "' '" + dir.string() +
@@ -82,7 +85,8 @@ FigureDifference compare_with_expected(const std::string& new_dir, const std::st
 
 void check_lesson_figures(const std::string& executable, const std::string& lesson,
                           const std::vector<std::string>& names) {
-    const std::string dir = run_lesson(executable, lesson);
+    const char* under_test = std::getenv("SPH_LESSON_UNDER_TEST");
+    const std::string dir = run_lesson(under_test && *under_test ? under_test : executable, lesson);
     for (const auto& name : names) {
         const auto d = compare_with_expected(dir, name);
         INFO(name << ": " << 100.0 * d.fraction << " % of pixels differ by more than " << d.tolerance.channel

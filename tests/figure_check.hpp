@@ -1,6 +1,6 @@
 // Checks a lesson's figures against the committed expected figures.
 //
-// The lesson runs into build/test-figures/<lesson>/, and each PNG there is
+// The lesson runs into build/test-figures/<lesson>/<program>/, and each PNG there is
 // compared pixel by pixel with figures/<name> (an animated PNG frame by frame,
 // the worst frame counting). A pixel differs when any of its
 // channels differs by more than a channel tolerance; the check fails when more
@@ -58,6 +58,9 @@ std::string run_lesson(const std::string& executable, const std::string& lesson)
 FigureDifference compare_with_expected(const std::string& new_dir, const std::string& name);
 
 // Runs the lesson and checks each of its figures against the expected one.
+// The environment's SPH_LESSON_UNDER_TEST, if set, names another build of the
+// lesson's program to run in its place (tests/perturbations.cmake: the
+// lesson linked with one of its functions made wrong).
 void check_lesson_figures(const std::string& executable, const std::string& lesson,
                           const std::vector<std::string>& names);
 

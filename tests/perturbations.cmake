@@ -3,14 +3,20 @@
 # only when the chosen checks then fail (label "perturbed"; CI runs them with
 # the rest).
 #
-# A perturbation is a copy of one solver header with one piece of text
-# replaced, put in an include folder that the perturbed targets search before
-# src/. Configuring fails if the text is not found exactly as often as
-# expected, so an edit of the header cannot silently switch a perturbation
-# off.
+# A perturbation changes one number in the function a lesson runs (its own,
+# lessons/NN_topic/*.cpp) and the same number in the solver's fast path
+# (src/sph/*.hpp), so that the plain form and the fast one stay equal and
+# what the lessons print and draw moves. Each change is one piece of text
+# replaced in a copy of the file: a lesson's .cpp is compiled from its copy,
+# a solver header's copy is put in an include folder that the perturbed
+# targets search before src/. Configuring fails if the text is not found
+# exactly as often as expected, so an edit of the file cannot silently
+# switch a perturbation off.
 
-function(sph_perturbation name header from to times)
-  set(original ${CMAKE_SOURCE_DIR}/src/sph/${header})
+# sph_perturbed_copy(name file from to times): writes the changed copy of
+# `file` (relative to the source folder) under build/perturbed/name/.
+function(sph_perturbed_copy name file from to times)
+  set(original ${CMAKE_SOURCE_DIR}/${file})
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${original})
   file(READ ${original} text)
   string(REPLACE "${from}" "${to}" changed "${text}")
@@ -21,12 +27,37 @@ function(sph_perturbation name header from to times)
   string(LENGTH "${from}" each)
   math(EXPR found "(${before} - ${after}) / ${each}")
   if(NOT found EQUAL times)
-    message(FATAL_ERROR "perturbation ${name}: '${from}' occurs ${found} times in src/sph/${header}, expected ${times}")
+    message(FATAL_ERROR "perturbation ${name}: '${from}' occurs ${found} times in ${file}, expected ${times}")
   endif()
-  set(root ${CMAKE_BINARY_DIR}/perturbed/${name})
+  set(copy ${CMAKE_BINARY_DIR}/perturbed/${name}/${file})
+  get_filename_component(folder ${copy} DIRECTORY)
+  file(MAKE_DIRECTORY ${folder})
+  file(WRITE ${copy}.new "${changed}")
+  file(COPY_FILE ${copy}.new ${copy} ONLY_IF_DIFFERENT)
+endfunction()
+
+# sph_perturbation(name  file from to times  [file from to times ...]): the
+# lessons and their tests built against the changed files.
+function(sph_perturbation name)
+  set(changes ${ARGN})
+  set(root ${CMAKE_BINARY_DIR}/perturbed/${name}/src)   # holds sph/HEADER for a changed solver header
   file(MAKE_DIRECTORY ${root}/sph)
-  file(WRITE ${root}/sph/${header}.new "${changed}")
-  file(COPY_FILE ${root}/sph/${header}.new ${root}/sph/${header} ONLY_IF_DIFFERENT)
+  set(changed_sources "")
+  list(LENGTH changes n)
+  math(EXPR last "${n} - 1")
+  foreach(k RANGE 0 ${last} 4)
+    list(SUBLIST changes ${k} 4 change)
+    list(GET change 0 file)
+    list(GET change 1 from)
+    list(GET change 2 to)
+    list(GET change 3 times)
+    sph_perturbed_copy(${name} ${file} "${from}" "${to}" ${times})
+    if(file MATCHES "^lessons/.*\\.cpp$")
+      list(APPEND changed_sources ${file})
+    elseif(NOT file MATCHES "^src/sph/.*\\.hpp$")
+      message(FATAL_ERROR "perturbation ${name}: ${file} is neither a lesson's .cpp nor a solver header")
+    endif()
+  endforeach()
 
   sph_solver_library(sph_solver_${name})
   target_include_directories(sph_solver_${name} BEFORE PUBLIC ${root})
@@ -35,7 +66,16 @@ function(sph_perturbation name header from to times)
   set(targets sph_solver_${name} sph_course_${name} sph_plain_steps_${name})
   set(functions "")
   foreach(number IN LISTS SPH_LESSON_NUMBERS)
-    sph_functions(sph_functions${number}_${name} ${number} sph_solver_${name} ${SPH_LESSON_SOURCES_${number}})
+    set(sources "")
+    foreach(source IN LISTS SPH_LESSON_SOURCES_${number})
+      file(RELATIVE_PATH relative ${CMAKE_SOURCE_DIR} ${source})
+      if(relative IN_LIST changed_sources)
+        list(APPEND sources ${CMAKE_BINARY_DIR}/perturbed/${name}/${relative})
+      else()
+        list(APPEND sources ${source})
+      endif()
+    endforeach()
+    sph_functions(sph_functions${number}_${name} ${number} sph_solver_${name} ${sources})
     list(APPEND functions sph_functions${number}_${name})
   endforeach()
   list(APPEND targets ${functions})
@@ -51,6 +91,43 @@ function(sph_perturbation name header from to times)
   foreach(target IN LISTS targets)
     target_compile_options(${target} PRIVATE -O1)
   endforeach()
+endfunction()
+
+# sph_wrong_function(name number file from to times figure_case): lesson
+# `number`'s program linked with one of its own functions changed (a copy of
+# `file`, one of its lessons/NN_topic/*.cpp, with `from` replaced by `to`),
+# every other function as it is; its figure check, run on that program
+# (tests/figure_check.hpp, SPH_LESSON_UNDER_TEST), must fail: what the
+# lesson's function computes is what its figures show. One object file and
+# one program each.
+function(sph_wrong_function name number file from to times figure_case)
+  sph_perturbed_copy(${name} ${file} "${from}" "${to}" ${times})
+  set(functions "")
+  foreach(n IN LISTS SPH_LESSON_NUMBERS)
+    if(n STREQUAL number)
+      set(sources "")
+      foreach(source IN LISTS SPH_LESSON_SOURCES_${n})
+        file(RELATIVE_PATH relative ${CMAKE_SOURCE_DIR} ${source})
+        if(relative STREQUAL file)
+          list(APPEND sources ${CMAKE_BINARY_DIR}/perturbed/${name}/${relative})
+        else()
+          list(APPEND sources ${source})
+        endif()
+      endforeach()
+      sph_functions(sph_functions${n}_${name} ${n} sph_solver ${sources})
+      target_compile_options(sph_functions${n}_${name} PRIVATE -O1)
+      list(APPEND functions sph_functions${n}_${name})
+    else()
+      list(APPEND functions sph_functions${n})
+    endif()
+  endforeach()
+  set(dir ${SPH_LESSON_DIR_${number}})
+  sph_lesson(lesson${dir}_${name} ${dir} sph_solver sph_course sph_plain_steps ${functions})
+  string(REPLACE "," "\\," filter "${figure_case}")
+  set(test "perturbed ${name}: lesson${number}: ${figure_case}")
+  add_test(NAME "${test}" COMMAND test_lesson${number} "--test-case=${filter}")
+  set_tests_properties("${test}" PROPERTIES LABELS perturbed PASS_REGULAR_EXPRESSION "; diff image: /"
+    ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;SPH_LESSON_UNDER_TEST=$<TARGET_FILE:lesson${dir}_${name}>")
 endfunction()
 
 # sph_must_fail(name number kind case): the test case of lesson `number`, run
@@ -70,17 +147,24 @@ function(sph_must_fail name number kind case)
     LABELS perturbed ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" PASS_REGULAR_EXPRESSION "${expect}")
 endfunction()
 
-# The M4 kernel 1e-3 too large (W and its gradient).
-sph_perturbation(kernel kernel.hpp "return 2.0 / 3.0 *" "return 1.001 * 2.0 / 3.0 *" 2)
-# The linear viscosity term 10 % too strong, in the pair loops' Pi_ij (as if alpha were 1.1).
-sph_perturbation(viscosity viscosity.hpp "(-visc.alpha * c_ij * d" "(-1.1 * visc.alpha * c_ij * d" 1)
+# The M4 kernel 1e-3 too large (W and its gradient), as the lessons run it
+# and in the solver's pair loops.
+sph_perturbation(kernel
+  lessons/01_kernel/kernel.cpp "return 2.0 / (3.0 * h" "return 1.001 * 2.0 / (3.0 * h" 4
+  src/sph/kernel.hpp "return 2.0 / 3.0 *" "return 1.001 * 2.0 / 3.0 *" 2)
+# The linear viscosity term 10 % too strong (as if alpha were 1.1), in the
+# lessons' Pi_ij and in the pair loops'.
+sph_perturbation(viscosity
+  lessons/04_viscosity/viscosity.cpp "(-visc.alpha * c_ij * mu_ij" "(-1.1 * visc.alpha * c_ij * mu_ij" 1
+  src/sph/viscosity.hpp "(-visc.alpha * c_ij * d" "(-1.1 * visc.alpha * c_ij * d" 1)
 
 # What each perturbation breaks: in every lesson at least one check of its
 # numbers and its figure check (the kernel), and in every lesson with
 # viscosity its numbers (the viscosity; lesson 09's figure, two runs at h/dx
 # 1 and 3, moves too little). The lessons' other checks (the Riemann solver,
 # the neighbour search, breakdown diagnoses, ...) do not involve what is
-# changed, and pass.
+# changed, and pass; so do the checks that hold the fast path to the
+# lessons' functions, both being changed alike.
 set(figure_case "figures match the committed expected figures")
 foreach(number 01 02 03 04 05)
   sph_must_fail(kernel ${number} figure "${figure_case}")
@@ -106,8 +190,7 @@ sph_must_fail(kernel 09 number "lattice bias: M4 exact at whole h/dx, Wendland C
 sph_must_fail(kernel 09 number "runs with Wendland C2 at h = 3 m/rho and M4 at h = m/rho: the errors the book quotes")
 sph_must_fail(kernel 10 number "the runs the book quotes: the worksheet at N = 1000, first and second order, and the strong shock")
 
-sph_must_fail(viscosity 03 number "(8), (12) every fast force path equals the reference loop, for every combination of the model's switches")
-sph_must_fail(viscosity 04 number "Pi_ij with one division (the pair loops') is Pi_ij as written")
+sph_must_fail(viscosity 04 number "Pi_ij is zero for receding pairs and positive for approaching ones")
 sph_must_fail(viscosity 04 number "the numbers the book quotes: L1 = 7.00e-3 at t = 0.2, energy drift 1.06e-3")
 sph_must_fail(viscosity 05 number "L1 density error on [-0.4, 0.4] at each figure time")
 sph_must_fail(viscosity 06 number "the book's table: L1 at t = 0.2 for N = 250 ... 2000, fixed h and grad-h")
@@ -121,3 +204,23 @@ sph_must_fail(viscosity 05 figure "${figure_case}")
 foreach(number 06 07 08)
   sph_must_fail(viscosity ${number} figure "lesson ${number}'s figure matches the expected one")
 endforeach()
+
+# Each lesson's own function, made wrong by one number, changes what that
+# lesson draws (lesson 01's kernel and lesson 04's Pi_ij: the perturbations
+# above).
+sph_wrong_function(density_sum 02 lessons/02_density/density.cpp
+  "p.rho[i] += p.m[j] * W(x_ij, p.h[i]);" "p.rho[i] += 1.01 * p.m[j] * W(x_ij, p.h[i]);" 1 "${figure_case}")
+sph_wrong_function(pair_force 03 lessons/03_pressure/pressure.cpp
+  "const double F_ij = (" "const double F_ij = 1.1 * (" 1 "${figure_case}")
+sph_wrong_function(leapfrog_step 05 lessons/05_leapfrog/leapfrog.cpp
+  "cfl * p.h[i] / p.c_s[i]" "1.1 * cfl * p.h[i] / p.c_s[i]" 1 "${figure_case}")
+sph_wrong_function(grad_h_force 06 lessons/06_adaptive_h/smoothing_length.cpp
+  "const double A_i = p.P[i] /" "const double A_i = 1.01 * p.P[i] /" 1 "lesson 06's figure matches the expected one")
+sph_wrong_function(conduction 07 lessons/07_conductivity/conductivity.cpp
+  "const double C_ij = alpha_u *" "const double C_ij = 2.0 * alpha_u *" 1 "lesson 07's figure matches the expected one")
+sph_wrong_function(switch_decay 08 lessons/08_viscosity_switch/viscosity_switch.cpp
+  "const double inv_tau = sigma *" "const double inv_tau = 2.0 * sigma *" 1 "lesson 08's figure matches the expected one")
+sph_wrong_function(wendland 09 lessons/09_wendland/wendland.cpp
+  "return 5.0 / (8.0 * h)" "return 1.01 * 5.0 / (8.0 * h)" 1 "lesson 09's figure matches the expected one")
+sph_wrong_function(godunov_pair 10 lessons/10_godunov/godunov.cpp
+  "const double F_ij = star.p * G_ij;" "const double F_ij = 1.01 * star.p * G_ij;" 1 "lesson 10's figure matches the expected one")
