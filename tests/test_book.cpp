@@ -14,6 +14,8 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cctype>
+#include <filesystem>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -243,7 +245,7 @@ std::vector<std::vector<std::string>> table_rows(const std::string& text) {
 // The numbers written in a cell, as written ("−0.9" with the book's minus
 // sign read as "-0.9").
 std::vector<std::string> numbers_in(std::string cell) {
-    for (std::size_t at; (at = cell.find("\u2212")) != std::string::npos;) cell.replace(at, 3, "-");
+    cell = std::regex_replace(cell, std::regex("\u2212"), "-");   // (not string::replace: GCC 12 warns falsely, -Wrestrict)
     std::vector<std::string> out;
     const std::regex number(R"([-+]?[0-9]+(\.[0-9]+)?(e[-+]?[0-9]+)?)");
     for (auto it = std::sregex_iterator(cell.begin(), cell.end(), number); it != std::sregex_iterator(); ++it)
@@ -330,6 +332,65 @@ TEST_CASE("README: the speed section quotes the committed report (sph bench --ou
         CHECK_MESSAGE(readme.find(quoted) != std::string::npos, "the README no longer says: " << quoted);
         CHECK_MESSAGE(report.find(printed) != std::string::npos, "the report does not say: " << printed);
     }
+}
+
+TEST_CASE("the book's code is the code: every quoted block is in the file it names, whitespace aside") {
+    // Each fenced code block of the book in C++ says on its opening line
+    // which file it quotes (```cpp lessons/03_pressure/pressure.cpp); its
+    // text, with every run of whitespace made one space, must appear in that
+    // file, so treated. An edit of the code that the book does not follow
+    // fails here, and so does a C++ block that names no file.
+    const auto squeeze = [](const std::string& text) {
+        std::string out;
+        for (const char c : text) {
+            if (std::isspace(static_cast<unsigned char>(c))) {
+                if (!out.empty() && out.back() != ' ') out += ' ';
+            } else {
+                out += c;
+            }
+        }
+        while (!out.empty() && out.back() == ' ') out.pop_back();
+        return out;
+    };
+    int blocks = 0;
+    std::vector<fs::path> pages{fs::path(SPH_SOURCE_DIR) / "README.md"};
+    for (const auto& entry : fs::directory_iterator(fs::path(SPH_SOURCE_DIR) / "worksheet"))
+        if (entry.path().extension() == ".md") pages.push_back(entry.path());
+    for (const auto& page : pages) {
+        std::istringstream in(slurp(page));
+        std::string line, quoted, file;
+        bool inside = false, cpp = false;
+        int opened = 0, number = 0;
+        while (std::getline(in, line)) {
+            ++number;
+            if (line.rfind("```", 0) != 0) {
+                if (inside) quoted += line + "\n";
+                continue;
+            }
+            if (!inside) {   // an opening fence: ```LANG [FILE]
+                std::istringstream info(line.substr(3));
+                std::string language;
+                info >> language >> file;
+                cpp = language == "cpp";
+                inside = true;
+                opened = number;
+                quoted.clear();
+                continue;
+            }
+            inside = false;
+            if (!cpp) continue;
+            INFO(page.filename().string() << ":" << opened << " quotes " << (file.empty() ? "(no file named)" : file));
+            ++blocks;
+            REQUIRE_MESSAGE(!file.empty(), "a C++ block must name the file it quotes");
+            const fs::path source = fs::path(SPH_SOURCE_DIR) / file;
+            REQUIRE_MESSAGE(fs::exists(source), "no such file");
+            CHECK_MESSAGE(squeeze(slurp(source)).find(squeeze(quoted)) != std::string::npos,
+                          "not in the file, as quoted:\n" << quoted);
+        }
+        CHECK_MESSAGE(!inside, page.filename().string() << ": a code block is not closed");
+    }
+    MESSAGE(blocks << " quoted blocks checked");
+    CHECK(blocks >= 8);   // lessons 01-07 and 10 quote their functions, lesson 06 its model
 }
 
 }  // TEST_SUITE
