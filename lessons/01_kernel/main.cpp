@@ -6,10 +6,10 @@
 //
 // Figures: lesson01_kernel.png (W and dW/dr, with the source's misprint),
 //          lesson01_interpolant.png (the initial density step smoothed by W).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include "course/lesson_main.hpp"
@@ -53,6 +53,11 @@ int main(int argc, char** argv) {
             rho_j.push_back(tube.state_at(x).rho);                  // (1)
             m_j.push_back(rho_j.back() * dx);                        // (3)
         }
+        const auto label = [](double h_over_dx) {
+            char text[64];
+            std::snprintf(text, sizeof text, "Σ m_j W(x − x_j, h), h = %.1f dx", h_over_dx);
+            return std::string(text);
+        };
         plot::Figure smooth(1400, 1160, 2);
         smooth.metadata = {{"Lesson", "01"}, {"N", std::to_string(N)}, {"h/dx", "1.2 2 4"}};
         auto& whole = smooth.add_panel("The whole tube", "x", "ρ");
@@ -71,29 +76,52 @@ int main(int argc, char** argv) {
         }
         whole.add(plot::line("", xs_whole, step_whole, plot::black, 2.0f));
         zoom.add(plot::line("exact step", xs_zoom, step_zoom, plot::black, 2.0f));
+        std::vector<double> plateau_x[2];   // the left and the right plateau
+        std::vector<std::vector<double>> plateau[2];   // rho / ambient there, for each h
         for (int c = 0; c < 3; ++c) {
             const double h = h_over_dx[c] * dx;
             std::vector<double> rho_whole, rho_zoom;
             for (double x : xs_whole) rho_whole.push_back(sph::plain::interpolate_density(x, x_j, m_j, h));
             for (double x : xs_zoom) rho_zoom.push_back(sph::plain::interpolate_density(x, x_j, m_j, h));
-            char label[64];
-            std::snprintf(label, sizeof label, "Σ m_j W(x − x_j, h), h = %.1f dx", h_over_dx[c]);
             whole.add(plot::line("", xs_whole, rho_whole, colours[c], 2.5f));   // legend: right panel
-            zoom.add(plot::line(label, xs_zoom, rho_zoom, colours[c], 2.5f));
-            for (const auto& [panel, lo, hi, ambient] : {std::tuple{&left, -0.3, -0.2, tube.left.rho},
-                                                   std::tuple{&right, 0.2, 0.3, tube.right.rho}}) {
+            zoom.add(plot::line(label(h_over_dx[c]), xs_zoom, rho_zoom, colours[c], 2.5f));
+            for (int side = 0; side < 2; ++side) {
+                const double lo = side == 0 ? -0.3 : 0.2, ambient = side == 0 ? tube.left.rho : tube.right.rho;
                 std::vector<double> xs, ratio;
                 for (int k = 0; k < samples; ++k) {
-                    xs.push_back(lo + (hi - lo) * k / (samples - 1));
+                    xs.push_back(lo + 0.1 * k / (samples - 1));
                     ratio.push_back(sph::plain::interpolate_density(xs.back(), x_j, m_j, h) / ambient);
                 }
-                // h = 2 dx and 4 dx are both exactly 1: the first drawn wide, under the second.
-                panel->add(plot::line(label, xs, ratio, colours[c], c == 1 ? 7.0f : 2.5f));
+                plateau_x[side] = xs;
+                plateau[side].push_back(ratio);
             }
         }
+        // Two smoothing lengths may give the same curve (2 dx and 4 dx both
+        // give exactly 1): a curve that a later one repeats is drawn wider,
+        // under it, so that none hides another. The range comes from the
+        // curves (whatever h/dx the lesson is given), with room below them
+        // for the legend.
+        double ratio_lo = 1.0, ratio_hi = 1.0;
+        for (int side = 0; side < 2; ++side) {
+            auto& panel = side == 0 ? left : right;
+            for (int c = 0; c < 3; ++c) {
+                const auto& ratio = plateau[side][std::size_t(c)];
+                int repeated = 0;
+                for (int later = c + 1; later < 3; ++later) {
+                    const auto& other = plateau[side][std::size_t(later)];
+                    double apart = 0.0;
+                    for (std::size_t k = 0; k < ratio.size(); ++k) apart = std::max(apart, std::abs(other[k] - ratio[k]));
+                    repeated += apart < 1e-5;   // 1e-5: under a tenth of a pixel on this panel's scale
+                }
+                panel.add(plot::line(label(h_over_dx[c]), plateau_x[side], ratio, colours[c], 2.5f + 4.5f * float(repeated)));
+                ratio_lo = std::min(ratio_lo, *std::min_element(ratio.begin(), ratio.end()));
+                ratio_hi = std::max(ratio_hi, *std::max_element(ratio.begin(), ratio.end()));
+            }
+        }
+        const double span = std::max(ratio_hi - ratio_lo, 1e-3);
         for (auto* panel : {&left, &right}) {
-            panel->y.min = 0.997;
-            panel->y.max = 1.004;
+            panel->y.min = ratio_lo - 1.2 * span;
+            panel->y.max = ratio_hi + 0.3 * span;
             panel->legend = plot::Corner::bottom_right;
         }
         std::vector<double> x_zoom_particles, rho_zoom_particles;

@@ -63,25 +63,41 @@ int main(int argc, char** argv) {
             panel.series[1].size = 7.0f;
             panel.legend = k == 0 ? plot::Corner::top_right : plot::Corner::top_left;
         }
-        std::snprintf(when, sizeof when, "t = %.3f", run.t);
+        // The viscous run to t = 0.2; if it too breaks down (try beta = 0),
+        // its last good state, close to the interface where it failed, as
+        // lesson 03 draws its own.
+        const bool whole = !run.stopped;
+        const double x_lo = whole ? -0.5 : -0.03, x_hi = whole ? 0.5 : 0.03;
+        std::snprintf(when, sizeof when, whole ? "t = %.3f" : "t = %.4f (last good)", run.t);
         auto& rho = sph::add_solution_panel(fig, std::string("With Π_ij: density at ") + when, sph::Quantity::rho, p,
-                                            p.v, exact, run.t, -0.5, 0.5);
+                                            p.v, exact, run.t, x_lo, x_hi);
         rho.y.min = 0.0;
         rho.y.max = 1.15;
         auto& v = sph::add_solution_panel(fig, std::string("With Π_ij: velocity at ") + when, sph::Quantity::v, p, p.v,
-                                          exact, run.t, -0.5, 0.5);
+                                          exact, run.t, x_lo, x_hi);
         v.legend = plot::Corner::top_left;
         // The pressure: level across the contact in the exact solution, with
         // a blip there in SPH's (the density is smoothed, the energy not).
         auto& P = sph::add_solution_panel(fig, std::string("With Π_ij: pressure at ") + when, sph::Quantity::P, p, p.v,
-                                          exact, run.t, -0.5, 0.5);
+                                          exact, run.t, x_lo, x_hi);
         P.legend = plot::Corner::bottom_left;
-        auto& blip = sph::add_solution_panel(fig, "… and around the contact (x ≈ 0.135)", sph::Quantity::P, p, p.v, exact,
-                                             run.t, 0.05, 0.25);
-        blip.series[1].size = 7.0f;
-        blip.y.min = 0.35;
-        blip.y.max = 0.48;
-        blip.legend = plot::Corner::bottom_left;
+        if (whole) {
+            auto& blip = sph::add_solution_panel(fig, "… and around the contact (x ≈ 0.135)", sph::Quantity::P, p, p.v,
+                                                 exact, run.t, 0.05, 0.25);
+            blip.series[1].size = 7.0f;
+            blip.y.min = 0.35;
+            blip.y.max = 0.48;
+            blip.legend = plot::Corner::bottom_left;
+        } else {   // what broke, in words, and the energy there
+            char title[128];
+            std::snprintf(title, sizeof title, "With this Π_ij the run broke down too, after t = %.4f (the lesson prints why)",
+                          run.t);
+            fig.title = title;
+            auto& why = sph::add_solution_panel(fig, std::string("With Π_ij: ε at ") + when, sph::Quantity::eps, p, p.v,
+                                                exact, run.t, x_lo, x_hi);
+            why.legend = plot::Corner::bottom_left;
+            for (auto* panel : {&rho, &v, &P, &why}) panel->series.back().size = 7.0f;   // few particles in view
+        }
         plot::save_png(fig, figures / "lesson04_viscosity.png");
 
         std::printf("lesson04: N = %d, %ld steps to t = %.4f with viscosity%s%s; L1(rho) on [-0.4, 0.4] = %.4g; "
