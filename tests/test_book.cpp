@@ -17,6 +17,7 @@
 #include <cctype>
 #include <filesystem>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <regex>
@@ -221,6 +222,42 @@ TEST_CASE("lesson 10: its tables") {
     quotes.push_back({"09_wendland.md", "stays within 0.60 % of p*", "0.60",
                       R"(worksheet_accurate +L1 [0-9.e-]+, blip ([0-9.]+) %)"});
     check_quotes("lesson10_godunov", quotes);
+}
+
+TEST_CASE("lesson 10: the strong shock's density spike, from the run's CSV") {
+    // The book's command writes the run of lesson 10's table as a CSV; the
+    // spike is the densest particle, the plateau the mean over 0.240 <= x <=
+    // 0.245 (between the spike and the shock at 0.2817), the coldest ε the
+    // least within 0.003 of the exact contact.
+    const std::string book = slurp(fs::path(SPH_SOURCE_DIR) / "worksheet" / "10_godunov.md");
+    const std::string command = "sph run strong_shock --n 500 --set 'domain=[-0.5, 0.5]' --set 'physics={scheme=\"gsph\", "
+                                "smoothing=\"adaptive\", h_over_dx=1.0, cfl=0.15, timestep=\"signal\"}' --csv strong.csv";
+    const auto squeeze = [](std::string t) { return std::regex_replace(t, std::regex(R"(\s+)"), " "); };
+    CHECK_MESSAGE(squeeze(book).find(squeeze("`build/bin/" + command + "`")) != std::string::npos,
+                  "the book no longer gives the command");
+    run(command);
+    std::istringstream csv(slurp(sph::test::work_dir() / "strong.csv"));
+    std::string line;
+    std::getline(csv, line);
+    REQUIRE(line.rfind("x,rho,v,eps,P,", 0) == 0);
+    double peak_x = 0, peak_rho = 0, peak_P = 0, coldest = 1e300, sum_rho = 0, sum_eps = 0, sum_P = 0;
+    int plateau = 0;
+    while (std::getline(csv, line)) {
+        double x, rho, v, eps, P;
+        REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf", &x, &rho, &v, &eps, &P) == 5);
+        if (rho > peak_rho) { peak_rho = rho; peak_x = x; peak_P = P; }
+        if (std::abs(x - 0.2355) <= 0.003) coldest = std::min(coldest, eps);
+        if (x >= 0.240 && x <= 0.245) { sum_rho += rho; sum_eps += eps; sum_P += P; ++plateau; }
+    }
+    REQUIRE(plateau > 5);
+    const std::pair<const char*, double> quoted[] = {
+        {"0.2372", peak_x}, {"6.71", peak_rho}, {"5.97", sum_rho / plateau}, {"166", coldest},
+        {"193", sum_eps / plateau}, {"449", peak_P}, {"461", sum_P / plateau}};
+    for (const auto& [number, got] : quoted) {
+        INFO("quoted " << number << ", the CSV gives " << got);
+        CHECK(book.find(number) != std::string::npos);
+        CHECK(std::abs(got - std::stod(number)) <= half_unit(number) * (1 + 1e-9));
+    }
 }
 
 // The cells of a Markdown table's rows (those that start with "| "), trimmed.
