@@ -55,9 +55,9 @@ set(SPH_FUZZ_CASES 10000 CACHE STRING "Cases of the fuzz test")
 set(SPH_FUZZ_MAX_STEPS 100 CACHE STRING "The fuzz test's step limit for each run")
 
 # Suites beyond the lessons: tests/test_topic.cpp -> test_topic, label topic
-# (scenes: the presets and the stability contract; cli: the sph command;
-# hostile: bad input and faults; fuzz: mutated input; book: the book's quoted
-# numbers against what its commands print).
+# (plot: the figure renderer; scenes: the presets and the stability contract;
+# cli: the sph command; hostile: bad input and faults; fuzz: mutated input;
+# book: the book's quoted numbers and code against its commands and files).
 file(GLOB other_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS test_[a-z]*.cpp)
 list(REMOVE_ITEM other_sources test_main.cpp)   # doctest's main, in test_support
 list(SORT other_sources)
@@ -65,6 +65,7 @@ foreach(source IN LISTS other_sources)
   string(REGEX REPLACE "^test_([a-z_]+)\\.cpp$" "\\1" topic ${source})
   add_executable(test_${topic} ${source})
   target_link_libraries(test_${topic} PRIVATE test_support sph_scene sph_course sph_plain_steps ${SPH_FUNCTIONS})
+  target_compile_definitions(test_${topic} PRIVATE SPH_APNGDIS="${SPH_APNGDIS}")
   if(topic STREQUAL "fuzz")
     # It runs the command in forked children of one process; with every
     # symbol bound at start-up, they need not each look up the same ones.
