@@ -180,6 +180,44 @@ file(GLOB SPH_LESSON_DIRS RELATIVE ${CMAKE_SOURCE_DIR}/lessons CONFIGURE_DEPENDS
 list(TRANSFORM SPH_LESSON_DIRS REPLACE "/main.cpp$" "")
 list(SORT SPH_LESSON_DIRS)
 
+# sph_changed_copy(copy file from to times [from to times ...]): writes
+# `copy`, the text of `file` (relative to the source folder) with each
+# `from` replaced by its `to`; configuring fails unless each `from` occurs
+# exactly `times` times, so that an edit of the file cannot silently switch
+# a change off. (The perturbed copies of tests/perturbations.cmake and the
+# learner's catalogued mistakes, tests/learner/catalogue.cmake.) The changes
+# travel as a CMake list, which a semicolon would split: write one as @SEMI@.
+function(sph_changed_copy copy file)
+  set(original ${CMAKE_SOURCE_DIR}/${file})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${original})
+  file(READ ${original} text)
+  set(changes "${ARGN}")   # quoted: a change to nothing ("") is an empty element, kept
+  list(LENGTH changes n)
+  math(EXPR last "${n} - 1")
+  foreach(k RANGE 0 ${last} 3)
+    list(SUBLIST changes ${k} 3 change)
+    list(GET change 0 from)
+    list(GET change 1 to)
+    list(GET change 2 times)
+    string(REPLACE "@SEMI@" ";" from "${from}")
+    string(REPLACE "@SEMI@" ";" to "${to}")
+    # How often `from` occurs: the length it removes, over its length.
+    string(LENGTH "${text}" before)
+    string(REPLACE "${from}" "" without "${text}")
+    string(LENGTH "${without}" after)
+    string(LENGTH "${from}" each)
+    math(EXPR found "(${before} - ${after}) / ${each}")
+    if(NOT found EQUAL times)
+      message(FATAL_ERROR "${copy}: '${from}' occurs ${found} times in ${file}, expected ${times}")
+    endif()
+    string(REPLACE "${from}" "${to}" text "${text}")
+  endforeach()
+  get_filename_component(folder ${copy} DIRECTORY)
+  file(MAKE_DIRECTORY ${folder})
+  file(WRITE ${copy}.new "${text}")
+  file(COPY_FILE ${copy}.new ${copy} ONLY_IF_DIFFERENT)
+endfunction()
+
 # The lessons' own functions: beside each lesson's main.cpp, the plain
 # function of each equation it teaches (lessons/NN_topic/*.cpp, declared in
 # the .hpp beside it), what the lesson programs run. Each lesson's headers
@@ -297,6 +335,10 @@ endforeach()
 add_dependencies(figures sph_command)
 
 include(CTest)
+# The learner's track: their own build (SPH_LEARNER_FROM), and the tests of
+# the track itself (SPH_LEARNER_TESTS; tests/learner/learner.cmake).
+option(SPH_LEARNER_TESTS "Build the tests of the learner's track (the mistake catalogue, the variants, the skeletons)" ON)
+include(tests/learner/learner.cmake)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

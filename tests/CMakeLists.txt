@@ -3,9 +3,12 @@
 find_package(doctest REQUIRED)
 include(doctest)
 
-# The doctest main and the figure comparison (plotting only).
+# The doctest main and the figure checks (plotting only); the comparison
+# itself without doctest, which the learner's command uses too.
+add_library(figure_compare STATIC figure_compare.cpp)
+target_link_libraries(figure_compare PUBLIC sph_plot)
 add_library(test_support STATIC test_main.cpp figure_check.cpp)
-target_link_libraries(test_support PUBLIC sph_plot doctest::doctest)
+target_link_libraries(test_support PUBLIC figure_compare doctest::doctest)
 target_compile_definitions(test_support PUBLIC
   SPH_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-figures" SPH_FIGURES_DIR="${SPH_FIGURES_DIR}"
   SPH_OUTPUT_DIR="${SPH_OUTPUT_DIR}" SPH_BENCH_DIR="${SPH_BENCH_DIR}")

@@ -9,31 +9,13 @@
 # what the lessons print and draw moves. Each change is one piece of text
 # replaced in a copy of the file: a lesson's .cpp is compiled from its copy,
 # a solver header's copy is put in an include folder that the perturbed
-# targets search before src/. Configuring fails if the text is not found
-# exactly as often as expected, so an edit of the file cannot silently
-# switch a perturbation off.
+# targets search before src/ (sph_changed_copy, CMakeLists.txt: configuring
+# fails if the text is not found exactly as often as expected).
 
-# sph_perturbed_copy(name file from to times): writes the changed copy of
-# `file` (relative to the source folder) under build/perturbed/name/.
+# sph_perturbed_copy(name file from to times): the changed copy of `file`
+# under build/perturbed/name/.
 function(sph_perturbed_copy name file from to times)
-  set(original ${CMAKE_SOURCE_DIR}/${file})
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${original})
-  file(READ ${original} text)
-  string(REPLACE "${from}" "${to}" changed "${text}")
-  # How often `from` occurs: the length it removes, over its length.
-  string(LENGTH "${text}" before)
-  string(REPLACE "${from}" "" without "${text}")
-  string(LENGTH "${without}" after)
-  string(LENGTH "${from}" each)
-  math(EXPR found "(${before} - ${after}) / ${each}")
-  if(NOT found EQUAL times)
-    message(FATAL_ERROR "perturbation ${name}: '${from}' occurs ${found} times in ${file}, expected ${times}")
-  endif()
-  set(copy ${CMAKE_BINARY_DIR}/perturbed/${name}/${file})
-  get_filename_component(folder ${copy} DIRECTORY)
-  file(MAKE_DIRECTORY ${folder})
-  file(WRITE ${copy}.new "${changed}")
-  file(COPY_FILE ${copy}.new ${copy} ONLY_IF_DIFFERENT)
+  sph_changed_copy(${CMAKE_BINARY_DIR}/perturbed/${name}/${file} ${file} "${from}" "${to}" ${times})
 endfunction()
 
 # sph_perturbation(name  file from to times  [file from to times ...]): the
@@ -209,7 +191,7 @@ endforeach()
 # lesson draws (lesson 01's kernel and lesson 04's Pi_ij: the perturbations
 # above).
 sph_wrong_function(density_sum 02 lessons/02_density/density.cpp
-  "p.rho[i] += p.m[j] * W(x_ij, p.h[i]);" "p.rho[i] += 1.01 * p.m[j] * W(x_ij, p.h[i]);" 1 "${figure_case}")
+  "p.rho[i] += p.m[j] * W(x_ij, p.h[i])" "p.rho[i] += 1.01 * p.m[j] * W(x_ij, p.h[i])" 1 "${figure_case}")
 sph_wrong_function(pair_force 03 lessons/03_pressure/pressure.cpp
   "const double F_ij = (" "const double F_ij = 1.1 * (" 1 "${figure_case}")
 sph_wrong_function(leapfrog_step 05 lessons/05_leapfrog/leapfrog.cpp
@@ -223,4 +205,4 @@ sph_wrong_function(switch_decay 08 lessons/08_viscosity_switch/viscosity_switch.
 sph_wrong_function(wendland 09 lessons/09_wendland/wendland.cpp
   "return 5.0 / (8.0 * h)" "return 1.01 * 5.0 / (8.0 * h)" 1 "lesson 09's figure matches the expected one")
 sph_wrong_function(godunov_pair 10 lessons/10_godunov/godunov.cpp
-  "const double F_ij = star.p * G_ij;" "const double F_ij = 1.01 * star.p * G_ij;" 1 "lesson 10's figure matches the expected one")
+  "const double F_ij = star.p * G_ij" "const double F_ij = 1.01 * star.p * G_ij" 1 "lesson 10's figure matches the expected one")

@@ -8,7 +8,8 @@
 //
 // The lines between BEGIN SOLUTION and END SOLUTION are what a learner
 // writes: ./learn makes their copy of this file with each such region
-// replaced by a line that says it is not written yet (lessons/README.md).
+// replaced by a line that says it is not written yet; the HINT lines are
+// what ./learn hint shows (worksheet/README.md, "Do it yourself").
 #include "lessons/01_kernel/kernel.hpp"
 
 #include <cmath>
@@ -19,6 +20,7 @@ namespace sph::plain {
 
 double W(double r, double h) {
     // BEGIN SOLUTION: W(r, h), eq. (10)
+    // HINT: q = |r| / h; one branch for q < 1, one for 1 <= q < 2, and 0 from q = 2 on, each times 2/(3h).
     const double q = std::abs(r) / h;
     if (q < 1.0) return 2.0 / (3.0 * h) * (1.0 - 1.5 * q * q + 0.75 * q * q * q);   // (10)
     if (q < 2.0) return 2.0 / (3.0 * h) * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);   // (10), (2 - q)^3
@@ -28,6 +30,7 @@ double W(double r, double h) {
 
 double dW(double r, double h) {
     // BEGIN SOLUTION: dW(r, h), the derivative of eq. (10)
+    // HINT: differentiate each branch in q, then multiply by dq/dr = sign(r) / h; at r = 0 it is 0.
     // dW/dr = dW/dq dq/dr, and dq/dr = sign(r) / h.
     const double q = std::abs(r) / h;
     const double sign = r < 0.0 ? -1.0 : 1.0;

@@ -16,6 +16,8 @@ namespace sph::plain {
 
 void summation_density(Particles& p, const std::vector<Pair>& pairs, KernelFunction W) {
     // BEGIN SOLUTION: summation_density, rho_i = sum_j m_j W(x_i - x_j, h_i)
+    // HINT: start each real particle at its own term, m_i W(0, h_i); then each pair (i, j) adds m_j W(x_ij, h_i)
+    // HINT: to rho_i and m_i W(x_ij, h_j) to rho_j, each only if that particle is real (p.is_real).
     for (Index i = p.first; i < p.last; ++i) p.rho[i] = p.m[i] * W(0.0, p.h[i]);   // j = i
     for (const auto [i, j] : pairs) {
         const double x_ij = p.x[i] - p.x[j];

@@ -24,12 +24,14 @@ namespace sph::plain {
 
 double pressure(double gamma, double rho, double eps) {
     // BEGIN SOLUTION: pressure(gamma, rho, eps), eq. (6)
+    // HINT: eq. (6), the ideal gas: P = (gamma - 1) rho eps.
     return (gamma - 1.0) * rho * eps;   // (6)
     // END SOLUTION
 }
 
 double sound_speed(double gamma, double rho, double P) {
     // BEGIN SOLUTION: sound_speed(gamma, rho, P), eq. (5)
+    // HINT: eq. (5) simplifies: c_s^2 = gamma P / rho.
     // (5): c_s^2 = (gamma - 1) eps + P/rho^2 (gamma - 1) rho, and (gamma - 1) eps = P/rho.
     // (The source prints its first term as (gamma - 1) rho eps, a pressure, not a squared speed.)
     return std::sqrt(gamma * P / rho);   // (5)
@@ -47,6 +49,8 @@ void equation_of_state(Particles& p, double gamma) {
 
 void add_pair_forces(Particles& p, const Array& v_n, Index i, Index j, double Pi_ij, KernelFunction dW) {
     // BEGIN SOLUTION: add_pair_forces, the pair terms of eqs. (8) and (12)
+    // HINT: x_ij, v_ij (from v_n), h_ij = (h_i + h_j) / 2 and dW_ij = dW(x_ij, h_ij); F_ij = (P_i/rho_i^2 +
+    // HINT: P_j/rho_j^2 + Pi_ij) dW_ij; a_i -= m_j F_ij, a_j += m_i F_ij; each deps gets half of F_ij v_ij, times the other mass.
     const double x_ij = p.x[i] - p.x[j];
     const double v_ij = v_n[i] - v_n[j];
     const double h_ij = 0.5 * (p.h[i] + p.h[j]);
@@ -61,6 +65,7 @@ void add_pair_forces(Particles& p, const Array& v_n, Index i, Index j, double Pi
 
 void symplectic_euler(Particles& p, double dt, const Sums& sums) {
     // BEGIN SOLUTION: symplectic_euler(p, dt, sums), lesson 03's integrator
+    // HINT: sums.forces(p, p.v); then for each real particle v += dt a, x += dt v, eps += dt deps; then sums.density(p).
     sums.forces(p, p.v);   // a^n, deps^n at x^n, v^n
     for (Index i = p.first; i < p.last; ++i) {
         p.v[i] += dt * p.a[i];

@@ -14,6 +14,7 @@ namespace sph::plain {
 
 double Pi_ij(const Viscosity& visc, double x_ij, double v_ij, double h_ij, double c_ij, double rho_ij) {
     // BEGIN SOLUTION: Pi_ij, Monaghan's viscosity of eqs. (8) and (12)
+    // HINT: zero unless v_ij x_ij < 0; mu_ij = h_ij v_ij x_ij / (x_ij^2 + eta^2) with eta^2 = visc.eta2_over_h2 h_ij^2.
     if (!(v_ij * x_ij < 0.0)) return 0.0;   // receding, or passing at equal speed: no viscosity
     const double mu_ij = h_ij * v_ij * x_ij / (x_ij * x_ij + visc.eta2_over_h2 * h_ij * h_ij);
     return (-visc.alpha * c_ij * mu_ij + visc.beta * mu_ij * mu_ij) / rho_ij;

@@ -18,6 +18,7 @@ namespace sph::plain {
 
 double time_step(const Particles& p, double cfl, double dt_old) {
     // BEGIN SOLUTION: time_step(p, cfl, dt_old), eq. (4)
+    // HINT: start from dt_old and keep the smaller of it and CFL h_i / c_s,i, for each real particle.
     double dt = dt_old;
     for (Index i = p.first; i < p.last; ++i) dt = std::min(dt, cfl * p.h[i] / p.c_s[i]);   // (4)
     return dt;
@@ -26,6 +27,8 @@ double time_step(const Particles& p, double cfl, double dt_old) {
 
 void leapfrog(Particles& p, double dt, const Sums& sums) {
     // BEGIN SOLUTION: leapfrog(p, dt, sums), eqs. (9), (7), (11), (13)
+    // HINT: v_n = v + dt/2 a (eq. (9): p.a still holds a^{n-1}); sums.forces(p, v_n); then for each real particle
+    // HINT: v += dt a, eps += dt deps, x += dt v (in that order); then sums.density(p).
     const Array v_n = p.v + 0.5 * dt * p.a;   // (9)
     sums.forces(p, v_n);                      // a^n, deps^n: (8), (12)
     for (Index i = p.first; i < p.last; ++i) {

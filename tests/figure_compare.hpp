@@ -1,0 +1,58 @@
+// A figure against the committed expected one, pixel by pixel (an
+// animated PNG frame by frame, the worst frame counting): what the figure
+// checks use (tests/figure_check.hpp) and what the learner's command shows
+// (tests/learner/compare_figures.cpp). No test framework here.
+//
+// A pixel differs when any of its channels differs by more than a channel
+// tolerance; a figure differs when more than a fraction of its pixels do.
+//
+// How strict depends on who drew the expected figure (its "Renderer" text:
+// the back end, then GL_RENDERER and GL_VERSION):
+//
+//   the same rasteriser (the same GL_RENDERER and GL_VERSION, whichever back
+//     end made the context: OSMesa and EGL on Mesa 22.3.6's llvmpipe differ
+//     in under 0.01 % of a figure's pixels, by at most 4 levels): llvmpipe
+//     is deterministic, so what differs is the
+//     data. Round-off does not move a marker by a visible amount, but one
+//     whose centre sits exactly on a pixel edge can flip to the next pixel:
+//     measured against a build for the x86-64 baseline (no FMA, SSE2 instead
+//     of AVX-512), 14 of the 15 figures were identical and lesson02_boundaries
+//     differed in 0.034 % of its pixels by more than 32 levels. The M4 kernel
+//     made 1e-3 larger moves 0.047 % to 0.82 % of them in every lesson. So:
+//     32 levels, and at most 0.05 % of the pixels (tests/perturbations.cmake
+//     shows the checks failing).
+//   another renderer (another Mesa, softpipe, a GPU): its anti-aliased edges
+//     differ. Measured with Mesa's softpipe against llvmpipe: with a channel
+//     tolerance of 48 levels at most 0.12 % of the pixels differ (0.86 % at
+//     tolerance 0), so 48 levels and 0.2 %; a real change in a lesson is
+//     larger than that, a small one may not be.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace sph::test {
+
+struct Tolerance {
+    int channel;            // levels (of 255) a channel may differ before its pixel counts as differing
+    double pixel_fraction;  // of pixels that may differ
+};
+constexpr Tolerance same_renderer{32, 0.0005};
+constexpr Tolerance other_renderer{48, 0.002};
+
+struct FigureDifference {
+    std::string name;
+    double fraction;          // of pixels that differ
+    Tolerance tolerance;      // the one that applies
+    std::string renderers;    // who drew the expected figure and the new one
+    std::string diff_path;    // written only when the check fails
+};
+
+// The new figure against the expected one; when more pixels differ than the
+// tolerance allows, writes NEW.diff.png (NEW.frameK.diff.png for an
+// animation's frame) beside the new figure: differing pixels red over a
+// faded copy of the expected figure. Throws std::runtime_error naming a
+// figure that is missing.
+FigureDifference compare_figure_files(const std::filesystem::path& expected_path, const std::filesystem::path& new_path);
+
+}  // namespace sph::test

@@ -1,0 +1,148 @@
+# The learner's track: write a lesson's functions yourself, and checks that
+# tell right from wrong (worksheet/README.md, "Do it yourself"; ./learn).
+#
+# The learner's copy of a lesson's files (lessons/NN_topic/yours/*.cpp, not
+# committed) is made from the lesson's own files by tools/skeleton.awk: each
+# BEGIN SOLUTION ... END SOLUTION region becomes a line that says, when it
+# runs, that it is not written yet. The learner's checks of lesson NN
+# (tests/learner/check_NN_topic.cpp) and the lesson programs are linked
+# with whichever copy of each lesson's functions is chosen (an object
+# library per lesson, as the perturbed copies are): the reference, the
+# skeleton, the learner's own, a catalogued mistake or a correct variant.
+# So an edit of one of the learner's files recompiles that file only.
+#
+#   SPH_LEARNER_FROM=NN   the learner's own targets, yours_checkMM and
+#                         yours_lessonMM_topic (build/yours/bin/), with the
+#                         learner's functions from lesson NN on and the
+#                         reference's before it; ./learn sets it.
+#   SPH_LEARNER_TESTS     the tests of the track itself (label learner):
+#                         every lesson started at itself fails with its own
+#                         not-written line, the reference passes, every
+#                         catalogued mistake fails with its message and
+#                         every variant passes (tests/learner/catalogue.cmake).
+
+# The lessons a learner writes and whose checks judge them.
+set(SPH_LEARNER_LESSONS 01 02 03 04 05)
+
+add_library(sph_judge STATIC ${CMAKE_SOURCE_DIR}/tests/learner/judge.cpp ${CMAKE_SOURCE_DIR}/tests/learner/common.cpp)
+target_include_directories(sph_judge PUBLIC ${CMAKE_SOURCE_DIR}/tests/learner)
+target_link_libraries(sph_judge PUBLIC sph_lesson01_headers sph_solver)
+foreach(number IN LISTS SPH_LEARNER_LESSONS)
+  set(dir ${SPH_LESSON_DIR_${number}})
+  add_library(sph_judge${number} OBJECT ${CMAKE_SOURCE_DIR}/tests/learner/check_${dir}.cpp)
+  target_link_libraries(sph_judge${number} PUBLIC sph_judge sph_lesson${number}_headers sph_solver sph_plain_steps)
+endforeach()
+
+# What ./learn shows of the learner's figures (tests/figure_compare.hpp).
+add_executable(compare_figures ${CMAKE_SOURCE_DIR}/tests/learner/compare_figures.cpp ${CMAKE_SOURCE_DIR}/tests/figure_compare.cpp)
+target_include_directories(compare_figures PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(compare_figures PRIVATE sph_plot)
+set_target_properties(compare_figures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/yours/bin)
+
+# sph_learner_copy(out_var number kind root): the object library of lesson
+# `number`'s functions compiled from the copies in root/NN_topic/yours/
+# (same file names as the lesson's own), built at -O1 (a learner's edit
+# compiles quickly, and their gaps leave parameters unused).
+function(sph_learner_copy out_var number kind root)
+  set(sources "")
+  foreach(source IN LISTS SPH_LESSON_SOURCES_${number})
+    get_filename_component(name ${source} NAME)
+    list(APPEND sources ${root}/${SPH_LESSON_DIR_${number}}/yours/${name})
+  endforeach()
+  set(target sph_functions${number}_${kind})
+  if(NOT TARGET ${target})
+    sph_functions(${target} ${number} sph_solver ${sources})
+    target_compile_options(${target} PRIVATE -O1 -Wno-unused-parameter)
+    if(kind STREQUAL "yours")   # the learner's work in progress: built only when asked for
+      set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+    endif()
+  endif()
+  set(${out_var} ${target} PARENT_SCOPE)
+endfunction()
+
+# sph_learner_set(out_var from kind root [number target ...]): every
+# lesson's functions, the reference's before lesson `from` and root's copies
+# (as `kind`) from it on, for the lessons a learner writes; then any pairs
+# (number, object library) given replace those lessons'. from = 99: the
+# reference's everywhere.
+function(sph_learner_set out_var from kind root)
+  set(replacements ${ARGN})
+  set(set "")
+  foreach(number IN LISTS SPH_LESSON_NUMBERS)
+    set(target sph_functions${number})
+    if(number IN_LIST SPH_LEARNER_LESSONS AND NOT number LESS from)
+      sph_learner_copy(target ${number} ${kind} ${root})
+    endif()
+    list(FIND replacements ${number} at)
+    if(at GREATER_EQUAL 0)
+      math(EXPR at "${at} + 1")
+      list(GET replacements ${at} target)
+    endif()
+    list(APPEND set ${target})
+  endforeach()
+  set(${out_var} ${set} PARENT_SCOPE)
+endfunction()
+
+# sph_learner_check(target number functions...): lesson `number`'s checks
+# linked with the functions given.
+function(sph_learner_check target number)
+  add_executable(${target} $<TARGET_OBJECTS:sph_judge${number}>)
+  target_link_libraries(${target} PRIVATE sph_judge sph_judge${number} sph_plain_steps sph_solver ${ARGN})
+endfunction()
+
+# sph_write_skeletons(root from overwrite): the learner's copy of every file
+# of the lessons a learner writes, from lesson `from` on, as
+# root/NN_topic/yours/FILE, made by the script ./learn uses; unless
+# `overwrite`, a copy already there is left as it is (it may be the
+# learner's work).
+function(sph_write_skeletons root from overwrite)
+  foreach(number IN LISTS SPH_LEARNER_LESSONS)
+    if(number LESS from)
+      continue()
+    endif()
+    set(dir ${SPH_LESSON_DIR_${number}})
+    foreach(source IN LISTS SPH_LESSON_SOURCES_${number})
+      file(RELATIVE_PATH relative ${CMAKE_SOURCE_DIR} ${source})
+      get_filename_component(name ${source} NAME)
+      set(out ${root}/${dir}/yours/${name})
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
+      if(EXISTS ${out} AND NOT overwrite)
+        continue()
+      endif()
+      file(MAKE_DIRECTORY ${root}/${dir}/yours)
+      execute_process(COMMAND awk -v lesson=${number} -v source=${relative} -f ${CMAKE_SOURCE_DIR}/tools/skeleton.awk ${source}
+                      OUTPUT_FILE ${out}.new ERROR_VARIABLE error RESULT_VARIABLE status)
+      if(NOT status EQUAL 0)
+        file(REMOVE ${out}.new)
+        message(FATAL_ERROR "tools/skeleton.awk on ${relative}: ${error}")
+      endif()
+      file(COPY_FILE ${out}.new ${out} ONLY_IF_DIFFERENT)
+      file(REMOVE ${out}.new)
+    endforeach()
+  endforeach()
+endfunction()
+
+# The learner's own build: their copies in lessons/NN_topic/yours/ (./learn
+# makes any that are missing, and so does configuring).
+set(SPH_LEARNER_FROM "" CACHE STRING "Build the learner's own targets, with their functions from this lesson on (01-05; ./learn sets it)")
+if(SPH_LEARNER_FROM)
+  if(NOT SPH_LEARNER_FROM IN_LIST SPH_LEARNER_LESSONS)
+    message(FATAL_ERROR "SPH_LEARNER_FROM=${SPH_LEARNER_FROM}: a lesson a learner writes, one of ${SPH_LEARNER_LESSONS}")
+  endif()
+  sph_write_skeletons(${CMAKE_SOURCE_DIR}/lessons ${SPH_LEARNER_FROM} FALSE)
+  sph_learner_set(yours_set ${SPH_LEARNER_FROM} yours ${CMAKE_SOURCE_DIR}/lessons)
+  foreach(number IN LISTS SPH_LEARNER_LESSONS)
+    set(dir ${SPH_LESSON_DIR_${number}})
+    sph_learner_check(yours_check${number} ${number} ${yours_set})
+    sph_lesson(yours_lesson${dir} ${dir} sph_solver sph_course sph_plain_steps ${yours_set})
+    foreach(target yours_check${number} yours_lesson${dir})
+      set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL TRUE RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/yours/bin)
+    endforeach()
+    set_target_properties(yours_check${number} PROPERTIES OUTPUT_NAME check${number})
+    set_target_properties(yours_lesson${dir} PROPERTIES OUTPUT_NAME lesson${dir})
+  endforeach()
+endif()
+
+if(BUILD_TESTING AND SPH_LEARNER_TESTS)
+  include(${CMAKE_SOURCE_DIR}/tests/learner/catalogue.cmake)
+endif()
