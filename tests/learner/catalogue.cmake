@@ -95,6 +95,10 @@ sph_learner_mistake(heating_no_half 03 ${pressure} "the pair's heating is twice 
 # The sound speed without gamma. Margin 1.5e14 (c_s off by 1 - 1/sqrt(1.4)).
 sph_learner_mistake(sound_speed_no_gamma 03 ${pressure} "sound_speed leaves gamma out"
   "std::sqrt(gamma * P / rho)" "std::sqrt(P / rho)" 1)
+# Eq. (5) as the source prints it, (gamma - 1) rho eps as its first term.
+# Margin 1.7e14 (c_s 2.309 against 1.826 at gamma = 5/3, rho = 2, P = 4).
+sph_learner_mistake(sound_speed_misprint 03 ${pressure} "sound_speed follows eq. \\(5\\) as printed: its first term, \\(gamma - 1\\) rho eps, is a misprint"
+  "std::sqrt(gamma * P / rho)" "std::sqrt(P + (gamma - 1.0) * P / rho)" 1)
 # Symplectic Euler drifting with the old velocity. Pattern: x off by dt^2 a.
 sph_learner_mistake(euler_old_velocity 03 ${pressure} "x moves with the old velocity"
   "p.v[i] += dt * p.a[i]@SEMI@\n        p.x[i] += dt * p.v[i]@SEMI@" "p.x[i] += dt * p.v[i]@SEMI@\n        p.v[i] += dt * p.a[i]@SEMI@" 1)

@@ -72,12 +72,16 @@ int main(int argc, char** argv) {
              struct Case { double gamma, rho, P, c; };
              for (const Case c : {Case{1.4, 1.0, 1.0, std::sqrt(1.4)}, Case{5.0 / 3.0, 2.0, 4.0, std::sqrt(10.0 / 3.0)}}) {
                  const double got = sph::plain::sound_speed(c.gamma, c.rho, c.P);
+                 // The source prints eq. (5)'s first term as (gamma - 1) rho eps, which is P.
+                 const bool misprint = near(got, std::sqrt(c.P + (c.gamma - 1.0) * c.P / c.rho));
                  expect_near("c_s", got, c.c, 1e-15 * c.c,
-                             {near(got, std::sqrt(c.P / c.rho)) ? "sound_speed leaves gamma out: c_s^2 = gamma P / rho"
-                                                                : "sound_speed(gamma, rho, P) does not follow eq. (5)",
+                             {misprint ? "sound_speed follows eq. (5) as printed: its first term, (gamma - 1) rho eps, is a misprint"
+                              : near(got, std::sqrt(c.P / c.rho)) ? "sound_speed leaves gamma out: c_s^2 = gamma P / rho"
+                                                                  : "sound_speed(gamma, rho, P) does not follow eq. (5)",
                               "gamma = " + show(c.gamma) + ", rho = " + show(c.rho) + ", P = " + show(c.P),
                               "c_s = " + show(c.c) + "  (sqrt(gamma P / rho))", "",
-                              "eq. (5) simplifies: (gamma - 1) eps + (P/rho^2)(gamma - 1) rho = gamma P / rho"});
+                              misprint ? "dP/drho at constant eps is (gamma - 1) eps, not (gamma - 1) rho eps (a pressure): then c_s^2 = gamma P / rho (lesson 03's text)"
+                                       : "eq. (5) simplifies: (gamma - 1) eps + (P/rho^2)(gamma - 1) rho = gamma P / rho"});
              }
          }},
         {"(8) one pair's accelerations", [] {
@@ -103,7 +107,7 @@ int main(int argc, char** argv) {
                  w.hint = "a_i -= m_j F_ij and a_j += m_i F_ij: dW_ji = -dW_ij, so j gets the opposite sign (and momentum is kept)";
              } else if (near(p.a[0], -0.003 * F) || near(p.a[1], 0.002 * F)) {
                  w.what = "add_pair_forces sets a_i and a_j: it adds to them, the other pairs add theirs";
-                 w.hint = "p.a[i] -= ... and p.a[j] += ...: the sum over all pairs is made pair by pair";
+                 w.hint = "the sum over all pairs is made pair by pair: each pair adds its share to what is there";
              } else if (near(p.a[0], 0.1 - 0.002 * F) || near(p.a[1], -0.2 + 0.003 * F)) {
                  w.what = "a_i takes its own mass: eq. (8) sums the neighbour's, a_i -= m_j F_ij and a_j += m_i F_ij";
                  w.hint = "each particle is pushed by the other's mass";
@@ -113,7 +117,7 @@ int main(int argc, char** argv) {
              } else if (near(p.a[0], 0.1 - 0.003 * (bracket + t.Pi) * dW_test(-0.01, 0.005)) ||
                         near(p.a[0], 0.1 - 0.003 * (bracket + t.Pi) * dW_test(-0.01, 0.007))) {
                  w.what = "dW_ij takes one particle's h: eq. (8) takes the pair's, h_ij = (h_i + h_j) / 2";
-                 w.hint = "const double h_ij = 0.5 * (p.h[i] + p.h[j]); then dW(x_ij, h_ij)";
+                 w.hint = "the pair's gradient is taken at the mean of the two smoothing lengths, (h_i + h_j) / 2";
              } else {
                  w.what = "the pair's accelerations do not follow eq. (8)";
                  w.hint = "F_ij = (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) dW(x_i - x_j, h_ij); a_i -= m_j F_ij; a_j += m_i F_ij";
@@ -144,7 +148,7 @@ int main(int argc, char** argv) {
                  w.hint = "deps_i += m_j F_ij v_ij / 2 and deps_j += m_i F_ij v_ij / 2: the same sign for both";
              } else if (near(p.deps[0], 0.003 * 0.5 * F * v_ij)) {
                  w.what = "add_pair_forces sets deps_i and deps_j: it adds to them, the other pairs add theirs";
-                 w.hint = "p.deps[i] += ... and p.deps[j] += ...";
+                 w.hint = "each pair adds its heating to what the other pairs gave";
              } else {
                  w.what = "the pair's heating does not follow eq. (12)";
                  w.hint = "deps_i += m_j F_ij v_ij / 2 and deps_j += m_i F_ij v_ij / 2, v_ij = v_n[i] - v_n[j]";

@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
                  if (std::abs(call.v_n[i] - start.v[i]) < 1e-15 && start.a[i] != 0.0)
                      fail({"the forces get v^{n-1/2}, the velocity half a step back: eq. (9) estimates v^n for the viscosity",
                            who + ": " + step_inputs, "v_n = " + show(want) + "  (v^{n-1/2} + dt/2 a^{n-1})", "v_n = " + show(call.v_n[i]),
-                           "const Array v_n = p.v + 0.5 * dt * p.a; then sums.forces(p, v_n)"});
+                           "before the forces, carry p.v half a step on with the acceleration it holds, the step before's"});
                  expect_near("v_n", call.v_n[i], want, 1e-15,
                              {"the velocity the forces take is not eq. (9)'s v^n = v^{n-1/2} + dt/2 a^{n-1}", who + ": " + step_inputs,
                               "", "", "p.a holds a^{n-1} until the forces are made again"});
