@@ -2,10 +2,12 @@
 set(skeletons ${CMAKE_BINARY_DIR}/learner/lessons)   # (a path with lessons/ in it, as the learner's)
 sph_write_skeletons(${skeletons} 01 TRUE)
 
-# sph_learner_test(name command... PASS regex): a ctest test, label learner,
+# sph_learner_test(name regex command...): a ctest test, label learner,
 # that passes when the output matches (a hang fails by its time limit).
-function(sph_learner_test name regex)
-  add_test(NAME "learner: ${name}" COMMAND ${ARGN})
+# The program it runs is put in build/learner/bin/.
+function(sph_learner_test name regex program)
+  set_target_properties(${program} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/learner/bin)
+  add_test(NAME "learner: ${name}" COMMAND ${program} ${ARGN})
   set_tests_properties("learner: ${name}" PROPERTIES LABELS learner TIMEOUT 120 PASS_REGULAR_EXPRESSION "${regex}"
                        ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 endfunction()
