@@ -14,8 +14,10 @@ std::string printf_string(const char* format, ...) __attribute__((format(printf,
 std::string shortest(double value);
 
 // Text from a user (a file name, a key, a value) made safe to print on a
-// terminal: control characters and DEL become \xNN, so no escape sequence
-// reaches it; everything else, UTF-8 included, is kept.
+// terminal: control characters (C0, DEL) and bytes that are not UTF-8 become
+// \xNN, the C1 controls and the bidirectional marks, overrides and isolates
+// \uNNNN, so no escape sequence reaches it and no text shows reversed;
+// everything else, UTF-8 included, is kept.
 std::string printable(std::string_view text);
 
 }  // namespace sph
