@@ -15,6 +15,7 @@
 
 #include "checks.hpp"
 #include "commands.hpp"
+#include "io/atomic_file.hpp"
 #include "plot/apng.hpp"
 #include "plot/figure.hpp"
 #include "plot/png.hpp"
@@ -74,7 +75,7 @@ TEST_CASE("sph run --csv --png --out: the files, complete and right") {
                           "sod_animation.png"})
         CHECK_MESSAGE(fs::exists(dir / f), f);
     for (const auto& e : fs::directory_iterator(work_dir()))
-        CHECK_MESSAGE(e.path().string().find(".tmp.") == std::string::npos, e.path());   // no leftovers
+        CHECK_MESSAGE(e.path().filename().string().find(sph::temporary_prefix("")) == std::string::npos, e.path());   // no leftovers
 
     // The CSV: the header, then the 100 real particles in order, each row
     // eleven finite numbers, the exact columns the exact solution at the

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "io/atomic_file.hpp"
 #include "sph_main.hpp"
 
 namespace fs = std::filesystem;
@@ -199,11 +200,11 @@ Outcome outcome_of(int raw) {
     return o;
 }
 
-// Any NAME.tmp.PID below dir.
+// Any temporary file (NAME.sph-tmp-...) below dir.
 bool has_temporaries(const fs::path& dir) {
     std::error_code ec;
     for (auto it = fs::recursive_directory_iterator(dir, ec); it != fs::recursive_directory_iterator(); it.increment(ec))
-        if (it->path().filename().string().find(".tmp.") != std::string::npos) return true;
+        if (it->path().filename().string().find(sph::temporary_prefix("")) != std::string::npos) return true;
     return false;
 }
 

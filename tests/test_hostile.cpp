@@ -163,15 +163,15 @@ TEST_CASE("every output has a file of its own") {
                   "--csv runs/worksheet_t0.025.csv: the same file as one of --out's");
 }
 
-TEST_CASE("an interrupted write leaves no temporary file, and a killed one's is removed by the next write") {
+TEST_CASE("an interrupted write leaves no temporary file, a killed one's stays, and no write removes a file it did not make") {
     // Each signal that can be caught, raised in the middle of writing a file,
     // in a child process: the child dies of it, the old file is untouched,
-    // and no NAME.tmp.* is left.
+    // and no temporary (NAME.sph-tmp-...) is left.
     const fs::path target = work_dir() / "interrupted.csv";
     auto temporaries = [&] {
         int n = 0;
         for (const auto& e : fs::directory_iterator(work_dir()))
-            n += e.path().filename().string().rfind("interrupted.csv.tmp.", 0) == 0;
+            n += e.path().filename().string().rfind(sph::temporary_prefix(target), 0) == 0;
         return n;
     };
     for (const int sig : {SIGTERM, SIGINT, SIGHUP, SIGQUIT, SIGKILL}) {
@@ -193,12 +193,21 @@ TEST_CASE("an interrupted write leaves no temporary file, and a killed one's is 
         CHECK(WIFSIGNALED(status));
         CHECK(WTERMSIG(status) == sig);
         CHECK(slurp(target) == "old\n");
-        // kill -9 cannot be caught: its temporary stays until the next write.
+        // kill -9 cannot be caught: its temporary stays.
         CHECK(temporaries() == (sig == SIGKILL ? 1 : 0));
     }
+    // The next write leaves it too: no process can tell a dead one's
+    // temporary from a user's file of that name, so none is removed but the
+    // writer's own. Nor are files named like the temporaries of before
+    // (NAME.tmp.PID, of a process that no longer runs).
+    const fs::path notes = file_with("notes.csv.tmp.4000000", "the user's own\n");
+    const fs::path lookalike = file_with(sph::temporary_prefix(target) + "zzzzzzzzzzzz", "the user's too\n");
     sph::write_file_atomically(target, [](std::ostream& out) { out << "new\n"; });
+    sph::write_file_atomically(work_dir() / "notes.csv", [](std::ostream& out) { out << "x\n"; });
     CHECK(slurp(target) == "new\n");
-    CHECK(temporaries() == 0);
+    CHECK(temporaries() == 2);   // the killed one's and the look-alike
+    CHECK(slurp(notes) == "the user's own\n");
+    CHECK(slurp(lookalike) == "the user's too\n");
 }
 
 TEST_CASE("--reference: a CSV that cannot be drawn is refused before the run, naming the flag and the file") {

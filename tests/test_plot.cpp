@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "checks.hpp"
+#include "io/atomic_file.hpp"
 #include "plot/apng.hpp"
 #include "plot/canvas.hpp"
 #include "plot/figure.hpp"
@@ -191,7 +192,8 @@ TEST_CASE("renderer: 1e5 markers, and the parameters in a PNG text chunk") {
     // steep parts: at least 3000 pixels, and far less than the whole plot.
     CHECK(blue > 3000);
     CHECK(blue < image.width * image.height / 4);
-    CHECK_FALSE(std::filesystem::exists(path + ".tmp." + std::to_string(::getpid())));   // renamed into place
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(path).parent_path()))   // renamed into place
+        CHECK(e.path().filename().string().rfind(sph::temporary_prefix(path), 0) != 0);
 }
 
 }  // TEST_SUITE

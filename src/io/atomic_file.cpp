@@ -3,6 +3,8 @@
 #include <ext/stdio_filebuf.h>
 #include <fcntl.h>
 #include <signal.h>
+#include <limits.h>
+#include <sys/random.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -22,32 +24,38 @@ volatile sig_atomic_t has_active_temporary = 0;
     throw std::runtime_error(path.string() + ": cannot write: " + why);
 }
 
-// Removes NAME.tmp.PID files beside path whose process is gone.
-void remove_stale_temporaries(const std::filesystem::path& path) {
-    const std::string prefix = path.filename().string() + ".tmp.";
-    const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
-    std::error_code ec;
-    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-        const std::string name = entry.path().filename().string();
-        if (name.compare(0, prefix.size(), prefix) != 0 || name.size() == prefix.size()) continue;
-        const std::string digits = name.substr(prefix.size());
-        if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) continue;
-        const pid_t pid = pid_t(std::stol(digits));
-        if (pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) std::filesystem::remove(entry.path(), ec);
+// What a temporary's name adds to its target's: ".sph-tmp-" and random
+// letters and digits, 36^12 (5e18) choices, so that a name already taken is
+// met only by chance and O_EXCL then asks for another.
+constexpr char temporary_marker[] = ".sph-tmp-";
+constexpr std::size_t random_letters = 12;
+
+std::string random_suffix() {
+    static constexpr char alphabet[] = "abcdefghijklmnopqrstuvwxyz0123456789";
+    unsigned char bytes[random_letters];
+    std::size_t got = 0;
+    while (got < sizeof bytes) {
+        const ssize_t n = ::getrandom(bytes + got, sizeof bytes - got, 0);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) throw std::runtime_error(std::string("no random bytes for a temporary's name: ") + std::strerror(errno));
+        got += std::size_t(n);
     }
+    std::string s = temporary_marker;
+    for (const unsigned char b : bytes) s += alphabet[b % 36];   // 256 = 7 x 36 + 4: a slight bias, no matter here
+    return s;
 }
 
 // A new temporary beside path, opened for writing: created here (O_EXCL), so
-// it is no file or link that was there before.
+// it is no file or link that was there before, and its name is ours alone.
 std::FILE* open_temporary(const std::filesystem::path& path, std::filesystem::path& tmp) {
     if (const auto why = not_replaceable(path)) fail(path, *why);
-    remove_stale_temporaries(path);
-    tmp = path;
-    tmp += ".tmp." + std::to_string(::getpid());
-    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd < 0 && errno == EEXIST) {   // ours from an earlier write in this process, or a dead one with our pid
-        ::unlink(tmp.c_str());
+    if (const auto why = name_too_long(path)) fail(path, *why);
+    int fd = -1;
+    for (int attempt = 0; attempt < 16 && fd < 0; ++attempt) {
+        tmp = path;
+        tmp += random_suffix();
         fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+        if (fd < 0 && errno != EEXIST) break;
     }
     if (fd < 0) fail(path, std::strerror(errno));
     std::FILE* f = ::fdopen(fd, "wb");
@@ -99,6 +107,35 @@ void on_signal(int sig) {
 
 }  // namespace
 
+std::string temporary_prefix(const std::filesystem::path& path) { return path.filename().string() + temporary_marker; }
+
+std::size_t temporary_suffix_length() { return sizeof temporary_marker - 1 + random_letters; }
+
+std::optional<std::string> name_too_long(const std::filesystem::path& path) {
+    const std::size_t extra = temporary_suffix_length();
+    // The longest name the folder's file system takes (asked of the nearest
+    // folder that exists: the rest may be created by the run), or POSIX's
+    // usual 255 where it does not say.
+    std::filesystem::path dir = path.parent_path();
+    std::error_code ec;
+    while (!dir.empty() && !std::filesystem::is_directory(dir, ec)) dir = dir.parent_path();
+    const long asked = ::pathconf(dir.empty() ? "." : dir.c_str(), _PC_NAME_MAX);
+    const std::size_t name_max = asked > 0 ? std::size_t(asked) : 255;
+    for (const auto& part : path.parent_path())
+        if (part.native().size() > name_max)
+            return "a folder's name is " + std::to_string(part.native().size()) + " bytes, over the file system's " +
+                   std::to_string(name_max);
+    const std::size_t name = path.filename().native().size();
+    if (name + extra > name_max)
+        return "the name is " + std::to_string(name) + " bytes, and with its temporary's suffix (" +
+               std::to_string(extra) + " more) it would pass the file system's " + std::to_string(name_max) +
+               ": give a name of at most " + std::to_string(name_max - extra) + " bytes";
+    if (path.native().size() + extra >= PATH_MAX)
+        return "the path is " + std::to_string(path.native().size()) + " bytes, and with its temporary's suffix it "
+               "would reach PATH_MAX (" + std::to_string(PATH_MAX) + ")";
+    return std::nullopt;
+}
+
 std::optional<std::string> not_replaceable(const std::filesystem::path& path) {
     struct stat st;
     if (::lstat(path.c_str(), &st) != 0) return std::nullopt;   // nothing there (or not reachable: open says why)
@@ -141,8 +178,14 @@ void write_file_atomically_c(const std::filesystem::path& path, const std::funct
     try {
         write(f);
     } catch (...) {
+        // A writer that failed because the file did (a full disk, a size
+        // limit) says so in its own words (libpng's are "Write Error"): the
+        // system's reason, with the file's name.
+        const int e = errno;
+        const bool file_failed = std::ferror(f);
         std::fclose(f);
         forget_temporary(tmp, true);
+        if (file_failed) fail(path, std::strerror(e));
         throw;
     }
     finish(f, tmp, path);
