@@ -143,7 +143,7 @@ function(sph_solver_library target)
 endfunction()
 sph_solver_library(sph_solver)
 
-add_library(sph_io src/io/atomic_file.cpp src/io/csv.cpp src/io/text.cpp)
+add_library(sph_io src/io/atomic_file.cpp src/io/csv.cpp src/io/text.cpp src/io/input_file.cpp)
 sph_layer(sph_io io)
 
 add_library(sph_scene src/scene/scene.cpp src/scene/scene_run.cpp src/scene/measures.cpp)

@@ -179,7 +179,7 @@ TEST_CASE("sph compare: the L1 distance of two runs' densities over the x both c
     CHECK(r.out.find("L1(rho) = 0 between") != std::string::npos);
     r = run_sph("compare ramp.csv missing.csv");
     CHECK(r.status == 2);
-    CHECK(r.err == "sph: error: compare missing.csv: missing.csv: cannot be read\n");
+    CHECK(r.err == "sph: error: compare missing.csv: missing.csv: no such CSV file\n");
 }
 
 TEST_CASE("sph run FILE --set: a user's scene, overridden") {
@@ -229,8 +229,8 @@ TEST_CASE("bad input: one line, exit 2, nothing written") {
     check_rejected("run '" + scene_with("missing", "gamma = 1.4", "") + "'", "gamma: missing");
     check_rejected("run '" + scene_with("type", "gamma = 1.4", "gamma = \"air\"") + "'", "gamma: expected a number, got string");
     check_rejected("run '" + scene_with("rho", "rho = 0.25", "rho = -0.25") + "'", "right.rho: must be in [1e-12, 1e+12], got -0.25");
-    check_rejected("run '" + scene_with("eps", "eps = 2.5", "eps = -2.5") + "'", "left.eps: must be in [0, 1e+12], got -2.5");
-    check_rejected("run '" + scene_with("P", "eps = 2.5", "P = -1") + "'", "left.P: must be in [0, 1e+12], got -1");
+    check_rejected("run '" + scene_with("eps", "eps = 2.5", "eps = -2.5") + "'", "left.eps: must be in [1e-12, 1e+12], got -2.5");
+    check_rejected("run '" + scene_with("P", "eps = 2.5", "P = -1") + "'", "left.P: must be in [1e-12, 1e+12], got -1");
     check_rejected("run '" + scene_with("both", "eps = 2.5", "eps = 2.5, P = 1") + "'", "give P or eps, not both");
     check_rejected("run '" + scene_with("gamma", "gamma = 1.4", "gamma = 1.0") + "'", "gamma: must be in [1.01, 10], got 1");
     check_rejected("run '" + scene_with("small", "n = 1000", "n = 15") + "'", "n: must be in [16, 1000000]");

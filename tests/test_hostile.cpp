@@ -125,8 +125,8 @@ TEST_CASE("physical input the solver cannot take is refused at load: exit 2, the
     check_refused("run --set gamma=1.000000000000001", "gamma: must be in [1.01, 10], got 1.000000000000001");
     check_refused("run --set gamma=1e-12", "gamma: must be in [1.01, 10], got 1e-12");
     check_refused("run --set left.v=1e308", "left.v: must be in [-1e+06, 1e+06], got 1e+308");
-    check_refused("run --set left.eps=1e308", "left.eps: must be in [0, 1e+12], got 1e+308");
-    check_refused("run --set 'left={rho=1, P=1e308}'", "left.P: must be in [0, 1e+12], got 1e+308");
+    check_refused("run --set left.eps=1e308", "left.eps: must be in [1e-12, 1e+12], got 1e+308");
+    check_refused("run --set 'left={rho=1, P=1e308}'", "left.P: must be in [1e-12, 1e+12], got 1e+308");
     check_refused("run --set right.rho=1e-320", "right.rho: must be in [1e-12, 1e+12], got 1e-320");
     check_refused("run --set physics.smoothing=grad_h --set physics.kernel=wendland_c2 --set physics.h_over_dx=0.5",
                   "physics.h_over_dx: must be in [1, 10], got 0.5");
@@ -217,7 +217,7 @@ TEST_CASE("--reference: a CSV that cannot be drawn is refused before the run, na
     file_with("words.csv", "x,rho\n0.1,one\n");
     file_with("one_row.csv", "x,rho\n0.1,1\n");
     file_with("good.csv", "x,rho\n0.1,1\n0.2,1\n");
-    check_refused("run sod --png r.png --reference nowhere.csv", "--reference nowhere.csv: nowhere.csv: cannot be read");
+    check_refused("run sod --png r.png --reference nowhere.csv", "--reference nowhere.csv: nowhere.csv: no such CSV file");
     check_refused("run sod --png r.png --reference no_rho.csv", "--reference no_rho.csv: needs columns x and rho");
     check_refused("run sod --png r.png --reference backwards.csv", "--reference backwards.csv: x must increase down the file (line 3)");
     check_refused("run sod --png r.png --reference ragged.csv", "--reference ragged.csv: ragged.csv: line 3 is not 2 finite numbers");
@@ -231,7 +231,7 @@ TEST_CASE("messages say what is wrong") {
     fs::remove(work_dir() / "a_fifo.toml");
     REQUIRE(::mkfifo((work_dir() / "a_fifo.toml").c_str(), 0600) == 0);
     check_refused("run a_folder.toml", "a_folder.toml: is a directory, not a scene file");
-    check_refused("run a_fifo.toml", "a_fifo.toml: is not a regular file, so not a scene file");
+    check_refused("run a_fifo.toml", "a_fifo.toml: is a FIFO, not a regular file, so not a scene file");
     check_refused("run nowhere.toml", "nowhere.toml: no such scene file");
     file_with("big.toml", std::string(2 << 20, '#'));
     check_refused("run big.toml", "big.toml: over 1 MiB, too large for a scene file");

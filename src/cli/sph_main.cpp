@@ -174,7 +174,7 @@ Reference load_reference(const std::string& file, const std::string& flag = "--r
     };
     std::vector<sph::Column> columns;
     try {
-        columns = sph::read_csv(file);
+        columns = sph::read_csv(file, sph::csv_limits);
     } catch (const std::runtime_error& e) {
         throw fail(e.what());
     }
@@ -182,10 +182,13 @@ Reference load_reference(const std::string& file, const std::string& flag = "--r
     ref.label = "reference: " + fs::path(file).filename().string();
     const std::pair<const char*, sph::Quantity> names[] = {
         {"rho", sph::Quantity::rho}, {"v", sph::Quantity::v}, {"P", sph::Quantity::P}, {"eps", sph::Quantity::eps}};
-    for (const auto& c : columns) {
-        if (c.name == "x") ref.x = c.values;
+    for (auto& c : columns) {
+        if (c.name == "x") {
+            ref.x = std::move(c.values);
+            continue;
+        }
         for (const auto& [name, q] : names)
-            if (c.name == name) ref.values[q] = c.values;
+            if (c.name == name && !ref.values.count(q)) ref.values[q] = std::move(c.values);
     }
     if (ref.x.empty() || !ref.values.count(sph::Quantity::rho)) throw fail("needs columns x and rho (as sph run --csv writes)");
     if (ref.x.size() < 2) throw fail("needs two rows at least");
@@ -219,6 +222,10 @@ int compare_command(const std::string& a_file, const std::string& b_file) {
         const double x = lo + (hi - lo) * (k + 0.5) / points;
         sum += std::abs(rho_at(a, x) - rho_at(b, x));
     }
+    // Within csv_limits' magnitudes no sum here can overflow; should one
+    // all the same, no number that is not one is printed as the answer.
+    if (!std::isfinite(sum / points))
+        throw BadInput("compare " + sph::printable(a_file) + " " + sph::printable(b_file) + ": the distance is not finite");
     std::printf("sph compare: L1(rho) = %.4g between %s (%zu rows) and %s (%zu rows), over [%.4g, %.4g]\n",
                 sum / points, sph::printable(fs::path(a_file).filename().string()).c_str(), a.x.size(),
                 sph::printable(fs::path(b_file).filename().string()).c_str(), b.x.size(), lo, hi);

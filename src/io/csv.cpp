@@ -1,13 +1,14 @@
 #include "io/csv.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
+#include <string_view>
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
+#include "io/text.hpp"
 
 namespace sph {
 
@@ -31,31 +32,58 @@ void write_csv(const std::filesystem::path& path, const std::vector<Column>& col
     });
 }
 
-std::vector<Column> read_csv(const std::filesystem::path& path) {
-    const std::string where = path.filename().string();   // no folder of this machine in a message
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error(where + ": cannot be read");
-    std::string line;
-    if (!std::getline(in, line) || line.empty()) throw std::runtime_error(where + ": no header row");
+namespace {
+
+// The fields of a line, split at commas, each without the spaces around it.
+std::vector<std::string_view> fields_of(std::string_view line) {
+    std::vector<std::string_view> fields;
+    for (std::size_t at = 0;;) {
+        const std::size_t comma = line.find(',', at);
+        std::string_view f = line.substr(at, comma == std::string_view::npos ? std::string_view::npos : comma - at);
+        while (!f.empty() && (f.front() == ' ' || f.front() == '\t')) f.remove_prefix(1);
+        while (!f.empty() && (f.back() == ' ' || f.back() == '\t')) f.remove_suffix(1);
+        fields.push_back(f);
+        if (comma == std::string_view::npos) return fields;
+        at = comma + 1;
+    }
+}
+
+}  // namespace
+
+std::vector<Column> read_csv(const std::filesystem::path& path, const CsvLimits& limits) {
+    const std::string where = printable(path.filename().string());   // no folder of this machine in a message
     std::vector<Column> columns;
-    std::istringstream header(line);
-    for (std::string name; std::getline(header, name, ',');) columns.push_back({name, {}});
-    for (int number = 2; std::getline(in, line); ++number) {
-        if (line.empty()) continue;
-        std::istringstream fields(line);
-        std::size_t k = 0;
-        for (std::string field; std::getline(fields, field, ','); ++k) {
-            char* end = nullptr;
-            const double v = std::strtod(field.c_str(), &end);
-            if (k >= columns.size() || field.empty() || *end != '\0' || !std::isfinite(v))
-                throw std::runtime_error(where + ": line " + std::to_string(number) + " is not " +
-                                         std::to_string(columns.size()) + " finite numbers");
+    read_lines(path, where, {"CSV file"}, limits.file, [&](std::string_view line, std::size_t number) {
+        const auto at_line = [&](const std::string& what) {
+            return std::runtime_error(where + ": line " + std::to_string(number) + " " + what);
+        };
+        if (number == 1) {
+            if (line.empty()) throw std::runtime_error(where + ": no header row");
+            const auto names = fields_of(line);
+            if (names.size() > limits.max_columns)
+                throw at_line("has " + std::to_string(names.size()) + " columns, more than the " +
+                              std::to_string(limits.max_columns) + " a CSV may have");
+            for (const auto& name : names) columns.push_back({std::string(name), {}});
+            return;
+        }
+        if (line.empty()) return;
+        const auto fields = fields_of(line);
+        const std::string expected =
+            "is not " + std::to_string(columns.size()) + (columns.size() == 1 ? " finite number" : " finite numbers");
+        if (fields.size() != columns.size()) throw at_line(expected);
+        for (std::size_t k = 0; k < fields.size(); ++k) {
+            double v = 0.0;
+            const auto [end, error] = std::from_chars(fields[k].data(), fields[k].data() + fields[k].size(), v);
+            if (fields[k].empty() || error != std::errc() || end != fields[k].data() + fields[k].size() ||
+                !std::isfinite(v))
+                throw at_line(expected);
+            if (!(std::abs(v) <= limits.max_magnitude))
+                throw at_line("holds " + shortest(v) + " (column " + printable(columns[k].name) +
+                              "), beyond the " + shortest(limits.max_magnitude) + " a value may reach");
             columns[k].values.push_back(v);
         }
-        if (k != columns.size())
-            throw std::runtime_error(where + ": line " + std::to_string(number) + " is not " +
-                                     std::to_string(columns.size()) + " finite numbers");
-    }
+    });
+    if (columns.empty()) throw std::runtime_error(where + ": no header row");
     return columns;
 }
 

@@ -12,7 +12,10 @@
 #include <set>
 #include <sstream>
 
+#include "io/input_file.hpp"
 #include "io/text.hpp"
+#include "scene/limits.hpp"
+#include "scene/scene_run.hpp"
 #include "sph/particles.hpp"
 #include "sph/riemann.hpp"
 
@@ -56,6 +59,161 @@ std::string join(const std::vector<std::string>& words) {
     return s;
 }
 
+// --- How deep TOML text nests, found before toml++ reads it (limits.hpp:
+// max_nesting). A small pass over TOML's lexical structure: strings (basic,
+// literal, multi-line), comments, keys (bare, quoted, dotted), table
+// headers, arrays and inline tables. Each part of a key adds a level to
+// the table it is in, and each array a level to its elements. Text that is
+// not TOML is passed over loosely (toml++ then says what is wrong), but
+// nothing is counted shallower than toml++ would nest it, and the pass keeps
+// no stack of its own beyond the limit.
+class NestingScan {
+public:
+    NestingScan(std::string_view text, int limit) : t_(text), limit_(limit) {}
+
+    // The line where the nesting first passes the limit, or 0.
+    std::size_t first_line_too_deep() {
+        int header = 0;   // the parts of the current [table] header
+        while (i_ < t_.size() && !found_) {
+            const char c = t_[i_];
+            if (c == '\n') { ++line_; ++i_; }
+            else if (c == ' ' || c == '\t' || c == '\r') ++i_;
+            else if (c == '#') skip_comment();
+            else if (c == '[') {
+                ++i_;
+                if (i_ < t_.size() && t_[i_] == '[') ++i_;
+                header = key(0);
+                while (i_ < t_.size() && t_[i_] == ']') ++i_;
+            } else {
+                const std::size_t at = i_;
+                const int depth = key(header);
+                skip_blanks();
+                if (i_ < t_.size() && t_[i_] == '=') {
+                    ++i_;
+                    value(depth);
+                } else if (i_ == at) {
+                    ++i_;   // not TOML: toml++ will say so
+                }
+            }
+        }
+        return found_ ? found_line_ : 0;
+    }
+
+private:
+    void check(int depth) {
+        if (depth > limit_ && !found_) { found_ = true; found_line_ = line_; }
+    }
+    void skip_blanks() {
+        while (i_ < t_.size() && (t_[i_] == ' ' || t_[i_] == '\t')) ++i_;
+    }
+    void skip_comment() {
+        while (i_ < t_.size() && t_[i_] != '\n') ++i_;
+    }
+    // A string starting at i_ ("...", '...', """...""", '''...'''), to just after its end.
+    void skip_string() {
+        const char q = t_[i_];
+        const bool multi = t_.substr(i_, 3) == std::string(3, q);
+        i_ += multi ? 3 : 1;
+        while (i_ < t_.size()) {
+            const char c = t_[i_];
+            if (c == '\\' && q == '"') { i_ += 2; continue; }
+            if (c == '\n') {
+                if (!multi) return;   // unterminated: toml++ will say so
+                ++line_;
+            }
+            if (c == q && (!multi || t_.substr(i_, 3) == std::string(3, q))) {
+                i_ += multi ? 3 : 1;
+                while (multi && i_ < t_.size() && t_[i_] == q) ++i_;   // up to two quotes may end the content
+                return;
+            }
+            ++i_;
+        }
+    }
+    static bool bare(char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+    }
+    // A key (its dotted parts) starting at i_, in a table at depth base;
+    // returns the depth of what it names.
+    int key(int base) {
+        int parts = 0;
+        for (;;) {
+            skip_blanks();
+            if (i_ < t_.size() && (t_[i_] == '"' || t_[i_] == '\'')) skip_string();
+            else if (i_ < t_.size() && bare(t_[i_])) while (i_ < t_.size() && bare(t_[i_])) ++i_;
+            else break;
+            ++parts;
+            check(base + parts);
+            if (found_) break;
+            skip_blanks();
+            if (i_ < t_.size() && t_[i_] == '.') ++i_;
+            else break;
+        }
+        return base + parts;
+    }
+    // A value at depth d, starting at i_: a scalar, or arrays and inline
+    // tables nested in it, to its end. What is open is counted, not kept:
+    // the scan fails before more than limit_ levels are open.
+    void value(int d) {
+        std::string open;      // '[' or '{' for each level open, at most limit_ + 1 of them
+        std::vector<int> at;   // the depth of each open level's elements (an array) or of the table (an inline table)
+        const auto after_key_in_table = [&] {   // within { }: KEY = VALUE
+            skip_blanks();
+            if (i_ < t_.size() && t_[i_] == '}') return;
+            const int depth = key(at.back());
+            skip_blanks();
+            if (i_ < t_.size() && t_[i_] == '=') ++i_;
+            d = depth;
+        };
+        while (i_ < t_.size() && !found_) {
+            const char c = t_[i_];
+            if (c == ' ' || c == '\t' || c == '\r') ++i_;
+            else if (c == '\n') {
+                if (open.empty()) return;
+                ++line_;
+                ++i_;
+            } else if (c == '#') {
+                skip_comment();
+            } else if (c == '"' || c == '\'') {
+                skip_string();
+                if (open.empty()) return;
+            } else if (c == '[') {
+                ++i_;
+                check(d + 1);
+                open += '[';
+                at.push_back(d + 1);
+                d += 1;
+            } else if (c == '{') {
+                ++i_;
+                check(d + 1);
+                open += '{';
+                at.push_back(d);
+                after_key_in_table();
+            } else if (c == ']' || c == '}') {
+                ++i_;
+                if (open.empty()) return;
+                open.pop_back();
+                at.pop_back();
+                if (open.empty()) return;
+                d = at.back();
+            } else if (c == ',') {
+                ++i_;
+                if (open.empty()) return;
+                d = at.back();
+                if (open.back() == '{') after_key_in_table();
+            } else {
+                // A number, a boolean, a date: to the next separator.
+                while (i_ < t_.size() && std::string_view(" \t\r\n,]}#").find(t_[i_]) == std::string_view::npos) ++i_;
+                if (open.empty()) return;
+            }
+        }
+    }
+
+    std::string_view t_;
+    int limit_;
+    std::size_t i_ = 0, line_ = 1, found_line_ = 0;
+    bool found_ = false;
+};
+
 // The scene's keys, from the file or a --set override, with where each came from.
 class Source {
 public:
@@ -70,6 +228,13 @@ public:
             throw SceneError(shown + ": expected KEY=VALUE, e.g. --set physics.alpha=0.5");
         const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
         check_known(key, shown);
+        // One value: a line break would make the rest a document of its own,
+        // with keys of its own.
+        if (std::any_of(value.begin(), value.end(), [](char c) { return (c >= 0 && c < 0x20 && c != '\t') || c == 0x7f; }))
+            throw SceneError(shown + ": the value holds a line break or a control character; a --set value is one TOML value on one line");
+        if (NestingScan("value = " + value, max_nesting - int(std::count(key.begin(), key.end(), '.'))).first_line_too_deep())
+            throw SceneError(shown + ": the value nests more than " + std::to_string(max_nesting) +
+                             " deep (arrays, inline tables, dotted keys); a scene's keys go 2 deep");
         toml::table parsed;
         try {
             parsed = toml::parse("value = " + value);
@@ -193,11 +358,19 @@ double number(const Source& s, const std::string& key, const std::optional<doubl
     return v;
 }
 
-// A number in [lo, hi] (or (lo, hi] when lo is open); the message names the range.
-double ranged(const Source& s, const std::string& key, double v, double lo, double hi, bool lo_open = false) {
-    if (lo_open ? !(v > lo && v <= hi) : !(v >= lo && v <= hi))
-        s.fail(key, "must be in " + std::string(lo_open ? "(" : "[") + shortest(lo) + ", " + shortest(hi) + "], got " +
-                        shortest(v));
+// A number in its key's range (limits.hpp); the message names the range.
+// A state's key, left.rho, has the range of STATE.rho.
+double ranged(const Source& s, const std::string& key, double v, const std::string& note = "") {
+    const auto dot = key.find('.');
+    const std::string head = key.substr(0, dot);
+    const std::string table_key =
+        dot != std::string::npos && (head == "left" || head == "right" || head == "middle") ? "STATE" + key.substr(dot) : key;
+    const KeyRange& r = range_of(table_key, note);
+    if (r.lo_open ? !(v > r.lo && v <= r.hi) : !(v >= r.lo && v <= r.hi)) {
+        const bool soundless = (table_key == "STATE.P" || table_key == "STATE.eps") && v == 0.0;
+        s.fail(key, "must be in " + range_text(r) + ", got " + shortest(v) +
+                        (soundless ? ": a gas with no pressure carries no sound (vacuum is not modelled)" : ""));
+    }
     return v;
 }
 
@@ -223,28 +396,20 @@ E choice(const Source& s, const std::string& key, const std::vector<std::pair<st
     s.fail(key, "\"" + printable(v) + "\" is not one of " + join(names));
 }
 
-// What the solver is built for, in any units: densities, pressures and
-// energies within 24 decades, speeds up to 1e6, lengths and times up to 1e6.
-// Beyond them sums and sound speeds overflow or lose all their digits.
-constexpr double rho_range[] = {1e-12, 1e12};
-constexpr double P_max = 1e12, eps_max = 1e12, v_max = 1e6, x_max_size = 1e6, t_max = 1e6;
-// gamma: nearer 1 the exact solution's 2 / (gamma - 1) terms lose their digits.
-constexpr double gamma_range[] = {1.01, 10.0};
-
 GasState state(const Source& s, const std::string& side, double gamma) {
     const toml::node* t = s.get(side);
     if (!t) s.fail(side, "missing: expected a table { rho = .., v = .., P = .. } (or eps instead of P)");
     if (!t->is_table()) s.fail(side, "expected a table { rho = .., v = .., P = .. }");
     GasState g{};
-    g.rho = ranged(s, side + ".rho", number(s, side + ".rho"), rho_range[0], rho_range[1]);
-    g.v = ranged(s, side + ".v", number(s, side + ".v", 0.0), -v_max, v_max);
+    g.rho = ranged(s, side + ".rho", number(s, side + ".rho"));
+    g.v = ranged(s, side + ".v", number(s, side + ".v", 0.0));
     const bool has_P = s.get(side + ".P"), has_eps = s.get(side + ".eps");
     if (has_P == has_eps) s.fail(side, has_P ? "give P or eps, not both" : "missing: expected P or eps");
     if (has_P) {
-        const double P = ranged(s, side + ".P", number(s, side + ".P"), 0.0, P_max);
+        const double P = ranged(s, side + ".P", number(s, side + ".P"));
         g.eps = P / ((gamma - 1.0) * g.rho);
     } else {
-        g.eps = ranged(s, side + ".eps", number(s, side + ".eps"), 0.0, eps_max);
+        g.eps = ranged(s, side + ".eps", number(s, side + ".eps"));
     }
     return g;
 }
@@ -252,7 +417,7 @@ GasState state(const Source& s, const std::string& side, double gamma) {
 // A scene's name names its output files: a plain file-name stem, so that no
 // output lands outside the folder it is written into, or on another's name.
 void check_name(const Source& s, const std::string& name) {
-    constexpr std::size_t longest = 64;
+    constexpr std::size_t longest = max_name_length;
     const auto allowed = [](char c) {
         return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
                c == '.';
@@ -277,17 +442,16 @@ bool looks_like_path(const std::string& s) {
 // by where this machine keeps it).
 Source parse(const std::filesystem::path& path, const std::string& shown, const std::vector<std::string>& set) {
     const std::string file = printable(shown);
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (!std::filesystem::exists(status)) throw SceneError(file + ": no such scene file");
-    if (std::filesystem::is_directory(status)) throw SceneError(file + ": is a directory, not a scene file");
-    if (!std::filesystem::is_regular_file(status)) throw SceneError(file + ": is not a regular file, so not a scene file");
-    constexpr std::uintmax_t largest = 1 << 20;   // a scene is a few dozen lines
-    if (std::filesystem::file_size(path, ec) > largest) throw SceneError(file + ": over 1 MiB, too large for a scene file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SceneError(file + ": cannot be read: " + std::strerror(errno));
-    const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw SceneError(file + ": cannot be read: " + std::strerror(errno));
+    std::string content;
+    try {
+        content = read_text(path, file, {"scene file"}, scene_file_limits);
+    } catch (const InputError& e) {
+        throw SceneError(e.what());
+    }
+    if (const std::size_t line = NestingScan(content, max_nesting).first_line_too_deep())
+        throw SceneError(file + ":" + std::to_string(line) + ": keys nest more than " + std::to_string(max_nesting) +
+                         " deep here (dotted parts, table headers, arrays and inline tables); a scene's go 2 deep, "
+                         "as physics.alpha");
     toml::table table;
     try {
         table = toml::parse(content, path.string());
@@ -305,9 +469,10 @@ Source parse(const std::filesystem::path& path, const std::string& shown, const 
 
 double read_t_end(const Source& s, const SceneOverrides& overrides) {
     const double t_end = overrides.t_end ? *overrides.t_end : number(s, "t_end");
-    if (!(t_end > 0.0 && t_end <= t_max))
+    const KeyRange& r = range_of("t_end");
+    if (!(t_end > r.lo && t_end <= r.hi))
         throw SceneError((overrides.t_end ? std::string("--t-end") : s.where("t_end") + ": t_end") +
-                         ": must be a finite number in (0, " + shortest(t_max) + "], got " + shortest(t_end));
+                         ": must be a finite number in " + range_text(r) + ", got " + shortest(t_end));
     return t_end;
 }
 
@@ -321,19 +486,12 @@ int read_n(const Source& s, const SceneOverrides& overrides) {
         if (!node->is_integer()) s.fail("n", "expected an integer, got " + type_name(*node));
         n = node->value<std::int64_t>().value();
     }
-    if (n < 16 || n > max_particles)
-        throw SceneError((overrides.n ? std::string("--n") : s.where("n") + ": n") + ": must be in [16, " +
-                         std::to_string(max_particles) + "], got " + std::to_string(n));
+    const KeyRange& r = range_of("n");
+    if (!(double(n) >= r.lo && double(n) <= r.hi))
+        throw SceneError((overrides.n ? std::string("--n") : s.where("n") + ": n") + ": must be in " + range_text(r) +
+                         ", got " + std::to_string(n));
     return int(n);
 }
-
-// A state needs particles enough to be itself: with fewer than 8, none of
-// its particles has a kernel (2h: 2 to 4 spacings at the default and the
-// worksheet's h) that lies within it, and the run follows a handful of
-// particles instead of the gas (at a density ratio of 750 with equal-mass
-// particles, n = 100 gives one state a single particle, and a run of ten
-// million steps).
-constexpr int min_particles_per_state = 8;
 
 void check_particles_per_state(const Source& s, const Scene& sc, const SceneOverrides& overrides) {
     struct Stretch { const char* name; double lo, hi; GasState state; };
@@ -370,8 +528,8 @@ bool read_tube(const Source& s, double gamma, Scene& sc) {
     sc.left = state(s, "left", gamma);
     sc.right = state(s, "right", gamma);
     if (s.get("middle")) sc.middle = state(s, "middle", gamma);
-    sc.x0 = ranged(s, "x0", number(s, "x0"), -x_max_size, x_max_size);
-    if (s.get("x1")) sc.x1 = ranged(s, "x1", number(s, "x1"), -x_max_size, x_max_size);
+    sc.x0 = ranged(s, "x0", number(s, "x0"));
+    if (s.get("x1")) sc.x1 = ranged(s, "x1", number(s, "x1"));
     if (sc.middle.has_value() != sc.x1.has_value())
         s.fail(sc.middle ? "middle" : "x1", "a middle state needs both 'middle' and its right edge 'x1'");
 
@@ -386,8 +544,8 @@ bool read_tube(const Source& s, double gamma, Scene& sc) {
         sc.x_max = to_double((*a)[1]);
         if (!std::isfinite(sc.x_min) || !std::isfinite(sc.x_max)) s.fail("domain", "expected finite numbers");
         if (!(sc.x_min < sc.x_max)) s.fail("domain", "x_min must be < x_max");
-        if (!(std::abs(sc.x_min) <= x_max_size && std::abs(sc.x_max) <= x_max_size))
-            s.fail("domain", "the ends must lie in [" + shortest(-x_max_size) + ", " + shortest(x_max_size) + "]");
+        const KeyRange& r = range_of("domain");
+        if (!(sc.x_min >= r.lo && sc.x_max <= r.hi)) s.fail("domain", "the ends must lie in " + range_text(r));
     } else {
         s.fail("domain", "expected [x_min, x_max] (two numbers) or \"auto\"");
     }
@@ -426,9 +584,9 @@ Model read_model(const Source& s, double gamma) {
             s.fail("physics.order", "expected 1 or 2");
         m.godunov.order = int(n->value<std::int64_t>().value());
     }
-    m.viscosity.alpha = ranged(s, "physics.alpha", number(s, "physics.alpha", m.viscosity.alpha), 0.0, 10.0);
-    m.viscosity.beta = ranged(s, "physics.beta", number(s, "physics.beta", m.viscosity.beta), 0.0, 20.0);
-    m.cfl = ranged(s, "physics.cfl", number(s, "physics.cfl", m.cfl), 0.0, 1.0, true);
+    m.viscosity.alpha = ranged(s, "physics.alpha", number(s, "physics.alpha", m.viscosity.alpha));
+    m.viscosity.beta = ranged(s, "physics.beta", number(s, "physics.beta", m.viscosity.beta));
+    m.cfl = ranged(s, "physics.cfl", number(s, "physics.cfl", m.cfl));
     m.time_step = choice<TimeStep>(s, "physics.timestep", {{"sound", TimeStep::sound}, {"signal", TimeStep::signal}},
                                    m.time_step);
     m.energy_update = choice<EnergyUpdate>(
@@ -439,28 +597,30 @@ Model read_model(const Source& s, double gamma) {
     if (const toml::node* n = s.get("physics.max_steps")) {
         if (!n->is_integer()) s.fail("physics.max_steps", "expected an integer, got " + type_name(*n));
         const std::int64_t steps = n->value<std::int64_t>().value();
-        if (steps < 1 || steps > 1'000'000'000)
-            s.fail("physics.max_steps", "must be in [1, 1000000000], got " + std::to_string(steps));
+        const KeyRange& r = range_of("physics.max_steps");
+        if (!(double(steps) >= r.lo && double(steps) <= r.hi))
+            s.fail("physics.max_steps", "must be in " + range_text(r) + ", got " + std::to_string(steps));
         m.max_steps = long(steps);
     }
     m.smoothing = choice<Smoothing>(s, "physics.smoothing",
                                     {{"adaptive", Smoothing::adaptive}, {"lagged", Smoothing::lagged},
                                      {"fixed", Smoothing::fixed}, {"grad_h", Smoothing::grad_h}},
                                     m.smoothing);
-    // Where h follows the density, h = h_over_dx m/rho has no solution below
-    // the kernel's own share of the sum (m W(0, h): 2/3 m/h for M4); 1 leaves room.
-    const double h_lo = m.smoothing == Smoothing::fixed ? 0.5 : 1.0;
-    m.h_over_dx = ranged(s, "physics.h_over_dx", number(s, "physics.h_over_dx", m.h_over_dx), h_lo, 10.0);
-    m.conductivity.alpha_u =
-        ranged(s, "physics.conductivity", number(s, "physics.conductivity", m.conductivity.alpha_u), 0.0, 10.0);
+    m.h_over_dx = ranged(s, "physics.h_over_dx", number(s, "physics.h_over_dx", m.h_over_dx),
+                         m.smoothing == Smoothing::fixed ? "with smoothing = \"fixed\""
+                                                         : "where h follows rho (every other smoothing)");
+    m.conductivity.alpha_u = ranged(s, "physics.conductivity", number(s, "physics.conductivity", m.conductivity.alpha_u));
     if (const toml::node* b = s.get("physics.viscosity_switch")) {
         if (!b->is_boolean()) s.fail("physics.viscosity_switch", "expected true or false, got " + type_name(*b));
         m.viscosity_switch.on = b->value<bool>().value();
     }
-    m.viscosity_switch.alpha_min = number(s, "physics.alpha_min", m.viscosity_switch.alpha_min);
-    if (m.viscosity_switch.on)
-        ranged(s, "physics.alpha_min", m.viscosity_switch.alpha_min, 0.0, m.viscosity.alpha);
-    m.viscosity_switch.sigma = ranged(s, "physics.sigma", number(s, "physics.sigma", m.viscosity_switch.sigma), 0.0, 10.0, true);
+    // Checked whether or not the switch is on: a value out of range is an
+    // error even where it has no effect yet.
+    m.viscosity_switch.alpha_min = ranged(s, "physics.alpha_min", number(s, "physics.alpha_min", m.viscosity_switch.alpha_min));
+    if (m.viscosity_switch.on && !(m.viscosity_switch.alpha_min <= m.viscosity.alpha))
+        s.fail("physics.alpha_min", "must be at most alpha (" + shortest(m.viscosity.alpha) + ") when the switch is on, got " +
+                                        shortest(m.viscosity_switch.alpha_min));
+    m.viscosity_switch.sigma = ranged(s, "physics.sigma", number(s, "physics.sigma", m.viscosity_switch.sigma));
     m.kernel = choice<Kernel>(s, "physics.kernel", {{"m4", Kernel::m4}, {"wendland_c2", Kernel::wendland_c2}}, m.kernel);
     return m;
 }
@@ -472,6 +632,9 @@ void size_domain_from_waves(const Source& s, Scene& sc) {
     if (sc.middle) s.fail("domain", "\"auto\" needs a two-state tube (no middle state)");
     try {
         const ExactRiemann exact = exact_solution(sc.tube(), sc.model.gamma);
+        if (!exact_is_finite(exact))
+            s.fail("domain", "\"auto\" needs an exact solution, and this one's star state is all but vacuum "
+                             "(p* = " + shortest(exact.p_star()) + "): give [x_min, x_max]");
         const auto w = exact.waves();
         // The gas that a wave has reached by t_end started within
         // (S_L - v_L) t_end left of x0 (and (S_R - v_R) t_end right of it):
@@ -481,6 +644,10 @@ void size_domain_from_waves(const Source& s, Scene& sc) {
         const double margin = 0.1 * std::max(hi - lo, 1e-12);
         sc.x_min = lo - margin;
         sc.x_max = hi + margin;
+        const KeyRange& r = range_of("domain");
+        if (!(sc.x_min >= r.lo && sc.x_max <= r.hi))
+            s.fail("domain", "\"auto\" gives [" + shortest(sc.x_min) + ", " + shortest(sc.x_max) +
+                                 "], and the ends must lie in " + range_text(r));
     } catch (const std::domain_error& e) {
         s.fail("domain", std::string("\"auto\" needs an exact solution: ") + e.what());
     }
@@ -491,6 +658,9 @@ void read_outputs(const Source& s, const SceneOverrides& overrides, Scene& sc) {
     if (const toml::node* o = s.get("outputs")) {
         const toml::array* a = o->as_array();
         if (!a) s.fail("outputs", "expected an array of times, e.g. [0.1, 0.2]");
+        if (a->size() > max_outputs)
+            s.fail("outputs", std::to_string(a->size()) + " times, more than the " + std::to_string(max_outputs) +
+                                  " a scene may have (each is a CSV and a figure under --out)");
         for (const auto& node : *a) {
             if (!node.is_number()) s.fail("outputs", "expected numbers");
             const double t = to_double(node);
@@ -541,6 +711,37 @@ Model godunov_default_model(Model m) {
     return m;
 }
 
+const KeyRange& range_of(const std::string& key, const std::string& note) {
+    for (const auto& r : key_ranges)
+        if (r.key == key && (note.empty() || r.note == note)) return r;
+    throw std::logic_error("no range for the key " + key + (note.empty() ? "" : " (" + note + ")"));
+}
+
+std::string range_text(const KeyRange& r) {
+    const auto number = [&](double v) { return r.integer ? std::to_string(std::int64_t(v)) : shortest(v); };
+    return std::string(r.lo_open ? "(" : "[") + number(r.lo) + ", " + number(r.hi) + "]";
+}
+
+std::string limits_markdown() {
+    std::string md = "| key | range | |\n|---|---|---|\n";
+    for (const auto& r : key_ranges)
+        md += "| `" + std::string(r.key) + "` | " + range_text(r) + " | " + r.note + " |\n";
+    md += "| `outputs` | at most " + std::to_string(max_outputs) + " times, each in (0, t_end] | |\n";
+    md += "| `name` | 1 to " + std::to_string(max_name_length) +
+          " letters, digits, `_`, `-` or `.`, not starting with `.` or `-` | |\n";
+    md += "\n| what | limit |\n|---|---|\n";
+    md += "| a scene file | " + size_text(scene_file_limits.max_bytes) + ", " + std::to_string(scene_file_limits.max_lines) +
+          " lines; keys nested at most " + std::to_string(max_nesting) + " deep |\n";
+    md += "| a CSV that `sph compare` or `--reference` reads | " + size_text(csv_limits.file.max_bytes) + ", " +
+          std::to_string(csv_limits.file.max_lines) + " lines of at most " +
+          std::to_string(csv_limits.file.max_line_length) + " bytes, " + std::to_string(csv_limits.max_columns) +
+          " columns, values within ±" + shortest(csv_limits.max_magnitude) + " |\n";
+    md += "| a run, unless `--yes` | " + std::to_string(max_files_without_yes) + " files written, " +
+          size_text(std::uintmax_t(max_bytes_without_yes)) + " written (estimated), " +
+          shortest(max_seconds_without_yes / 60) + " minutes (estimated) |\n";
+    return md;
+}
+
 std::vector<std::pair<std::string, std::string>> list_presets() {
     std::vector<std::pair<std::string, std::string>> out;
     std::error_code ec;
@@ -563,12 +764,16 @@ Scene load_scene(const std::string& name_or_path, const SceneOverrides& override
     std::filesystem::path path = name_or_path;
     const bool preset = !looks_like_path(name_or_path);
     if (preset) {
-        path = preset_path(name_or_path);
-        if (!std::filesystem::exists(path)) {
-            std::vector<std::string> names;
-            for (const auto& [n, d] : list_presets()) names.push_back(n);
-            const std::string guess = nearest(name_or_path, names);
-            throw SceneError("unknown preset '" + printable(name_or_path) + "'" +
+        // Looked up among the presets' names, not on the disk: any string
+        // the user gives is compared, never made into a path of this machine.
+        std::vector<std::string> names;
+        for (const auto& [n, d] : list_presets()) names.push_back(n);
+        if (std::find(names.begin(), names.end(), name_or_path) != names.end()) {
+            path = preset_path(name_or_path);
+        } else {
+            const std::string guess = nearest(name_or_path.substr(0, 200), names);
+            const std::string shown = name_or_path.size() > 80 ? name_or_path.substr(0, 80) + "..." : name_or_path;
+            throw SceneError("unknown preset '" + printable(shown) + "'" +
                              (guess.empty() ? "" : " (did you mean '" + guess + "'?)") + "; presets: " + join(names) +
                              "; or give the path of a .toml file");
         }
@@ -577,10 +782,11 @@ Scene load_scene(const std::string& name_or_path, const SceneOverrides& override
 
     Scene sc;
     sc.source = preset ? "scenes/" + name_or_path + ".toml" : path.filename().string();
+    sc.file = path;
     sc.name = text(s, "name");
     check_name(s, sc.name);
     sc.description = text(s, "description", std::string());
-    const double gamma = ranged(s, "gamma", number(s, "gamma"), gamma_range[0], gamma_range[1]);
+    const double gamma = ranged(s, "gamma", number(s, "gamma"));
     sc.t_end = read_t_end(s, overrides);
     sc.n = read_n(s, overrides);
     const bool auto_domain = read_tube(s, gamma, sc);

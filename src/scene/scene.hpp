@@ -7,11 +7,13 @@
 // command-line flag), the key, and what was expected.
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "scene/limits.hpp"
 #include "sph/model.hpp"
 #include "sph/particles.hpp"
 #include "sph/shock_tube.hpp"
@@ -25,6 +27,7 @@ struct SceneError : std::runtime_error {
 struct Scene {
     std::string name, description;
     std::string source;          // where it came from, without the machine's folders: "scenes/NAME.toml" or the file's name
+    std::filesystem::path file;  // the file read, as opened: only to keep outputs off it, never shown or written
     double t_end = 0.0;
     double x_min = 0.0, x_max = 0.0;
     double x0 = 0.0;             // interface: left for x <= x0
@@ -58,8 +61,6 @@ Model godunov_default_model(Model m);
 inline const std::vector<std::string> sph_only_physics_keys = {"alpha", "beta", "energy", "conductivity",
                                                                "viscosity_switch", "alpha_min", "sigma"};
 inline const std::vector<std::string> godunov_only_physics_keys = {"riemann", "order"};
-
-constexpr int max_particles = 1'000'000;
 
 // Each member may be left out of a designated initializer, e.g.
 // load_scene("worksheet", {.n = 500, .set = {"physics.alpha=0.5"}}).

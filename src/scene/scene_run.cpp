@@ -1,5 +1,8 @@
 #include "scene/scene_run.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -40,6 +43,7 @@ std::optional<ExactRiemann> exact_solution(const Scene& sc) {
         const auto w = e.waves();
         // Valid while the boundary's undisturbed gas is really undisturbed: no
         // wave may reach the gas that started at the ends.
+        if (!exact_is_finite(e)) return std::nullopt;
         if (sc.x0 + (w.left_head - sc.left.v) * sc.t_end < sc.x_min ||
             sc.x0 + (w.right_head - sc.right.v) * sc.t_end > sc.x_max)
             return std::nullopt;
@@ -47,6 +51,86 @@ std::optional<ExactRiemann> exact_solution(const Scene& sc) {
     } catch (const std::domain_error&) {
         return std::nullopt;   // vacuum: the solver does not treat it
     }
+}
+
+bool exact_is_finite(const ExactRiemann& e) {
+    const auto w = e.waves();
+    const double speeds[] = {w.left_head, w.left_tail, w.contact, w.right_tail, w.right_head};
+    for (const double s : speeds)
+        if (!std::isfinite(s)) return false;
+    if (!(e.p_star() > 0.0 && std::isfinite(e.p_star()) && std::isfinite(e.u_star()))) return false;
+    // Each region's state at and just beside each wave: the fans between
+    // them are monotone, so finite ends make them finite throughout.
+    const double span = std::max(1.0, std::max(std::abs(w.left_head), std::abs(w.right_head)));
+    for (const double s : speeds)
+        for (const double d : {-1e-9, 0.0, 1e-9}) {
+            const ExactSample q = e.sample(e.x0() + s + d * span, 1.0);
+            if (!(q.rho >= std::numeric_limits<double>::min() && std::isfinite(q.rho) && std::isfinite(q.u) &&
+                  q.p > 0.0 && std::isfinite(q.p) && std::isfinite(q.eps)))
+                return false;
+        }
+    return true;
+}
+
+namespace {
+
+// The speed report's cost of a particle-step on one thread, in ns
+// (figures/speed_vs_error.md, the slow 2-core machine of README's speed
+// section): SPH 85-165 ns at h = 1-2 spacings, growing with the neighbours
+// (Wendland at h = 3 spacings: 245-305); Godunov SPH 755-780 with the exact
+// solver, 297-307 with HLLC. Rounded up: the estimate should not promise
+// a shorter run than it will be.
+double ns_per_particle_step(const Model& m) {
+    if (m.scheme == Scheme::gsph) return m.godunov.solver == RiemannSolver::exact ? 800.0 : 300.0;
+    return 150.0 * std::max(1.0, m.h_over_dx / 1.5);
+}
+
+}  // namespace
+
+RunEstimate estimate_run(const Scene& sc) {
+    const Model& model = sc.model;
+    const auto rs = regions(sc);
+    const Lattice lat = lattice(rs, sc.n, sc.layout);
+    // Each region's particle mass and spacing, from its first particle.
+    struct Gas { GasState state; double m, dx; };
+    std::vector<Gas> gases;
+    for (const auto& r : rs)
+        for (std::size_t k = 0; k < lat.x.size(); ++k)
+            if (lat.x[k] > r.x_lo && lat.x[k] <= r.x_hi) {
+                gases.push_back({r.state, lat.m[k], lat.spacing[k]});
+                break;
+            }
+    const double g = model.gamma;
+    const auto pressure = [&](const GasState& q) { return (g - 1.0) * q.rho * q.eps; };
+    double dt = std::numeric_limits<double>::infinity();
+    // The step one gas allows at density rho and sound speed c, behind a
+    // velocity jump (0 where there is no shock).
+    const auto step = [&](const Gas& gas, double rho, double c, double jump) {
+        const double h = model.h_over_dx * (model.smoothing == Smoothing::fixed ? gas.dx : gas.m / rho);
+        const double v_sig = model.time_step == TimeStep::signal ? c + 2.0 * jump : c;
+        if (v_sig > 0.0) dt = std::min(dt, model.cfl * h / v_sig);
+    };
+    for (const auto& gas : gases) step(gas, gas.state.rho, std::sqrt(g * pressure(gas.state) / gas.state.rho), 0.0);
+    for (std::size_t k = 0; k + 1 < gases.size(); ++k) {
+        const Gas &a = gases[k], &b = gases[k + 1];
+        try {
+            const ExactRiemann e(g, {a.state.rho, a.state.v, pressure(a.state)}, {b.state.rho, b.state.v, pressure(b.state)});
+            if (!exact_is_finite(e)) continue;
+            const double p = e.p_star();
+            step(a, e.rho_star_left(), std::sqrt(g * p / e.rho_star_left()), p > pressure(a.state) ? std::abs(e.u_star() - a.state.v) : 0.0);
+            step(b, e.rho_star_right(), std::sqrt(g * p / e.rho_star_right()), p > pressure(b.state) ? std::abs(e.u_star() - b.state.v) : 0.0);
+        } catch (const std::exception&) {
+            // vacuum between them: no star state, no faster signal
+        }
+    }
+    RunEstimate est;
+    const double steps = std::isfinite(dt) && dt > 0.0 ? std::ceil(sc.t_end / dt) + double(sc.outputs.size()) : 1.0;
+    est.reaches_step_limit = steps > double(model.max_steps);
+    est.steps = std::min(steps, double(model.max_steps));
+    est.particle_steps = est.steps * sc.n;
+    est.ns_per_particle_step = ns_per_particle_step(model);
+    est.seconds = est.particle_steps * est.ns_per_particle_step * 1e-9;
+    return est;
 }
 
 std::pair<double, double> error_window(const Scene& sc, double t) {

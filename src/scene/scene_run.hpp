@@ -25,6 +25,27 @@ Particles make_particles(const Scene& scene);
 // wave reaching a wall by t_end. Otherwise nothing.
 std::optional<ExactRiemann> exact_solution(const Scene& scene);
 
+// Whether an exact solution gives a finite state with positive density at
+// every speed: not where its star state underflows (two rarefactions all
+// but making vacuum), which a scene then treats as vacuum, with no exact
+// solution.
+bool exact_is_finite(const ExactRiemann& exact);
+
+// What a run of the scene will cost, known before it starts: its steps to
+// t_end at the time step its waves allow (each state's and each interface's
+// star state: h over the signal speed, the sound speed plus twice the
+// velocity jump of a shock), and the time at the speed report's cost per
+// particle-step on one thread (figures/speed_vs_error.md). An estimate: a
+// later collision of waves (blast_waves) shortens the steps further.
+struct RunEstimate {
+    double steps = 0;                  // to t_end, at most the step limit
+    bool reaches_step_limit = false;   // the estimate passes physics.max_steps: the run would stop there (exit 3)
+    double particle_steps = 0;         // steps x real particles
+    double ns_per_particle_step = 0;   // the cost assumed
+    double seconds = 0;
+};
+RunEstimate estimate_run(const Scene& scene);
+
 // Runs the scene to t_end (sph::run_leapfrog), calling at_output at each
 // output time and after_step after every step (progress, recording). Stops
 // at the first breakdown, with Run::stopped saying when, where and a likely
