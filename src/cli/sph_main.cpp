@@ -1,19 +1,24 @@
 // The `sph` command: any shock tube from a scene file, with the lessons' solver.
 //
 //   sph run [SCENE] [--n N] [--t-end T] [--out DIR] [--csv FILE] [--png FILE]
-//           [--reference FILE] [--set KEY=VALUE]... [--quiet]
+//           [--reference FILE] [--set KEY=VALUE]... [--quiet] [--yes]
 //   sph list
+//   sph compare A.csv B.csv
 //
 // Exit status: 0 done; 2 bad input (nothing written); 3 the flow broke down
-// (the last good state written where outputs were asked for); 1 anything else.
+// (the last good state written where outputs were asked for); 1 anything
+// else, a failed write to standard output among them.
 #include <CLI/CLI.hpp>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -61,6 +66,7 @@ void check_writable_file(const std::string& flag, const std::string& path) {
     const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
     if (p.filename().empty()) throw BadInput(shown + ": expected a file name, not a folder");
     if (const auto why = sph::not_replaceable(p)) throw BadInput(shown + ": " + *why);
+    if (const auto why = sph::name_too_long(p)) throw BadInput(shown + ": " + *why);
     if (!fs::is_directory(dir)) throw BadInput(shown + ": no such directory " + sph::printable(dir.string()));
     if (!can_create_in(dir)) throw BadInput(shown + ": cannot write in " + sph::printable(dir.string()));
 }
@@ -76,11 +82,15 @@ void check_writable_dir(const std::string& flag, const std::string& path) {
     if (!can_create_in(existing)) throw BadInput(shown + ": cannot write in " + sph::printable(existing.string()));
 }
 
-// Two output paths that name the same file (the folders need not exist yet).
+// Two paths that name the same file: the same path once links and dots are
+// resolved (the folders need not exist yet), or, where both exist, the same
+// file by its device and inode (a hard link).
 bool same_file(const fs::path& a, const fs::path& b) {
     std::error_code ec;
     const fs::path ca = fs::weakly_canonical(fs::absolute(a, ec), ec), cb = fs::weakly_canonical(fs::absolute(b, ec), ec);
-    return !ca.empty() && ca == cb;
+    if (!ca.empty() && ca == cb) return true;
+    struct stat sa, sb;
+    return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
 // Progress on stderr: a bar, the simulated time and an estimate of the time
@@ -293,13 +303,87 @@ int exit_status_of(Command command) {
 // of the run; 80 ms each, so about five seconds).
 constexpr int animation_frames = 60;
 
-int run_command(const std::string& scene_name, const sph::SceneOverrides& overrides, const std::string& out_dir,
-                const std::string& csv, const std::string& png, bool quiet, int threads,
-                const std::string& reference) {
+// A run's state with a number in it that is not one: never written, and
+// never a run that ends with status 0. (The loader refuses the states whose
+// exact solution would give one, and the solver stops at a particle that
+// gets one; this is the last guard, at each output.)
+struct NotFinite : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+void check_finite(const sph::Run& r, const sph::ExactRiemann* exact) {
+    const sph::Particles& p = r.p;
+    for (sph::Index i = p.first; i < p.last; ++i) {
+        const std::pair<const char*, double> values[] = {{"x", p.x[i]}, {"rho", p.rho[i]}, {"v", r.v[i]}, {"eps", p.eps[i]},
+                                                         {"P", p.P[i]}, {"h", p.h[i]},     {"m", p.m[i]}};
+        for (const auto& [name, v] : values)
+            if (!std::isfinite(v))
+                throw NotFinite(sph::printf_string("at t = %.6g particle %ld has %s = %g", r.t, long(i - p.first), name, v));
+        if (exact) {
+            const sph::ExactSample e = exact->sample(p.x[i], r.t);
+            if (!(std::isfinite(e.rho) && std::isfinite(e.u) && std::isfinite(e.p) && std::isfinite(e.eps)))
+                throw NotFinite(sph::printf_string("at t = %.6g the exact solution is not finite at x = %.6g", r.t, p.x[i]));
+        }
+    }
+}
+
+// What a run will write, known before it starts: its files and an
+// estimate of their bytes (a CSV row is at most 11 values of %.9g, 16 bytes
+// with the comma; a figure and the space-time image each under 1 MiB, the
+// animation under 4 MiB: the course's largest are 0.6 MB and 1.0 MB).
+struct OutputPlan {
+    std::size_t files = 0;
+    double bytes = 0;
+};
+
+OutputPlan plan_outputs(const sph::Scene& sc, bool out, bool csv, bool png) {
+    constexpr double csv_row = 11 * 16, figure = 1 << 20, animation = 4 << 20;
+    const double csv_file = double(sc.n + 1) * csv_row;
+    OutputPlan plan;
+    const auto add = [&](std::size_t files, double bytes) { plan.files += files; plan.bytes += bytes; };
+    if (csv) add(1, csv_file);
+    if (png) add(1, figure);
+    if (out) {
+        add(sc.outputs.size(), double(sc.outputs.size()) * csv_file);
+        add(sc.outputs.size(), double(sc.outputs.size()) * figure);
+        add(2, figure + animation);
+    }
+    return plan;
+}
+
+// "0.05 s", "12 minutes", "6.6 days": a time for a person to read.
+std::string duration_text(double seconds) {
+    if (seconds < 120) return sph::printf_string("%.2g s", seconds);
+    if (seconds < 2 * 3600) return sph::printf_string("%.0f minutes", seconds / 60);
+    if (seconds < 2 * 86400) return sph::printf_string("%.1f hours", seconds / 3600);
+    return sph::printf_string("%.1f days", seconds / 86400);
+}
+
+std::string bytes_text(double bytes) {
+    if (bytes < 1e6) return sph::printf_string("%.0f kB", bytes / 1e3);
+    if (bytes < 1e9) return sph::printf_string("%.0f MB", bytes / 1e6);
+    return sph::printf_string("%.1f GB", bytes / 1e9);
+}
+
+// The flags of a run, as given (an option not given is nullopt; one given
+// as "" is bad input, not the same as leaving it out).
+struct RunFlags {
+    std::optional<std::string> out_dir, csv, png, reference;
+    bool quiet = false, yes = false;
+    int threads = 1;
+};
+
+int run_command(const std::string& scene_name, const sph::SceneOverrides& overrides, const RunFlags& flags) {
+    for (const auto& [flag, value] : {std::pair<const char*, const std::optional<std::string>*>{"--out", &flags.out_dir},
+                                      {"--csv", &flags.csv}, {"--png", &flags.png}, {"--reference", &flags.reference}})
+        if (*value && (*value)->empty()) throw BadInput(std::string(flag) + ": expected a path, got an empty one");
+    const std::string out_dir = flags.out_dir.value_or(""), csv = flags.csv.value_or(""), png = flags.png.value_or(""),
+                      reference = flags.reference.value_or("");
     sph::Scene sc = sph::load_scene(scene_name, overrides);
-    sc.model.threads = threads;
+    sc.model.threads = flags.threads;
     // Every output its own file: --csv and --png apart, and neither one of
-    // the folder's; then each writable.
+    // the folder's; none of them an input; then each writable, by a name
+    // whose temporary the file system takes.
     const std::vector<std::string> tags = time_tags(sc.outputs);
     const std::string stem = (fs::path(out_dir) / sc.name).string();
     std::vector<fs::path> planned;
@@ -313,6 +397,11 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
         for (const auto& p : planned)
             if (const auto why = sph::not_replaceable(p))
                 throw BadInput("--out " + sph::printable(out_dir) + ": " + sph::printable(p.string()) + " " + *why);
+        // The longest name a breakdown's last good state can get (t%.9g).
+        const fs::path longest = stem + "_t-1.23456789e-100_last_good.csv";
+        for (const auto& p : {planned.front(), longest})
+            if (const auto why = sph::name_too_long(p))
+                throw BadInput("--out " + sph::printable(out_dir) + ": " + sph::printable(p.filename().string()) + ": " + *why);
     }
     if (!csv.empty() && !png.empty() && same_file(csv, png))
         throw BadInput("--csv " + sph::printable(csv) + " and --png " + sph::printable(png) + ": the same file");
@@ -320,16 +409,63 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
         for (const auto& p : planned)
             if (!file.empty() && same_file(file, p))
                 throw BadInput(flag + " " + sph::printable(file) + ": the same file as one of --out's");
+    // No output may replace what the run reads: the scene (a preset's too)
+    // and the reference, by any path or hard link to them.
+    std::vector<std::pair<std::string, fs::path>> inputs = {{"the scene file " + sph::printable(sc.source), sc.file}};
+    if (!reference.empty()) inputs.push_back({"--reference " + sph::printable(reference), reference});
+    for (const auto& [what, input] : inputs) {
+        for (const auto& [flag, file] : {std::pair<std::string, std::string>{"--csv", csv}, {"--png", png}})
+            if (!file.empty() && same_file(file, input))
+                throw BadInput(flag + " " + sph::printable(file) + ": is " + what + ", which the run reads; it is not replaced");
+        for (const auto& p : planned)
+            if (same_file(p, input))
+                throw BadInput("--out " + sph::printable(out_dir) + ": " + sph::printable(p.filename().string()) + " is " +
+                               what + ", which the run reads; it is not replaced");
+        // A breakdown's last good state: NAME_t..._last_good.csv or .png in the folder.
+        const std::string name = input.filename().string(), prefix = sc.name + "_t";
+        if (!out_dir.empty() && same_file(input.parent_path().empty() ? "." : input.parent_path(), out_dir) &&
+            name.rfind(prefix, 0) == 0 &&
+            (name.size() > 14 && (name.compare(name.size() - 14, 14, "_last_good.csv") == 0 ||
+                                  name.compare(name.size() - 14, 14, "_last_good.png") == 0)))
+            throw BadInput("--out " + sph::printable(out_dir) + ": " + what +
+                           " has the name a breakdown's last good state would get there; it is not replaced");
+    }
     if (!csv.empty()) check_writable_file("--csv", csv);
     if (!png.empty()) check_writable_file("--png", png);
     if (!reference.empty() && png.empty()) throw BadInput("--reference " + sph::printable(reference) + ": needs --png (it is drawn there)");
     const std::optional<Reference> ref = reference.empty() ? std::nullopt : std::optional(load_reference(reference));
     if (!out_dir.empty()) check_writable_dir("--out", out_dir);
+
+    // The run's size, against the limits a run needs --yes to pass
+    // (scene/limits.hpp; scenes/README.md gives them).
+    const OutputPlan plan = plan_outputs(sc, !out_dir.empty(), !csv.empty(), !png.empty());
+    const sph::RunEstimate estimate = sph::estimate_run(sc);
+    const std::string size = sph::printf_string(
+        "about %.3g steps of %d particles (%.3g particle-steps), about %s at %.0f ns a particle-step on one thread",
+        estimate.steps, sc.n, estimate.particle_steps, duration_text(estimate.seconds).c_str(),
+        estimate.ns_per_particle_step);
+    if (!flags.yes) {
+        const std::string unless = " without --yes (scenes/README.md, Limits)";
+        if (plan.files > sph::max_files_without_yes)
+            throw BadInput("the run would write " + std::to_string(plan.files) + " files, more than the " +
+                           std::to_string(sph::max_files_without_yes) + unless);
+        if (plan.bytes > sph::max_bytes_without_yes)
+            throw BadInput("the run would write about " + bytes_text(plan.bytes) + ", more than the " +
+                           bytes_text(sph::max_bytes_without_yes) + unless);
+        if (estimate.seconds > sph::max_seconds_without_yes)
+            throw BadInput("the run would take " + size + ", more than the " +
+                           duration_text(sph::max_seconds_without_yes) + unless +
+                           (estimate.reaches_step_limit ? ", and it would stop at its step limit, physics.max_steps" : ""));
+    }
+    if (!flags.quiet)
+        std::fprintf(stderr, "sph: %s: %s%s; %zu file%s to write, about %s\n", sc.name.c_str(), size.c_str(),
+                     estimate.reaches_step_limit ? " (it reaches the step limit first)" : "", plan.files,
+                     plan.files == 1 ? "" : "s", bytes_text(plan.bytes).c_str());
     if (!out_dir.empty()) fs::create_directories(out_dir);
 
     const auto exact = sph::exact_solution(sc);
     const sph::ExactRiemann* ex = exact ? &*exact : nullptr;
-    Progress progress(sc.t_end, !quiet);
+    Progress progress(sc.t_end, !flags.quiet);
     SpaceTime spacetime(sc);
     sph::DensityFilm film(sc.name, sc.t_end, animation_frames, ex);
     const bool recording = !out_dir.empty();
@@ -337,6 +473,7 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
     auto at_output = [&](const sph::Run& r) {
         const std::string tag = tags.at(output++);
         if (out_dir.empty()) return;
+        check_finite(r, ex);
         sph::write_snapshot_csv(stem + "_" + tag + ".csv", r.p, r.v, ex, r.t);
         four_panels(sc, r, ex, stem + "_" + tag + ".png", "");
     };
@@ -349,7 +486,16 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
         spacetime.record(start, 0.0);
         film.record(start, 0.0);
     }
-    const sph::Run run = sph::run_scene(sc, at_output, after_step);
+    sph::Run run;
+    try {
+        run = sph::run_scene(sc, at_output, after_step);
+        check_finite(run, ex);
+    } catch (const NotFinite& e) {
+        progress.finish();
+        std::fprintf(stderr, "sph: %s: %s: nothing more written (report it: the scene's checks should have refused this)\n",
+                     sc.name.c_str(), e.what());
+        return 3;
+    }
     progress.finish();
 
     const std::string note = run.stopped ? " (last good state)" : "";
@@ -376,9 +522,13 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
         run.seconds);
     if (ex) {
         const auto [lo, hi] = sph::error_window(sc, run.t);
-        line += sph::printf_string(", L1(rho) = %.4g on [%.4g, %.4g], %.4g over the tube",
-                                   sph::l1_density_error(run.p, *ex, run.t, lo, hi), lo, hi,
-                                   sph::l1_density_error(run.p, *ex, run.t, -1e300, 1e300));
+        const double window = sph::l1_density_error(run.p, *ex, run.t, lo, hi),
+                     tube = sph::l1_density_error(run.p, *ex, run.t, -1e300, 1e300);
+        if (!(std::isfinite(window) && std::isfinite(tube))) {
+            std::fprintf(stderr, "sph: %s: the L1 error is not finite (%g, %g)\n", sc.name.c_str(), window, tube);
+            return 3;
+        }
+        line += sph::printf_string(", L1(rho) = %.4g on [%.4g, %.4g], %.4g over the tube", window, lo, hi, tube);
     } else {
         line += ", no exact solution";
     }
@@ -394,9 +544,9 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
 }  // namespace
 
 namespace sph_cli {
+namespace {
 
-int sph_main(int argc, char** argv) {
-    sph::remove_temporaries_on_signals();
+int dispatch(int argc, char** argv) {
     CLI::App app{"sph: a shock tube of your choice, solved with smoothed particle hydrodynamics.\n"
                  "A scene is a preset name (see `sph list`) or a TOML file; scenes/README.md documents its keys.\n"
                  "Examples:\n"
@@ -415,17 +565,19 @@ int sph_main(int argc, char** argv) {
     int n = 0;
     double t_end = 0.0;
     std::vector<std::string> sets;
-    bool quiet = false;
+    bool quiet = false, yes = false;
     run->add_option("SCENE", scene, "a preset name or the path of a .toml scene file (default: worksheet)");
     auto* n_opt = run->add_option("--n", n, "particles over the domain (overrides the scene's n)");
     auto* t_opt = run->add_option("--t-end", t_end, "end time (overrides t_end; later outputs are dropped)");
-    run->add_option("--out", out_dir, "folder for every output time's CSV and PNG, the space-time image and the animation (NAME_animation.png)");
-    run->add_option("--csv", csv, "the final snapshot as CSV (x, rho, v, eps, P, h, m, exact values)");
-    run->add_option("--png", png, "the final state as a four-panel figure (rho, v, P, eps)");
-    run->add_option("--reference", reference,
+    auto* out_opt = run->add_option("--out", out_dir, "folder for every output time's CSV and PNG, the space-time image and the animation (NAME_animation.png)");
+    auto* csv_opt = run->add_option("--csv", csv, "the final snapshot as CSV (x, rho, v, eps, P, h, m, exact values)");
+    auto* png_opt = run->add_option("--png", png, "the final state as a four-panel figure (rho, v, P, eps)");
+    auto* reference_opt = run->add_option("--reference", reference,
                     "a CSV of another run (sph run --csv: x, rho, v, P, eps) drawn on --png's figure as a line, e.g. a converged high-N run");
     run->add_option("--set", sets, "override a scene key, e.g. --set physics.alpha=0.5 (repeatable)");
-    run->add_flag("--quiet", quiet, "no progress bar");
+    run->add_flag("--quiet", quiet, "no progress bar, no estimate of the run's length");
+    run->add_flag("--yes", yes,
+                  "run even past the limits on a run's files, bytes and estimated time (scenes/README.md, Limits)");
     int threads = 1;
     run->add_option("--threads", threads, "OpenMP threads for the step (default 1; same results for any number)")
         ->check(CLI::Range(1, 256));
@@ -493,8 +645,36 @@ int sph_main(int argc, char** argv) {
         if (*n_opt) overrides.n = n;
         if (*t_opt) overrides.t_end = t_end;
         overrides.set = sets;
-        return run_command(scene, overrides, out_dir, csv, png, quiet, threads, reference);
+        RunFlags flags;
+        const auto given = [](CLI::Option* o, const std::string& v) { return *o ? std::optional(v) : std::nullopt; };
+        flags.out_dir = given(out_opt, out_dir);
+        flags.csv = given(csv_opt, csv);
+        flags.png = given(png_opt, png);
+        flags.reference = given(reference_opt, reference);
+        flags.quiet = quiet;
+        flags.yes = yes;
+        flags.threads = threads;
+        return run_command(scene, overrides, flags);
     });
+}
+
+}  // namespace
+
+int sph_main(int argc, char** argv) {
+    sph::remove_temporaries_on_signals();
+    int status = dispatch(argc, argv);
+    // What was printed must have reached standard output: a full disk or a
+    // closed pipe behind it is an error, not a silent success.
+    errno = 0;
+    std::cout.flush();   // (synchronised with stdio: this flushes stdout too)
+    const bool flushed = std::fflush(stdout) == 0;
+    const int e = errno;
+    if (!flushed || std::ferror(stdout) || !std::cout) {
+        std::fprintf(stderr, "sph: error: cannot write to standard output%s%s\n", e ? ": " : "", e ? std::strerror(e) : "");
+        std::clearerr(stdout);
+        if (status == 0) status = 1;
+    }
+    return status;
 }
 
 }  // namespace sph_cli
