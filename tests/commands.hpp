@@ -41,11 +41,15 @@ inline std::string slurp(const fs::path& p) {
     return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// Runs `sph ARGS` in the work folder (ARGS as a shell would split them).
-inline Result run_sph(const std::string& args) {
+// Runs `sph ARGS` in the work folder (ARGS as a shell would split them),
+// after the shell commands of `before` if any (e.g. "ulimit -f 20;"), and
+// with its standard output sent to `stdout_to` if given (e.g. /dev/full;
+// Result::out is then empty).
+inline Result run_sph(const std::string& args, const std::string& before = "", const std::string& stdout_to = "") {
     const fs::path out = work_dir() / "stdout.txt", err = work_dir() / "stderr.txt";
-    const std::string command = "cd '" + work_dir().string() + "' && '" SPH_COMMAND "' " + args + " > '" +
-                                out.string() + "' 2> '" + err.string() + "' < /dev/null";
+    std::ofstream(out, std::ios::trunc).flush();
+    const std::string command = "cd '" + work_dir().string() + "' && " + before + " '" SPH_COMMAND "' " + args + " > '" +
+                                (stdout_to.empty() ? out.string() : stdout_to) + "' 2> '" + err.string() + "' < /dev/null";
     const int raw = std::system(command.c_str());
     return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }

@@ -321,4 +321,27 @@ TEST_CASE("sph bench writes into the build tree unless told to write figures/") 
     else CHECK(r.err.find(std::string(SPH_BENCH_DIR) + "/speed_vs_error.csv") != std::string::npos);   // nothing measured there yet
 }
 
+TEST_CASE("the estimate of a run's steps, made at load, is within a factor of 2 of the steps it takes, for every preset") {
+    // At N = 200, where the real steps are 0.76 to 1.43 times the estimate
+    // (at each preset's own N, 0.77 to 1.39: steps and estimate change alike
+    // with N). A factor of 2 is what the estimate promises (scenes/README.md):
+    // enough to tell minutes from hours.
+    int presets = 0;
+    for (const auto& [name, description] : sph::list_presets()) {
+        CAPTURE(name);
+        const sph::Scene sc = sph::load_scene(name, {.n = 200});
+        const sph::RunEstimate estimate = sph::estimate_run(sc);
+        const sph::Run run = sph::run_scene(sc);
+        REQUIRE_FALSE(run.stopped);
+        const double ratio = double(run.steps) / estimate.steps;
+        MESSAGE(name << ": " << run.steps << " steps, estimated " << estimate.steps << " (" << ratio << ")");
+        CHECK(ratio >= 0.5);
+        CHECK(ratio <= 2.0);
+        CHECK_FALSE(estimate.reaches_step_limit);
+        CHECK(estimate.seconds == doctest::Approx(estimate.steps * 200 * estimate.ns_per_particle_step * 1e-9));
+        ++presets;
+    }
+    CHECK(presets == 11);
+}
+
 }  // TEST_SUITE

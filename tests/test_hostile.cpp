@@ -10,35 +10,71 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "checks.hpp"
 #include "commands.hpp"
 #include "io/atomic_file.hpp"
+#include "io/input_file.hpp"
+#include "io/text.hpp"
+#include "scene/limits.hpp"
+#include "scene/scene.hpp"
 
 namespace fs = std::filesystem;
 using namespace sph::test;
 
 namespace {
 
-// A bad input: exit 2, one line on stderr containing `expect` and no raw
-// control byte, and the work folder exactly as it was (nothing written,
-// created or removed).
-void check_refused(const std::string& args, const std::string& expect) {
+// Whether text holds what could steer a terminal: a byte that is not part of
+// well-formed UTF-8, a C0 control or DEL (the line's own newline aside), a
+// C1 control (U+0080 to U+009F), or a bidirectional mark, embedding,
+// override or isolate (U+061C, U+200E, U+200F, U+202A to U+202E, U+2066 to
+// U+2069). Decoded here on its own, not by the code under test.
+bool steers_terminal(const std::string& text) {
+    const std::string t = text.empty() || text.back() != '\n' ? text : text.substr(0, text.size() - 1);
+    for (std::size_t i = 0; i < t.size();) {
+        const auto b = [&](std::size_t k) { return k < t.size() ? static_cast<unsigned char>(t[k]) : 0u; };
+        const unsigned lead = b(i);
+        const std::size_t n = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xe ? 3 : (lead >> 3) == 0x1e ? 4 : 0;
+        if (n == 0) return true;
+        unsigned code = n == 1 ? lead : lead & (0x7f >> n);
+        for (std::size_t k = 1; k < n; ++k) {
+            if ((b(i + k) & 0xc0) != 0x80) return true;
+            code = (code << 6) | (b(i + k) & 0x3f);
+        }
+        if (code < 0x20 || (code >= 0x7f && code <= 0x9f) || code == 0x061c || code == 0x200e || code == 0x200f ||
+            (code >= 0x202a && code <= 0x202e) || (code >= 0x2066 && code <= 0x2069))
+            return true;
+        i += n;
+    }
+    return false;
+}
+
+// A bad input: exit 2, one line on stderr containing `expect` and nothing
+// that steers the terminal, and the work folder exactly as it was (nothing
+// written, created or removed). A run is given outputs to refuse to write
+// where its arguments name none (`outputs` false: a command that takes none).
+void check_refused(const std::string& args, const std::string& expect, bool outputs = true) {
     const auto before = tree(work_dir());
-    // Outputs asked for, where the arguments do not already ask for them.
-    std::string all = args + " --quiet";
-    if (args.find("--out") == std::string::npos) all += " --out refused_out";
-    if (args.find("--csv") == std::string::npos) all += " --csv refused.csv";
+    std::string all = args;
+    if (outputs) {
+        all += " --quiet";
+        if (args.find("--out") == std::string::npos) all += " --out refused_out";
+        if (args.find("--csv") == std::string::npos) all += " --csv refused.csv";
+    }
     const Result r = run_sph(all);
-    INFO("sph " << args << "\nstderr: " << r.err);
+    INFO("sph " << all << "\nstderr: " << r.err);
     CHECK(r.status == 2);
     CHECK(lines(r.err) == 1);
     CHECK(r.err.find(expect) != std::string::npos);
-    for (const char c : r.err.substr(0, r.err.size() - 1)) CHECK_FALSE((static_cast<unsigned char>(c) < 0x20 || c == 0x7f));
+    CHECK_FALSE(steers_terminal(r.err));
     auto after = tree(work_dir());
     after.erase("stdout.txt");
     after.erase("stderr.txt");
@@ -248,6 +284,306 @@ TEST_CASE("messages say what is wrong") {
         const std::string what = e.what();
         CHECK(what.find("/proc/sph_cannot_be_here.csv: cannot write: ") == 0);
         CHECK(what.size() > std::string("/proc/sph_cannot_be_here.csv: cannot write: ").size());
+    }
+}
+
+// --- Issue 27: each repro of the report, as it was tried.
+
+TEST_CASE("issue 27 (1): keys nested past the limit are refused before toml++ reads them, never a crash") {
+    // 'a.' * 50000: toml++ recursed once a part until the stack ran out
+    // (SIGSEGV at 40 000, refused by toml++ itself at 30 000).
+    for (const int parts : {9, 30000, 40000, 50000}) {
+        CAPTURE(parts);
+        std::string key;
+        for (int k = 1; k < parts; ++k) key += "a.";
+        const std::string name = "deep_" + std::to_string(parts) + ".toml";
+        file_with(name, key + "b = 1\n");
+        check_refused("run " + name, name + ":1: keys nest more than 8 deep");
+    }
+    // The same depth reached by a table's header, arrays, inline tables,
+    // and dotted keys inside an inline table, each on the line named.
+    file_with("deep_header.toml", "name = \"x\"\n[a.b.c.d.e.f.g.h.i]\nz = 1\n");
+    check_refused("run deep_header.toml", "deep_header.toml:2: keys nest more than 8 deep");
+    file_with("deep_array.toml", "outputs = " + std::string(20, '[') + "0.1" + std::string(20, ']') + "\n");
+    check_refused("run deep_array.toml", "deep_array.toml:1: keys nest more than 8 deep");
+    std::string tables;
+    for (int k = 0; k < 100; ++k) tables += "{a = ";
+    file_with("deep_inline.toml", "\n\nleft = " + tables + "1" + std::string(100, '}') + "\n");
+    check_refused("run deep_inline.toml", "deep_inline.toml:3: keys nest more than 8 deep");
+    file_with("deep_inline_keys.toml", "left = { rho = 1, a.b.c.d.e.f.g.h = 2 }\n");
+    check_refused("run deep_inline_keys.toml", "deep_inline_keys.toml:1: keys nest more than 8 deep");
+    // Dots inside strings and comments are no depth: the scan passes this
+    // scene, and the loader refuses its one unknown key.
+    const std::string dotted = scene_with("dots_in_strings", "gamma = 1.4",
+                                          "\"gamma\" = 1.4  # k.l.m.n.o.p.q.r.s\nx1.notes = 'a.b.c.d.e.f.g.h.i.j'");
+    CHECK(run_sph("run '" + dotted + "' --quiet --t-end 0.001").err.find("'x1' has no sub-keys") != std::string::npos);
+    // 8 deep passes the scan, and the key is refused as unknown, as any other.
+    file_with("eight.toml", "physics.a.b.c.d.e.f.g = 1\n");
+    check_refused("run eight.toml", "unknown key 'physics.a'");
+    // --set: a value is one line (a newline made the rest a document of its
+    // own, with keys of its own), and it may nest as deep as the file's.
+    check_refused("run --set 'name=x\nphysics.alpha = 2'", "a --set value is one TOML value on one line");
+    check_refused("run --set 'physics.alpha=" + std::string(50, '[') + std::string(50, ']') + "'",
+                  "the value nests more than 8 deep");
+    check_refused("run --set 'left={rho=1, P=1, a.a.a.a.a.a.a.a.a=1}'", "the value nests more than 8 deep");
+}
+
+TEST_CASE("issue 27 (2): a state that carries no sound is refused at load, and no run ends 0 with a number that is not one") {
+    // The report's repro, and "auto", which NaN wave speeds shrank to [-0.0013, 0.00011].
+    check_refused("run worksheet --set 'right={rho=0.25, eps=0}' --t-end 0.01 --csv e.csv --png e.png",
+                  "right.eps: must be in [1e-12, 1e+12], got 0: a gas with no pressure carries no sound");
+    check_refused("run sod --set 'right={rho=0.125, P=0}' --set 'domain=\"auto\"'", "right.P: must be in [1e-12, 1e+12], got 0");
+    check_refused("run sod --set 'left={rho=1, P=0}'", "left.P: must be in [1e-12, 1e+12], got 0");
+    check_refused("run blast_waves --set 'middle={rho=1, eps=0}'", "middle.eps: must be in [1e-12, 1e+12], got 0");
+    // At the edge of what is allowed: each run ends 0 or 3, and one that
+    // ends 0 prints and writes finite numbers only.
+    const std::vector<std::string> edges = {
+        "--set 'right={rho=0.25, eps=1e-12}'",
+        "--set 'left={rho=1e-12, eps=1e-12}'",
+        "--set 'right={rho=1e12, P=1e-12}' --set 'left={rho=1e-12, P=1e12}'",
+        "--set 'right={rho=0.25, P=1e-12}' --set 'domain=\"auto\"'",
+        "--set 'left={rho=1, v=1e6, P=1e-12}' --set 'right={rho=1, v=-1e6, P=1e-12}'",
+        "--set 'left={rho=1, v=-1e6, P=1}' --set 'right={rho=1, v=1e6, P=1}'",   // vacuum: no exact solution
+    };
+    int finished = 0;
+    for (const auto& edge : edges) {
+        const Result r = run_sph("run --n 64 --t-end 0.001 --quiet --csv edge.csv " + edge);
+        INFO(edge << "\nstdout: " << r.out << "stderr: " << r.err);
+        CHECK((r.status == 0 || r.status == 3 || (r.status == 2 && lines(r.err) == 1)));   // 2: an exact solution not found
+        if (r.status != 0) continue;
+        ++finished;
+        CHECK(r.out.find("nan") == std::string::npos);
+        CHECK(r.out.find("inf") == std::string::npos);
+        const std::string csv = slurp(work_dir() / "edge.csv");
+        std::istringstream rows(csv.substr(csv.find('\n') + 1));
+        for (std::string row; std::getline(rows, row);) {
+            std::istringstream fields(row);
+            for (std::string f; std::getline(fields, f, ',');) CHECK(std::isfinite(std::strtod(f.c_str(), nullptr)));
+        }
+    }
+    CHECK(finished >= 2);   // some edges are runs that finish, not only refusals and breakdowns
+    // Extreme but finite values in a CSV: compare's distance overflowed to NaN.
+    file_with("huge.csv", "x,rho\n0,1.7e308\n1,-1.7e308\n");
+    file_with("plain.csv", "x,rho\n0,1\n1,1\n");
+    check_refused("compare huge.csv plain.csv", "huge.csv: line 2 holds 1.7e+308 (column rho), beyond the 1e+100", false);
+    file_with("far.csv", "x,rho\n-1.7e308,1\n1.7e308,1\n");
+    check_refused("compare far.csv plain.csv", "far.csv: line 2 holds -1.7e+308 (column x)", false);
+}
+
+TEST_CASE("issue 27 (3): only regular files are read, and no more of them than the limits") {
+    file_with("good.csv", "x,rho\n0,1\n1,1\n");
+    // A device (it grew to 4.2 GB), a FIFO (it blocked for ever: a regression
+    // would hang here, so timeout ends it), /proc's files of size 0.
+    check_refused("compare /dev/zero good.csv", "compare /dev/zero: zero: is a device, not a regular file, so not a CSV file", false);
+    fs::remove(work_dir() / "pipe.csv");
+    REQUIRE(::mkfifo((work_dir() / "pipe.csv").c_str(), 0600) == 0);
+    const Result fifo = run_sph("compare pipe.csv good.csv", "timeout 60");
+    CHECK(fifo.status == 2);
+    CHECK(fifo.err.find("pipe.csv: is a FIFO, not a regular file, so not a CSV file") != std::string::npos);
+    const Result fifo_ref = run_sph("run sod --n 64 --quiet --png r.png --reference pipe.csv", "timeout 60");
+    CHECK(fifo_ref.status == 2);
+    CHECK(fifo_ref.err.find("--reference pipe.csv: pipe.csv: is a FIFO") != std::string::npos);
+    CHECK_FALSE(fs::exists(work_dir() / "r.png"));
+    check_refused("compare /proc/self/maps good.csv", "maps: line 2 is not 1 finite number", false);
+    check_refused("compare /proc/self/pagemap good.csv", "pagemap: line 1 is over 1024 bytes, too long for a CSV file", false);
+    check_refused("run /proc/self/pagemap", "/proc/self/pagemap: over 1 MiB, too large for a scene file");
+    // The bounds count what is read, whatever the file says its size is.
+    const sph::InputLimits small{.max_bytes = 100, .max_lines = 10, .max_line_length = 20};
+    CHECK_THROWS_WITH_AS(sph::read_text("/proc/self/maps", "maps", {"test file"}, {.max_bytes = 16, .max_lines = 100, .max_line_length = 100}),
+                         "maps: over 16 bytes, too large for a test file", sph::InputError);
+    file_with("lines.txt", std::string(11, '\n'));
+    CHECK_THROWS_WITH_AS(sph::read_text(work_dir() / "lines.txt", "lines.txt", {"test file"}, small),
+                         "lines.txt: over 10 lines, too many for a test file", sph::InputError);
+    file_with("long.txt", "short\n" + std::string(21, 'x') + "\n");
+    CHECK_THROWS_WITH_AS(sph::read_text(work_dir() / "long.txt", "long.txt", {"test file"}, small),
+                         "long.txt: line 2 is over 20 bytes, too long for a test file", sph::InputError);
+    file_with("exact.txt", std::string(9, '\n') + std::string(20, 'x') + "\r\n");   // at every limit, and "\r\n" is a break
+    CHECK(sph::read_text(work_dir() / "exact.txt", "exact.txt", {"test file"}, {.max_bytes = 31, .max_lines = 10, .max_line_length = 20}).size() == 31);
+    // A CSV of the most lines allowed is read (a run's CSV of the most
+    // particles); one more line is refused; so are 17 columns.
+    {
+        std::ofstream out(work_dir() / "most.csv");
+        out << "x,rho\n";
+        for (int k = 0; k < sph::max_particles; ++k) out << k << ",1\n";
+    }
+    const Result most = run_sph("compare most.csv good.csv");
+    CHECK(most.status == 0);
+    CHECK(most.out.find("(1000000 rows)") != std::string::npos);
+    std::ofstream(work_dir() / "most.csv", std::ios::app) << "1000000,1\n";
+    check_refused("compare most.csv good.csv", "most.csv: over 1000001 lines, too many for a CSV file", false);
+    fs::remove(work_dir() / "most.csv");
+    file_with("wide.csv", "a,b,c,d,e,f,g,h,i,j,k,l,m,n,o,p,q\n");
+    check_refused("compare wide.csv good.csv", "wide.csv: line 1 has 17 columns, more than the 16 a CSV may have", false);
+}
+
+TEST_CASE("issue 27 (3): the files a run writes and its length are known at load, and bounded unless --yes") {
+    // 100 000 output times (200 002 files under --out): refused by the scene.
+    std::string times;
+    for (int k = 1; k <= 100000; ++k) {
+        if (k > 1) times += ',';
+        times += std::to_string(k) + "e-6";
+    }
+    const std::string many = scene_with("many_outputs", "outputs = [0.025, 0.063, 0.127, 0.2]", "outputs = [" + times + "]");
+    check_refused("run '" + many + "'", "many_outputs.toml:12: outputs: 100000 times, more than the 1000 a scene may have");
+    // 126 times under --out: past the 250 files a run writes without --yes.
+    times.clear();
+    for (int k = 1; k <= 126; ++k) {
+        if (k > 1) times += ',';
+        times += std::to_string(k) + "e-4";
+    }
+    const std::string files = scene_with("many_files", "outputs = [0.025, 0.063, 0.127, 0.2]", "outputs = [" + times + "]");
+    // (126 times and t_end, a CSV and a figure each, the space-time image,
+    // the animation, and check_refused's --csv: 257.)
+    check_refused("run '" + files + "' --out many", "the run would write 257 files, more than the 250 without --yes");
+    // --yes lets it start: here it stops at its step limit (exit 3) before
+    // the first output time, so it writes only the last good state.
+    const Result yes = run_sph("run '" + files + "' --out many --yes --quiet --n 64 --set physics.max_steps=2");
+    CHECK(yes.status == 3);
+    CHECK(yes.err.find("step limit") != std::string::npos);
+    // Days of run (6.6 on the reporter's machine), and bytes (13 CSVs of 1e6
+    // rows and --csv's, at 176 bytes a row, and 16 figures: 2.31 GiB).
+    check_refused("run --n 1000000 --t-end 1e4",
+                  "the run would take about 1e+07 steps of 1000000 particles (1e+13 particle-steps), about 23.1 days");
+    check_refused("run --n 1000000 --set 'outputs=[0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07, 0.08, 0.09, 0.1, 0.11, 0.12]'",
+                  "the run would write about 2.31 GiB, more than the 2 GiB without --yes");
+    // Off a terminal the estimate is printed once, before the run; --quiet
+    // says nothing.
+    const Result told = run_sph("run --n 64 --t-end 0.01 --csv told.csv");
+    CHECK(told.status == 0);
+    CHECK(lines(told.err) == 1);
+    CHECK(told.err.find("sph: worksheet: about ") == 0);
+    CHECK(told.err.find(" steps of 64 particles") != std::string::npos);
+    CHECK(told.err.find("; 1 file to write, about 11 KiB") != std::string::npos);
+    CHECK(run_sph("run --n 64 --t-end 0.01 --quiet").err.empty());
+}
+
+TEST_CASE("issue 27 (4): no output replaces what the run reads") {
+    const std::string sod = slurp(fs::path(SPH_SOURCE_DIR) / "scenes" / "sod.toml");
+    file_with("mine.toml", sod);
+    file_with("good.csv", "x,rho\n0,1\n1,1\n");
+    check_refused("run mine.toml --csv mine.toml", "--csv mine.toml: is the scene file mine.toml, which the run reads");
+    check_refused("run mine.toml --png ./mine.toml", "--png ./mine.toml: is the scene file mine.toml, which the run reads");
+    fs::remove(work_dir() / "linked.csv");
+    fs::create_hard_link(work_dir() / "mine.toml", work_dir() / "linked.csv");
+    check_refused("run mine.toml --csv linked.csv", "--csv linked.csv: is the scene file mine.toml");
+    check_refused("run sod --png good.csv --reference good.csv", "--png good.csv: is --reference good.csv, which the run reads");
+    check_refused("run sod --png r.png --reference good.csv --csv good.csv", "--csv good.csv: is --reference good.csv");
+    // An --out file of the same name as the reference, and a preset's own file.
+    fs::create_directories(work_dir() / "runs");
+    file_with("runs/sod_t0.2.csv", "x,rho\n0,1\n1,1\n");
+    check_refused("run sod --png r.png --reference runs/sod_t0.2.csv --out runs", "sod_t0.2.csv is --reference runs/sod_t0.2.csv");
+    file_with("runs/sod_t0.05_last_good.csv", "x,rho\n0,1\n1,1\n");
+    check_refused("run sod --png r.png --reference runs/sod_t0.05_last_good.csv --out runs",
+                  "has the name a breakdown's last good state would get there");
+    const fs::path preset = fs::path(SPH_SOURCE_DIR) / "scenes" / "sod.toml";
+    check_refused("run sod --csv '" + preset.string() + "'", "is the scene file scenes/sod.toml, which the run reads");
+    CHECK(slurp(preset) == sod);
+    CHECK(slurp(work_dir() / "mine.toml") == sod);
+}
+
+TEST_CASE("issue 27 (5): what would fail after the work is refused before it, and a lost standard output is exit 1") {
+    // 254 characters: legal, but its temporary's 21 more pass NAME_MAX (255).
+    check_refused("run --csv " + std::string(254, 'c'), "the name is 254 bytes, and with its temporary's suffix (21 more)");
+    check_refused("run --png " + std::string(250, 'p') + ".png", "give a name of at most 234 bytes");
+    check_refused("run --out " + std::string(256, 'o') + "/runs", "a folder's name is 256 bytes");
+    const std::string longest = std::string(230, 'c') + ".csv";   // 234: the longest that works
+    const Result r = run_sph("run --n 64 --t-end 0.01 --quiet --csv " + longest);
+    CHECK(r.status == 0);
+    CHECK(fs::exists(work_dir() / longest));
+    // A preset name of any length: one line, no path of this machine.
+    check_refused("run " + std::string(300, 'a'), "unknown preset 'aaaaaaaa");
+    const Result named = run_sph("run " + std::string(300, 'a') + " --quiet");
+    CHECK(named.err.find(SPH_SOURCE_DIR) == std::string::npos);
+    CHECK(named.err.size() < 400);
+    // Standard output on a full disk: exit 1, and why.
+    file_with("a.csv", "x,rho\n0,1\n1,2\n");
+    for (const std::string& command : {std::string("compare a.csv a.csv"), std::string("run --n 64 --t-end 0.01 --quiet"),
+                                       std::string("list"), std::string("--help")}) {
+        CAPTURE(command);
+        const Result full = run_sph(command, "", "/dev/full");
+        CHECK(full.status == 1);
+        CHECK(full.err.find("sph: error: cannot write to standard output: No space left on device") != std::string::npos);
+    }
+}
+
+TEST_CASE("issue 27 (6): empty paths, alpha_min with the switch off, a full disk under a PNG, CRLF, names that steer a terminal") {
+    for (const char* flag : {"--csv", "--png", "--out"})
+        check_refused(std::string("run ") + flag + " ''", std::string(flag) + ": expected a path, got an empty one");
+    check_refused("run --png r.png --reference ''", "--reference: expected a path, got an empty one");
+    check_refused("run --set physics.alpha_min=-5", "physics.alpha_min: must be in [0, 10], got -5");
+    check_refused("run --set physics.viscosity_switch=true --set physics.alpha_min=2",
+                  "physics.alpha_min: must be at most alpha (1) when the switch is on, got 2");
+    // A file size limit stands in for a full disk (the write fails with
+    // EFBIG instead of ENOSPC): the PNG's message says why, from the system,
+    // and nothing is left.
+    const Result png = run_sph("run --n 64 --t-end 0.01 --quiet --png big.png", "trap '' XFSZ; ulimit -f 20;");
+    CHECK(png.status == 1);
+    CHECK(png.err == "sph: error: big.png: cannot write: File too large\n");
+    CHECK_FALSE(fs::exists(work_dir() / "big.png"));
+    for (const auto& e : fs::directory_iterator(work_dir()))
+        CHECK(e.path().filename().string().rfind(sph::temporary_prefix("big.png"), 0) != 0);
+    // CRLF line breaks are line breaks.
+    file_with("ramp_lf.csv", "x,rho\n0,0\n0.5,0.5\n1,1\n");
+    file_with("ramp_crlf.csv", "x,rho\r\n0,0\r\n0.5,0.5\r\n1,1\r\n");
+    file_with("zero.csv", "x,rho\n0,0\n1,0\n");
+    const Result lf = run_sph("compare ramp_lf.csv zero.csv"), crlf = run_sph("compare ramp_crlf.csv zero.csv");
+    CHECK(crlf.status == 0);
+    CHECK(crlf.out.find("L1(rho) = 0.5 between") != std::string::npos);
+    CHECK(lf.out.substr(0, 40) == crlf.out.substr(0, 40));
+    // C1 controls, bidirectional overrides and bytes that are not UTF-8 are
+    // shown escaped (check_refused holds every message to that).
+    // (The shell's printf makes the bytes: octal, as /bin/sh's printf takes.)
+    check_refused("run \"$(printf 'a\\342\\200\\256b.toml')\"", "a\\u202eb.toml: no such scene file");
+    check_refused("run \"$(printf 'x\\302\\23331m.toml')\"", "x\\u009b31m.toml: no such scene file");
+    check_refused("run \"$(printf 'x\\23331m\\377.toml')\"", "x\\x9b31m\\xff.toml: no such scene file");
+    check_refused("run --set \"$(printf 'name=\"a\\342\\201\\246b\"')\"", "got \"a\\u2066b\"");
+}
+
+TEST_CASE("scenes/README's table of limits is the loader's, and every range's message is made from it") {
+    const std::string readme = slurp(fs::path(SPH_SOURCE_DIR) / "scenes" / "README.md");
+    const std::string begin = "<!-- limits: made by sph::limits_markdown() (src/scene/limits.hpp); tests/test_hostile.cpp holds them equal -->\n",
+                      end = "<!-- end of limits -->";
+    const auto b = readme.find(begin), e = readme.find(end);
+    REQUIRE(b != std::string::npos);
+    REQUIRE(e != std::string::npos);
+    const std::string section = readme.substr(b + begin.size(), e - b - begin.size());
+    CHECK_MESSAGE(section == sph::limits_markdown(), "scenes/README.md's table should read:\n" << sph::limits_markdown());
+    // Its example scene states no range of its own, so none can differ.
+    const auto block = readme.find("```toml"), block_end = readme.find("```", block + 7);
+    std::istringstream example(readme.substr(block, block_end - block));
+    for (std::string line; std::getline(example, line);) {
+        const std::string comment = line.find('#') == std::string::npos ? "" : line.substr(line.find('#'));
+        CAPTURE(line);
+        CHECK(std::regex_search(comment, std::regex(R"([\[(] *-?[0-9.]+(e[-+]?[0-9]+)? *, *-?[0-9.]+)")) == false);
+        CHECK(std::regex_search(comment, std::regex(R"([<>]=? *-?[0-9])")) == false);
+    }
+    // Each range as the loader enforces it: a value beyond each end is
+    // refused with the table's range in the message, for the scene each
+    // needs (the state keys on the left state; h_over_dx's two, by smoothing).
+    for (const auto& r : sph::key_ranges) {
+        std::string key = r.key;
+        if (key.rfind("STATE.", 0) == 0) key = "left." + key.substr(6);
+        std::vector<std::string> set;
+        std::string preset = "worksheet";
+        if (key == "left.P") set.push_back("left={rho=1, P=1}");
+        if (key == "x1") set.push_back("middle={rho=1, P=1}");
+        if (key == "physics.h_over_dx" && std::string(r.note).find("fixed") == std::string::npos) preset = "sod";
+        for (const double beyond : {r.hi + std::max(1.0, std::abs(r.hi)), r.lo_open ? r.lo : r.lo - std::max(1.0, std::abs(r.lo))}) {
+            std::vector<std::string> with = set;
+            const std::string value = r.integer ? std::to_string(std::int64_t(beyond)) : sph::shortest(beyond);
+            with.push_back(key == "domain" ? "domain=[" + (beyond < r.lo ? value + ", 0.5]" : "-0.5, " + value + "]")
+                                           : key + "=" + value);
+            CAPTURE(key);
+            CAPTURE(value);
+            try {
+                if (key == "n") sph::load_scene(preset, {.n = int(beyond)});
+                else if (key == "t_end") sph::load_scene(preset, {.t_end = beyond});
+                else sph::load_scene(preset, {.set = with});
+                FAIL("accepted");
+            } catch (const sph::SceneError& error) {
+                CHECK(std::string(error.what()).find(sph::range_text(r)) != std::string::npos);
+            }
+        }
     }
 }
 

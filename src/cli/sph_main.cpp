@@ -359,10 +359,11 @@ std::string duration_text(double seconds) {
     return sph::printf_string("%.1f days", seconds / 86400);
 }
 
+// "11 KiB", "176 MiB", "2.5 GiB": in the binary units of the limits.
 std::string bytes_text(double bytes) {
-    if (bytes < 1e6) return sph::printf_string("%.0f kB", bytes / 1e3);
-    if (bytes < 1e9) return sph::printf_string("%.0f MB", bytes / 1e6);
-    return sph::printf_string("%.1f GB", bytes / 1e9);
+    if (bytes < double(1 << 20)) return sph::printf_string("%.0f KiB", bytes / (1 << 10));
+    if (bytes < double(1 << 30)) return sph::printf_string("%.0f MiB", bytes / (1 << 20));
+    return sph::printf_string("%.3g GiB", bytes / (1 << 30));
 }
 
 // The flags of a run, as given (an option not given is nullopt; one given

@@ -723,12 +723,14 @@ std::string range_text(const KeyRange& r) {
 }
 
 std::string limits_markdown() {
-    std::string md = "| key | range | |\n|---|---|---|\n";
-    for (const auto& r : key_ranges)
-        md += "| `" + std::string(r.key) + "` | " + range_text(r) + " | " + r.note + " |\n";
-    md += "| `outputs` | at most " + std::to_string(max_outputs) + " times, each in (0, t_end] | |\n";
-    md += "| `name` | 1 to " + std::to_string(max_name_length) +
-          " letters, digits, `_`, `-` or `.`, not starting with `.` or `-` | |\n";
+    std::string md = "| key | range | where, or what else |\n|---|---|---|\n";
+    const auto row = [&](const std::string& key, const std::string& range, const std::string& note) {
+        md += "| `" + key + "` | " + range + " |" + (note.empty() ? "" : " " + note) + " |\n";
+    };
+    for (const auto& r : key_ranges) row(r.key, range_text(r), r.note);
+    row("outputs", "at most " + std::to_string(max_outputs) + " times", "each in (0, t_end]");
+    row("name", "1 to " + std::to_string(max_name_length) + " characters",
+        "letters, digits, `_`, `-` or `.`, not starting with `.` or `-`");
     md += "\n| what | limit |\n|---|---|\n";
     md += "| a scene file | " + size_text(scene_file_limits.max_bytes) + ", " + std::to_string(scene_file_limits.max_lines) +
           " lines; keys nested at most " + std::to_string(max_nesting) + " deep |\n";
