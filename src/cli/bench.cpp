@@ -17,7 +17,9 @@
 #include <vector>
 
 #include "plot/figure.hpp"
+#include "io/input_file.hpp"
 #include "io/atomic_file.hpp"
+#include "scene/limits.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_run.hpp"
 #include "sph/errors.hpp"
@@ -318,12 +320,10 @@ int replot(const std::filesystem::path& out_dir) {
     // The rows back from the CSV that a run wrote: "variant",N,steps,median,
     // fastest,slowest,ns,L1 window,L1 tube,order (the variant may hold commas).
     const auto csv = out_dir / "speed_vs_error.csv";
-    std::ifstream in(csv);
-    if (!in) throw std::runtime_error(csv.string() + ": cannot be read (run sph bench first)");
     std::vector<Row> rows;
-    std::string line;
-    std::getline(in, line);   // the header
-    for (int number = 2; std::getline(in, line); ++number) {
+    const auto parse = [&](std::string_view text, std::size_t number) {
+        if (number == 1) return;   // the header
+        const std::string line(text);
         const auto bad = [&] { return std::runtime_error(csv.string() + ":" + std::to_string(number) + ": not a row of sph bench"); };
         const auto close = line.find('"', 1);
         if (line.empty() || line[0] != '"' || close == std::string::npos || close + 1 >= line.size()) throw bad();
@@ -345,9 +345,11 @@ int replot(const std::filesystem::path& out_dir) {
         } catch (const std::exception&) {
             throw bad();
         }
-        if (!(r.median > 0.0) || !(r.L1_window > 0.0)) throw bad();
+        if (!(r.median > 0.0 && std::isfinite(r.median)) || !(r.L1_window > 0.0 && std::isfinite(r.L1_window))) throw bad();
         rows.push_back(r);
-    }
+    };
+    if (!std::filesystem::exists(csv)) throw std::runtime_error(csv.string() + ": cannot be read (run sph bench first)");
+    sph::read_lines(csv, csv.string(), {"CSV file"}, sph::bench_csv_limits, parse);
     if (rows.empty()) throw std::runtime_error(csv.string() + ": no rows");
     plot_report(rows, out_dir);
     std::printf("wrote %s/speed_vs_error.png from its CSV\n", out_dir.c_str());

@@ -100,6 +100,10 @@ constexpr CsvLimits csv_limits{
     .max_columns = 16,
     .max_magnitude = 1e100};
 
+// The CSV that sph bench --replot reads back (speed_vs_error.csv): a row
+// for each variant and N, about a hundred.
+constexpr InputLimits bench_csv_limits{.max_bytes = std::uintmax_t(1) << 20, .max_lines = 10'000, .max_line_length = 1024};
+
 // A run is refused (exit 2, naming the limit) past any of these, unless the
 // command says --yes: the files it would write, their bytes (estimated),
 // and its time (estimated from its steps at the speed report's cost).

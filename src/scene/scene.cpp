@@ -738,6 +738,9 @@ std::string limits_markdown() {
           std::to_string(csv_limits.file.max_lines) + " lines of at most " +
           std::to_string(csv_limits.file.max_line_length) + " bytes, " + std::to_string(csv_limits.max_columns) +
           " columns, values within ±" + shortest(csv_limits.max_magnitude) + " |\n";
+    md += "| the CSV that `sph bench --replot` reads | " + size_text(bench_csv_limits.max_bytes) + ", " +
+          std::to_string(bench_csv_limits.max_lines) + " lines of at most " +
+          std::to_string(bench_csv_limits.max_line_length) + " bytes |\n";
     md += "| a run, unless `--yes` | " + std::to_string(max_files_without_yes) + " files written, " +
           size_text(std::uintmax_t(max_bytes_without_yes)) + " written (estimated), " +
           shortest(max_seconds_without_yes / 60) + " minutes (estimated) |\n";
