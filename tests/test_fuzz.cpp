@@ -1,9 +1,13 @@
 // The sph command against mutated input: scene files made from the presets
 // with bytes flipped, lines dropped or doubled, values swapped for extremes
-// and hostile names, run with mutated command lines. Every case must end with
-// exit status 0, 2 or 3 within its time bound, never a crash or a hang; with
-// 2 nothing may be written and every file already there must be byte for
-// byte as it was; and no temporary file may be left behind.
+// and hostile names, keys dotted thousands deep, states with no pressure,
+// lists of thousands of output times; run with mutated command lines (long
+// names, FIFOs, devices and /proc files as inputs, sph compare and
+// --reference on CSVs with extreme values). Every case must end with exit
+// status 0, 2 or 3 within its time bound, never a crash or a hang; with 2
+// nothing may be written and every file already there must be byte for
+// byte as it was; with 0 no number that is not one may be printed or
+// written; and no temporary file may be left behind.
 //
 // Each case runs sph_cli::sph_main in a child process (fork): the command's
 // libraries are loaded once, a crash or hang ends only the child, and the
@@ -24,11 +28,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <random>
+#include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -60,7 +67,29 @@ const std::vector<std::string> extremes = {
     "{rho = -1, P = 1}", "{rho = 1}", "\"../x\"", "\"/tmp/x\"", "\"/\"", "\".\"", "\"a/b\"", "\"a\\u0000b\"",
     "\"a\\u001b[31mb\"", "\"a\\nb\"", "\"auto\"", "\"fixed\"", "\"reflecting\"", "\"periodic\"", "\"grad_h\"",
     "\"wendland_c2\"", "\"lagged\"", "\"equal_mass\"", "\"symmetric\"", "\"sound\"", "1979-05-27", "0x10",
-    "\"\\u00e9\"", std::string(300, '9'), std::string(1, '"').append(400, 'n').append(1, '"')};
+    "\"\\u00e9\"", std::string(300, '9'), std::string(1, '"').append(400, 'n').append(1, '"'),
+    // States with no pressure (no sound speed), and at the least allowed.
+    "{rho = 1, P = 0}", "{rho = 0.25, eps = 0}", "{rho = 1e-12, eps = 1e-12}", "{rho = 1, P = 1e-12, v = 1e6}",
+    "5e-324"};
+
+// A key of `parts` dotted parts: deep past any limit, or just at one.
+std::string dotted_key(Random& rng) {
+    const int parts = pick(rng, std::vector<int>{2, 7, 8, 9, 100, 30000, 50000});
+    std::string key = "a";
+    for (int k = 1; k < parts; ++k) key += ".a";
+    return key;
+}
+
+// An outputs line of `count` times, all before any preset's end (k 1e-7).
+std::string output_list(Random& rng) {
+    const int count = pick(rng, std::vector<int>{2, 124, 125, 999, 1000, 1001, 100000});
+    std::string line = "outputs = [";
+    for (int k = 1; k <= count; ++k) {
+        if (k > 1) line += ',';
+        line += std::to_string(k) + "e-7";
+    }
+    return line + "]";
+}
 
 // The keys a --set may name, known or not.
 const std::vector<std::string> keys = {
@@ -75,7 +104,39 @@ const std::vector<std::string> keys = {
 // files the case starts with (a regular file, a FIFO, a folder, a link).
 const std::vector<std::string> outputs = {"out.csv",       "out.png",      "existing.csv", "fifo",     "folder",
                                           "link.csv",      "/dev/null",    "sub/x.csv",    "a b.csv",  "x\x01.csv",
-                                          "\x1b[31m.csv", "./out.csv",    "folder/",      "",         "."};
+                                          "\x1b[31m.csv", "./out.csv",    "folder/",      "",         ".",
+                                          "scene.toml",    "data.csv",     std::string(230, 'c') + ".csv",
+                                          std::string(250, 'c') + ".csv", std::string(300, 'c'),
+                                          "x\xe2\x80\xae.csv", "x\xc2\x9b.csv"};
+
+// Files that sph compare and --reference are given to read: CSVs (data.csv
+// is made for each case by make_csv), and what is no CSV or no regular file.
+const std::vector<std::string> csv_inputs = {"data.csv", "data.csv", "data.csv", "existing.csv", "fifo", "folder",
+                                             "/dev/zero", "/proc/self/maps", "/proc/self/pagemap", "missing.csv",
+                                             "scene.toml", "link.csv", std::string(300, 'r') + ".csv"};
+
+// A CSV for sph compare and --reference: a run's columns with ordinary
+// values, or values at and past the limits (1e100), extreme doubles, CRLF,
+// too many columns, a line too long; then sometimes bytes flipped.
+std::string make_csv(Random& rng) {
+    const std::vector<std::string> values = {"0",       "1",       "-1",      "0.5",    "1e-300", "1e100", "-1e100",
+                                             "1.1e100", "1.7e308", "-1.7e308", "1e400", "nan",    "inf",   "-inf",
+                                             "0x10",    "",        " 1",      "1,",     "abc"};
+    const int rows = pick(rng, std::vector<int>{0, 1, 2, 3, 50});
+    const std::string eol = chance(rng, 0.2) ? "\r\n" : "\n";
+    std::string text = chance(rng, 0.05) ? "a,b,c,d,e,f,g,h,i,j,k,l,m,n,o,p,q" : "x,rho,v,P,eps";
+    text += eol;
+    for (int r = 0; r < rows; ++r) {
+        const bool odd = chance(rng, 0.2);
+        text += (odd ? pick(rng, values) : std::to_string(r)) + ",";   // x, increasing unless odd
+        for (int c = 0; c < 4; ++c) text += (c ? "," : "") + (odd && chance(rng, 0.5) ? pick(rng, values) : std::string("1"));
+        text += eol;
+    }
+    if (chance(rng, 0.03)) text += std::string(2000, '1') + eol;
+    if (chance(rng, 0.1) && !text.empty())
+        text[std::uniform_int_distribution<std::size_t>(0, text.size() - 1)(rng)] ^= char(1 << std::uniform_int_distribution<int>(0, 7)(rng));
+    return text;
+}
 
 std::string mutate_scene(Random& rng, std::string text) {
     const int mutations = std::uniform_int_distribution<int>(1, 3)(rng);
@@ -85,7 +146,7 @@ std::string mutate_scene(Random& rng, std::string text) {
             if (text[i] == '\n') starts.push_back(i + 1);
         const std::size_t line = pick(rng, starts);
         const std::size_t end = std::min(text.find('\n', line), text.size());
-        switch (std::uniform_int_distribution<int>(0, 7)(rng)) {
+        switch (std::uniform_int_distribution<int>(0, 10)(rng)) {
             case 0:   // a byte flipped
                 if (!text.empty()) text[std::uniform_int_distribution<std::size_t>(0, text.size() - 1)(rng)] ^=
                     char(1 << std::uniform_int_distribution<int>(0, 7)(rng));
@@ -113,6 +174,25 @@ std::string mutate_scene(Random& rng, std::string text) {
                 text.insert(std::uniform_int_distribution<std::size_t>(0, text.size())(rng), junk);
                 break;
             }
+            case 8: {   // a key dotted many parts deep: a table header, a key, or inside an inline table
+                const std::string key = dotted_key(rng);
+                text.insert(line, pick(rng, std::vector<std::string>{"[" + key + "]\n", key + " = 1\n",
+                                                                     "left = { rho = 1, " + key + " = 1 }\n"}));
+                break;
+            }
+            case 9: {   // a state's pressure or energy at zero, or at the edge of its range
+                const auto at = text.find(chance(rng, 0.5) ? "P = " : "eps = ");
+                if (at != std::string::npos) {
+                    const auto value = text.find('=', at) + 1;
+                    const auto end_value = text.find_first_of(",}\n", value);
+                    text.replace(value, end_value - value,
+                                 " " + pick(rng, std::vector<std::string>{"0", "0.0", "-0", "1e-12", "1e-13", "5e-324", "1e12"}));
+                }
+                break;
+            }
+            case 10:   // thousands of output times
+                text.insert(line, output_list(rng) + "\n");
+                break;
             default:   // a new line, a key and an extreme value
                 text.insert(line, pick(rng, keys) + " = " + pick(rng, extremes) + "\n");
                 break;
@@ -127,10 +207,17 @@ std::vector<std::string> mutate_command(Random& rng, int max_steps) {
         args.push_back(pick(rng, std::vector<std::string>{"list", "--help", "bench --replot", "", "nonsense"}));
         return args;
     }
+    if (chance(rng, 0.06)) {   // two runs' CSVs compared
+        args.insert(args.end(), {"compare", pick(rng, csv_inputs), pick(rng, csv_inputs)});
+        return args;
+    }
     args.push_back("run");
-    args.push_back(chance(rng, 0.9) ? "scene.toml" : pick(rng, std::vector<std::string>{"worksheet", "sod", "worksheep",
-                                                                                         "folder", "fifo", "missing.toml",
-                                                                                         "/dev/null", "../scene.toml"}));
+    args.push_back(chance(rng, 0.9) ? "scene.toml"
+                                    : pick(rng, std::vector<std::string>{"worksheet", "sod", "worksheep", "folder", "fifo",
+                                                                         "missing.toml", "/dev/null", "../scene.toml",
+                                                                         "/dev/zero", "/proc/self/maps", "/proc/self/pagemap",
+                                                                         "data.csv", std::string(300, 'a'),
+                                                                         std::string(300, 'a') + ".toml"}));
     if (chance(rng, 0.3)) args.insert(args.end(), {"--set", pick(rng, keys) + "=" + pick(rng, extremes)});
     if (chance(rng, 0.1)) args.insert(args.end(), {"--set", pick(rng, keys) + "=" + pick(rng, extremes)});
     if (chance(rng, 0.05)) args.insert(args.end(), {"--set", pick(rng, extremes)});
@@ -140,7 +227,15 @@ std::vector<std::string> mutate_command(Random& rng, int max_steps) {
     if (chance(rng, 0.2)) args.insert(args.end(), {"--csv", pick(rng, outputs)});
     // A figure costs each child a renderer (0.1-0.3 s): fewer of them.
     if (chance(rng, 0.005)) args.insert(args.end(), {"--png", pick(rng, outputs)});
-    if (chance(rng, 0.005)) args.insert(args.end(), {"--out", pick(rng, std::vector<std::string>{"runs", "existing.csv", "folder", "fifo", "runs/deeper", ""})});
+    if (chance(rng, 0.005))
+        args.insert(args.end(), {"--out", pick(rng, std::vector<std::string>{"runs", "existing.csv", "folder", "fifo",
+                                                                             "runs/deeper", "", std::string(256, 'o') + "/x"})});
+    if (chance(rng, 0.01)) args.insert(args.end(), {"--png", "ref.png", "--reference", pick(rng, csv_inputs)});
+    // --yes lifts the limits on files and time: never with --out or --png
+    // here, where it could let a case draw hundreds of figures.
+    if (chance(rng, 0.02) && std::find(args.begin(), args.end(), "--out") == args.end() &&
+        std::find(args.begin(), args.end(), "--png") == args.end())
+        args.push_back("--yes");
     if (chance(rng, 0.02)) args.push_back(pick(rng, std::vector<std::string>{"--bogus", "-x", "--", "extra"}));
     // A bound on the length of any run: the step limit (a run that reaches
     // it ends with status 3), and often an end time cut short, so that runs
@@ -208,6 +303,28 @@ bool has_temporaries(const fs::path& dir) {
     return false;
 }
 
+// Whether a command that finished printed a number that is not one (as
+// printf writes them: nan, -nan, inf, -inf, after '=', ',', '(' or '['),
+// or wrote one into a CSV it created or changed.
+bool not_a_number_out(const std::map<std::string, std::string>& before, const std::map<std::string, std::string>& after,
+                      const std::string& printed) {
+    static const std::regex number_that_is_not(R"([=,(\[] *-?(nan|inf))", std::regex::icase);
+    if (std::regex_search(printed, number_that_is_not)) return true;
+    for (const auto& [name, bytes] : after) {
+        if (name.size() < 4 || name.compare(name.size() - 4, 4, ".csv") != 0) continue;
+        if (const auto was = before.find(name); was != before.end() && was->second == bytes) continue;
+        std::istringstream rows(bytes);
+        std::string row;
+        std::getline(rows, row);   // the header
+        while (std::getline(rows, row)) {
+            std::istringstream fields(row);
+            for (std::string f; std::getline(fields, f, ',');)
+                if (!std::isfinite(std::strtod(f.c_str(), nullptr))) return true;
+        }
+    }
+    return false;
+}
+
 std::string shown(const std::vector<std::string>& args) {
     std::string s;
     for (const auto& a : args) {
@@ -244,7 +361,7 @@ TEST_CASE("fuzz: mutated scene files and command lines end in 0, 2 or 3, never a
     // A case under way: its inputs, its folder, and the folder as it was.
     struct Running {
         int k;
-        std::string scene;
+        std::string scene, csv;
         std::vector<std::string> args;
         fs::path dir;
         std::map<std::string, std::string> before;
@@ -264,8 +381,9 @@ TEST_CASE("fuzz: mutated scene files and command lines end in 0, 2 or 3, never a
         const std::string err = slurp(r.dir.string() + ".err.txt");
         const bool refused = o.status == 2;
         const bool wrote = refused && after != r.before;
+        const bool not_numbers = (o.status == 0 || o.status == 3) && not_a_number_out(r.before, after, slurp(r.dir.string() + ".out.txt"));
         const bool bad = !(o.status == 0 || o.status == 2 || o.status == 3) || wrote || has_temporaries(r.dir) ||
-                         (refused && sph::test::lines(err) != 1);
+                         (refused && sph::test::lines(err) != 1) || not_numbers;
         ++counts[o.timed_out ? "hung" : o.status < 0 ? "crashed (signal " + std::to_string(-o.status) + ")"
                                                      : "exit " + std::to_string(o.status)];
         wrote_on_refusal += wrote;
@@ -274,10 +392,12 @@ TEST_CASE("fuzz: mutated scene files and command lines end in 0, 2 or 3, never a
             const fs::path kept = root / ("failed-" + std::to_string(r.k));
             fs::create_directories(kept);
             std::ofstream(kept / "scene.toml", std::ios::binary) << r.scene;
+            std::ofstream(kept / "data.csv", std::ios::binary) << r.csv;
             std::ofstream(kept / "command.txt") << shown(r.args) << "\n";
             std::ofstream(kept / "stderr.txt", std::ios::binary) << err;
             if (failures <= 5)
                 MESSAGE("case " << r.k << ": status " << o.status << std::string(wrote ? ", wrote on refusal" : "")
+                                << std::string(not_numbers ? ", printed or wrote a number that is not one" : "")
                                 << ": " << shown(r.args) << "\nstderr: " << err << "(kept in " << kept << ")");
         }
         // The folder again as the next case starts it, if the command changed it.
@@ -292,7 +412,8 @@ TEST_CASE("fuzz: mutated scene files and command lines end in 0, 2 or 3, never a
         // One case in five leaves the preset as it is, and mutates only the
         // command line: so that runs, not only refusals, are tried.
         const std::string& preset = pick(rng, presets);
-        Running r{k, chance(rng, 0.2) ? preset : mutate_scene(rng, preset), mutate_command(rng, max_steps), {}, {}};
+        Running r{k, chance(rng, 0.2) ? preset : mutate_scene(rng, preset), make_csv(rng), mutate_command(rng, max_steps),
+                  {}, {}};
         if (int(running.size()) >= jobs) {   // wait for a place
             int raw = 0;
             const pid_t done = ::waitpid(-1, &raw, 0);
@@ -302,6 +423,7 @@ TEST_CASE("fuzz: mutated scene files and command lines end in 0, 2 or 3, never a
         r.dir = free_slots.back();
         free_slots.pop_back();
         std::ofstream(r.dir / "scene.toml", std::ios::binary | std::ios::trunc) << r.scene;
+        std::ofstream(r.dir / "data.csv", std::ios::binary | std::ios::trunc) << r.csv;
         r.before = tree(r.dir);
         const pid_t pid = start_case(r.dir, r.args, seconds);
         running.emplace(pid, std::move(r));
