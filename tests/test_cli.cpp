@@ -166,6 +166,34 @@ TEST_CASE("sph run --reference: another run drawn on the figure, under the parti
     CHECK(count_colour(plot::read_png(work_dir() / "without.png"), 0, 0, png.width, png.height, plot::orange) == 0);
 }
 
+TEST_CASE("sph run --reference of more rows than a figure shows: thinned for drawing, its extremes kept") {
+    // 100 000 rows of rho = 1 over Sod's tube, and the same with one row at
+    // rho = 2: drawn from a few thousand rows (it cost the renderer 0.8 GB at
+    // a million), the spike must still be there: a column of the density
+    // panel with orange in over 50 of its pixels (the peak rises about 150
+    // on its axis of 1 to 2), where the flat line and the legend's sample,
+    // 4 pixels wide, give no column more than 20.
+    for (const bool spike : {false, true}) {
+        std::ofstream out(work_dir() / (spike ? "ref_spike.csv" : "ref_flat.csv"));
+        out << "x,rho\n";
+        for (int k = 0; k < 100000; ++k) out << -0.5 + (k + 0.5) * 1e-5 << "," << (spike && k == 61234 ? 2 : 1) << "\n";
+    }
+    int tallest[2];
+    for (const bool spike : {false, true}) {
+        const std::string name = spike ? "spike" : "flat";
+        const Result r = run_sph("run sod --n 100 --quiet --png ref_" + name + ".png --reference ref_" + name + ".csv");
+        REQUIRE(r.status == 0);
+        const plot::Image png = plot::read_png(work_dir() / ("ref_" + name + ".png"));
+        tallest[spike] = 0;
+        for (int x = 0; x < png.width / 2; ++x)   // the density panel, column by column
+            tallest[spike] = std::max(tallest[spike], int(count_colour(png, x, 0, 1, png.height / 2, plot::orange)));
+    }
+    MESSAGE("the most orange pixels in a column, flat: " << tallest[0] << ", with the spike: " << tallest[1]);
+    CHECK(tallest[0] >= 3);   // the line is drawn
+    CHECK(tallest[0] <= 20);
+    CHECK(tallest[1] > 50);
+}
+
 TEST_CASE("sph compare: the L1 distance of two runs' densities over the x both cover") {
     // rho = x on [0, 1] against rho = 0 on [0, 2]: the mean of x over the
     // common [0, 1], 1/2 (the midpoint rule is exact for a linear function);

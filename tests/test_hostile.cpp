@@ -5,6 +5,7 @@
 // temporary file left behind by an interrupted run.
 #include <doctest/doctest.h>
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -504,6 +505,25 @@ TEST_CASE("issue 27 (5): what would fail after the work is refused before it, an
         CHECK(full.status == 1);
         CHECK(full.err.find("sph: error: cannot write to standard output: No space left on device") != std::string::npos);
     }
+    // A pipe whose reader has gone: exit 1 and why, not a death by SIGPIPE.
+    int ends[2];
+    REQUIRE(::pipe(ends) == 0);
+    ::close(ends[0]);
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+        ::dup2(ends[1], 1);
+        const int err = ::open((work_dir() / "pipe_err.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        ::dup2(err, 2);
+        ::execl(SPH_COMMAND, SPH_COMMAND, "list", static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    ::close(ends[1]);
+    int raw = 0;
+    ::waitpid(child, &raw, 0);
+    CHECK(WIFEXITED(raw));
+    CHECK(WEXITSTATUS(raw) == 1);
+    CHECK(slurp(work_dir() / "pipe_err.txt") == "sph: error: cannot write to standard output: Broken pipe\n");
 }
 
 TEST_CASE("issue 27 (6): empty paths, alpha_min with the switch off, a full disk under a PNG, CRLF, names that steer a terminal") {

@@ -10,6 +10,7 @@
 // else, a failed write to standard output among them.
 #include <CLI/CLI.hpp>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -207,6 +208,40 @@ Reference load_reference(const std::string& file, const std::string& flag = "--r
     return ref;
 }
 
+// A reference thinned for drawing: a line of a million rows on a panel
+// 700 pixels wide costs the renderer over 600 MB and shows no more than one
+// of a few thousand. Past `most` rows, each of `bins` equal stretches of x
+// keeps its first and last row and, for every quantity, its least and
+// greatest, so that the line's envelope is drawn as it is; up to `most`
+// rows (the course's reference has 6400) nothing changes.
+Reference drawn(const Reference& r, std::size_t most = sph::reference_drawn_whole,
+                std::size_t bins = sph::reference_drawn_stretches) {
+    if (r.x.size() <= most) return r;
+    std::vector<std::size_t> keep;
+    const double lo = r.x.front(), span = r.x.back() - r.x.front();
+    for (std::size_t begin = 0; begin < r.x.size();) {
+        const auto bin = [&](std::size_t k) { return std::min(bins - 1, std::size_t((r.x[k] - lo) / span * double(bins))); };
+        std::size_t end = begin + 1;
+        while (end < r.x.size() && bin(end) == bin(begin)) ++end;
+        keep.push_back(begin);
+        keep.push_back(end - 1);
+        for (const auto& [q, values] : r.values) {
+            const auto first = values.begin() + std::ptrdiff_t(begin), last = values.begin() + std::ptrdiff_t(end);
+            keep.push_back(std::size_t(std::min_element(first, last) - values.begin()));
+            keep.push_back(std::size_t(std::max_element(first, last) - values.begin()));
+        }
+        begin = end;
+    }
+    std::sort(keep.begin(), keep.end());
+    keep.erase(std::unique(keep.begin(), keep.end()), keep.end());
+    Reference thin;
+    thin.label = r.label;
+    for (const std::size_t k : keep) thin.x.push_back(r.x[k]);
+    for (const auto& [q, values] : r.values)
+        for (const std::size_t k : keep) thin.values[q].push_back(values[k]);
+    return thin;
+}
+
 // The density of a run between its rows, linear in x.
 double rho_at(const Reference& r, double x) {
     const auto it = std::lower_bound(r.x.begin(), r.x.end(), x);
@@ -328,9 +363,11 @@ void check_finite(const sph::Run& r, const sph::ExactRiemann* exact) {
 }
 
 // What a run will write, known before it starts: its files and an
-// estimate of their bytes (a CSV row is at most 11 values of %.9g, 16 bytes
-// with the comma; a figure and the space-time image each under 1 MiB, the
-// animation under 4 MiB: the course's largest are 0.6 MB and 1.0 MB).
+// estimate of their bytes, on the high side: a CSV row as 11 values of 16
+// bytes (%.9g and its comma: 9 digits, a sign, a point and an exponent;
+// the presets' rows are 76 to 127 bytes), a figure or the space-time image
+// as 1 MiB and the animation as 4 MiB (the course's largest: 0.3 MB and
+// 1.0 MB).
 struct OutputPlan {
     std::size_t files = 0;
     double bytes = 0;
@@ -399,8 +436,9 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
             if (const auto why = sph::not_replaceable(p))
                 throw BadInput("--out " + sph::printable(out_dir) + ": " + sph::printable(p.string()) + " " + *why);
         // The longest name a breakdown's last good state can get (t%.9g).
-        const fs::path longest = stem + "_t-1.23456789e-100_last_good.csv";
-        for (const auto& p : {planned.front(), longest})
+        std::vector<fs::path> named = planned;
+        named.push_back(stem + "_t-1.23456789e-100_last_good.csv");
+        for (const auto& p : named)
             if (const auto why = sph::name_too_long(p))
                 throw BadInput("--out " + sph::printable(out_dir) + ": " + sph::printable(p.filename().string()) + ": " + *why);
     }
@@ -506,7 +544,10 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
         four_panels(sc, run, ex, stem + "_" + tag + "_last_good.png", note);
     }
     if (!csv.empty()) sph::write_snapshot_csv(csv, run.p, run.v, ex, run.t);
-    if (!png.empty()) four_panels(sc, run, ex, png, note, ref ? &*ref : nullptr);
+    if (!png.empty()) {
+        const std::optional<Reference> thin = ref ? std::optional(drawn(*ref)) : std::nullopt;
+        four_panels(sc, run, ex, png, note, thin ? &*thin : nullptr);
+    }
     if (recording) {
         plot::Figure fig(1200, 820);
         fig.metadata = {{"Scene", sc.name}, {"Source", sc.source}};
@@ -663,6 +704,9 @@ int dispatch(int argc, char** argv) {
 
 int sph_main(int argc, char** argv) {
     sph::remove_temporaries_on_signals();
+    // A reader that has gone (sph list | head -0) is a failed write like any
+    // other, said below with exit status 1, not a death by SIGPIPE.
+    ::signal(SIGPIPE, SIG_IGN);
     int status = dispatch(argc, argv);
     // What was printed must have reached standard output: a full disk or a
     // closed pipe behind it is an error, not a silent success.

@@ -100,6 +100,12 @@ constexpr CsvLimits csv_limits{
     .max_columns = 16,
     .max_magnitude = 1e100};
 
+// A --reference line on a figure: past this many rows it is drawn from
+// this many equal stretches of x (each its first, last, least and greatest
+// rows), a few per pixel of a panel; the course's reference has 6400 rows.
+constexpr std::size_t reference_drawn_whole = 20'000;
+constexpr std::size_t reference_drawn_stretches = 4000;
+
 // The CSV that sph bench --replot reads back (speed_vs_error.csv): a row
 // for each variant and N, about a hundred.
 constexpr InputLimits bench_csv_limits{.max_bytes = std::uintmax_t(1) << 20, .max_lines = 10'000, .max_line_length = 1024};

@@ -738,6 +738,8 @@ std::string limits_markdown() {
           std::to_string(csv_limits.file.max_lines) + " lines of at most " +
           std::to_string(csv_limits.file.max_line_length) + " bytes, " + std::to_string(csv_limits.max_columns) +
           " columns, values within ±" + shortest(csv_limits.max_magnitude) + " |\n";
+    md += "| a `--reference` line on a figure | drawn whole up to " + std::to_string(reference_drawn_whole) +
+          " rows, past that from " + std::to_string(reference_drawn_stretches) + " stretches of x |\n";
     md += "| the CSV that `sph bench --replot` reads | " + size_text(bench_csv_limits.max_bytes) + ", " +
           std::to_string(bench_csv_limits.max_lines) + " lines of at most " +
           std::to_string(bench_csv_limits.max_line_length) + " bytes |\n";
