@@ -587,7 +587,7 @@ TEST_CASE("scenes/README's table of limits is the loader's, and every range's me
         std::string preset = "worksheet";
         if (key == "left.P") set.push_back("left={rho=1, P=1}");
         if (key == "x1") set.push_back("middle={rho=1, P=1}");
-        if (key == "physics.h_over_dx" && std::string(r.note).find("fixed") == std::string::npos) preset = "sod";
+        if (key == "physics.h_over_dx" && r.note.find("fixed") == std::string::npos) preset = "sod";
         for (const double beyond : {r.hi + std::max(1.0, std::abs(r.hi)), r.lo_open ? r.lo : r.lo - std::max(1.0, std::abs(r.lo))}) {
             std::vector<std::string> with = set;
             const std::string value = r.integer ? std::to_string(std::int64_t(beyond)) : sph::shortest(beyond);

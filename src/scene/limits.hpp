@@ -18,6 +18,14 @@ namespace sph {
 // The most particles a scene may have (n, --n).
 constexpr int max_particles = 1'000'000;
 
+// A state needs particles enough to be itself: with fewer than 8, none of
+// its particles has a kernel (2h: 2 to 4 spacings at the default and the
+// worksheet's h) that lies within it, and the run follows a handful of
+// particles instead of the gas (at a density ratio of 750 with equal-mass
+// particles, n = 100 gives one state a single particle, and a run of ten
+// million steps).
+constexpr int min_particles_per_state = 8;
+
 // A key's range, [lo, hi] or (lo, hi]. A state's keys are written
 // "STATE.rho": they hold for left, middle and right alike.
 struct KeyRange {
@@ -25,7 +33,7 @@ struct KeyRange {
     double lo, hi;
     bool lo_open = false;
     bool integer = false;
-    const char* note = "";   // when it applies, or what else holds
+    std::string note = "";   // when it applies, or what else holds
 };
 
 // What the solver is built for, in any units: densities, pressures and
@@ -38,7 +46,8 @@ struct KeyRange {
 inline const std::vector<KeyRange> key_ranges = {
     {"gamma", 1.01, 10.0},
     {"t_end", 0.0, 1e6, true},
-    {"n", 16, double(max_particles), false, true, "and at least 8 particles in each state"},
+    {"n", 16, double(max_particles), false, true,
+     "and at least " + std::to_string(min_particles_per_state) + " particles in each state"},
     {"domain", -1e6, 1e6, false, false, "both ends"},
     {"x0", -1e6, 1e6},
     {"x1", -1e6, 1e6},
@@ -68,13 +77,6 @@ std::string range_text(const KeyRange& r);
 
 // A scene's name: its outputs' file names are made from it.
 constexpr std::size_t max_name_length = 64;
-// A state needs particles enough to be itself: with fewer than 8, none of
-// its particles has a kernel (2h: 2 to 4 spacings at the default and the
-// worksheet's h) that lies within it, and the run follows a handful of
-// particles instead of the gas (at a density ratio of 750 with equal-mass
-// particles, n = 100 gives one state a single particle, and a run of ten
-// million steps).
-constexpr int min_particles_per_state = 8;
 // Output times: each is a CSV and a figure under --out.
 constexpr std::size_t max_outputs = 1000;
 

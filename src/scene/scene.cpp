@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "io/atomic_file.hpp"
 #include "io/input_file.hpp"
 #include "io/text.hpp"
 #include "scene/limits.hpp"
@@ -116,7 +117,11 @@ private:
         i_ += multi ? 3 : 1;
         while (i_ < t_.size()) {
             const char c = t_[i_];
-            if (c == '\\' && q == '"') { i_ += 2; continue; }
+            if (c == '\\' && q == '"') {   // an escape; in a multi-line string it may end the line
+                if (i_ + 1 < t_.size() && t_[i_ + 1] == '\n') ++line_;
+                i_ += 2;
+                continue;
+            }
             if (c == '\n') {
                 if (!multi) return;   // unterminated: toml++ will say so
                 ++line_;
@@ -738,6 +743,8 @@ std::string limits_markdown() {
           std::to_string(csv_limits.file.max_lines) + " lines of at most " +
           std::to_string(csv_limits.file.max_line_length) + " bytes, " + std::to_string(csv_limits.max_columns) +
           " columns, values within ±" + shortest(csv_limits.max_magnitude) + " |\n";
+    md += "| an output's name | at most the file system's NAME_MAX (255 bytes on most) less " +
+          std::to_string(temporary_suffix_length()) + ", its temporary's suffix |\n";
     md += "| a `--reference` line on a figure | drawn whole up to " + std::to_string(reference_drawn_whole) +
           " rows, past that from " + std::to_string(reference_drawn_stretches) + " stretches of x |\n";
     md += "| the CSV that `sph bench --replot` reads | " + size_text(bench_csv_limits.max_bytes) + ", " +

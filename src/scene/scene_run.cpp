@@ -40,10 +40,10 @@ std::optional<ExactRiemann> exact_solution(const Scene& sc) {
     if (!sc.has_exact_solution()) return std::nullopt;
     try {
         ExactRiemann e = exact_solution(sc.tube(), sc.model.gamma);
+        if (!exact_is_finite(e)) return std::nullopt;   // all but vacuum: treated as vacuum
         const auto w = e.waves();
         // Valid while the boundary's undisturbed gas is really undisturbed: no
         // wave may reach the gas that started at the ends.
-        if (!exact_is_finite(e)) return std::nullopt;
         if (sc.x0 + (w.left_head - sc.left.v) * sc.t_end < sc.x_min ||
             sc.x0 + (w.right_head - sc.right.v) * sc.t_end > sc.x_max)
             return std::nullopt;
