@@ -15,6 +15,7 @@
 
 #include "checks.hpp"
 #include "commands.hpp"
+#include "io/atomic_file.hpp"
 #include "plot/apng.hpp"
 #include "plot/figure.hpp"
 #include "plot/png.hpp"
@@ -74,7 +75,7 @@ TEST_CASE("sph run --csv --png --out: the files, complete and right") {
                           "sod_animation.png"})
         CHECK_MESSAGE(fs::exists(dir / f), f);
     for (const auto& e : fs::directory_iterator(work_dir()))
-        CHECK_MESSAGE(e.path().string().find(".tmp.") == std::string::npos, e.path());   // no leftovers
+        CHECK_MESSAGE(e.path().filename().string().find(sph::temporary_prefix("")) == std::string::npos, e.path());   // no leftovers
 
     // The CSV: the header, then the 100 real particles in order, each row
     // eleven finite numbers, the exact columns the exact solution at the
@@ -165,6 +166,34 @@ TEST_CASE("sph run --reference: another run drawn on the figure, under the parti
     CHECK(count_colour(plot::read_png(work_dir() / "without.png"), 0, 0, png.width, png.height, plot::orange) == 0);
 }
 
+TEST_CASE("sph run --reference of more rows than a figure shows: thinned for drawing, its extremes kept") {
+    // 100 000 rows of rho = 1 over Sod's tube, and the same with one row at
+    // rho = 2: drawn from a few thousand rows (it cost the renderer 0.8 GB at
+    // a million), the spike must still be there: a column of the density
+    // panel with orange in over 50 of its pixels (the peak rises about 150
+    // on its axis of 1 to 2), where the flat line and the legend's sample,
+    // 4 pixels wide, give no column more than 20.
+    for (const bool spike : {false, true}) {
+        std::ofstream out(work_dir() / (spike ? "ref_spike.csv" : "ref_flat.csv"));
+        out << "x,rho\n";
+        for (int k = 0; k < 100000; ++k) out << -0.5 + (k + 0.5) * 1e-5 << "," << (spike && k == 61234 ? 2 : 1) << "\n";
+    }
+    int tallest[2];
+    for (const bool spike : {false, true}) {
+        const std::string name = spike ? "spike" : "flat";
+        const Result r = run_sph("run sod --n 100 --quiet --png ref_" + name + ".png --reference ref_" + name + ".csv");
+        REQUIRE(r.status == 0);
+        const plot::Image png = plot::read_png(work_dir() / ("ref_" + name + ".png"));
+        tallest[spike] = 0;
+        for (int x = 0; x < png.width / 2; ++x)   // the density panel, column by column
+            tallest[spike] = std::max(tallest[spike], int(count_colour(png, x, 0, 1, png.height / 2, plot::orange)));
+    }
+    MESSAGE("the most orange pixels in a column, flat: " << tallest[0] << ", with the spike: " << tallest[1]);
+    CHECK(tallest[0] >= 3);   // the line is drawn
+    CHECK(tallest[0] <= 20);
+    CHECK(tallest[1] > 50);
+}
+
 TEST_CASE("sph compare: the L1 distance of two runs' densities over the x both cover") {
     // rho = x on [0, 1] against rho = 0 on [0, 2]: the mean of x over the
     // common [0, 1], 1/2 (the midpoint rule is exact for a linear function);
@@ -178,7 +207,7 @@ TEST_CASE("sph compare: the L1 distance of two runs' densities over the x both c
     CHECK(r.out.find("L1(rho) = 0 between") != std::string::npos);
     r = run_sph("compare ramp.csv missing.csv");
     CHECK(r.status == 2);
-    CHECK(r.err == "sph: error: compare missing.csv: missing.csv: cannot be read\n");
+    CHECK(r.err == "sph: error: compare missing.csv: missing.csv: no such CSV file\n");
 }
 
 TEST_CASE("sph run FILE --set: a user's scene, overridden") {
@@ -228,8 +257,8 @@ TEST_CASE("bad input: one line, exit 2, nothing written") {
     check_rejected("run '" + scene_with("missing", "gamma = 1.4", "") + "'", "gamma: missing");
     check_rejected("run '" + scene_with("type", "gamma = 1.4", "gamma = \"air\"") + "'", "gamma: expected a number, got string");
     check_rejected("run '" + scene_with("rho", "rho = 0.25", "rho = -0.25") + "'", "right.rho: must be in [1e-12, 1e+12], got -0.25");
-    check_rejected("run '" + scene_with("eps", "eps = 2.5", "eps = -2.5") + "'", "left.eps: must be in [0, 1e+12], got -2.5");
-    check_rejected("run '" + scene_with("P", "eps = 2.5", "P = -1") + "'", "left.P: must be in [0, 1e+12], got -1");
+    check_rejected("run '" + scene_with("eps", "eps = 2.5", "eps = -2.5") + "'", "left.eps: must be in [1e-12, 1e+12], got -2.5");
+    check_rejected("run '" + scene_with("P", "eps = 2.5", "P = -1") + "'", "left.P: must be in [1e-12, 1e+12], got -1");
     check_rejected("run '" + scene_with("both", "eps = 2.5", "eps = 2.5, P = 1") + "'", "give P or eps, not both");
     check_rejected("run '" + scene_with("gamma", "gamma = 1.4", "gamma = 1.0") + "'", "gamma: must be in [1.01, 10], got 1");
     check_rejected("run '" + scene_with("small", "n = 1000", "n = 15") + "'", "n: must be in [16, 1000000]");
@@ -318,6 +347,29 @@ TEST_CASE("sph bench writes into the build tree unless told to write figures/") 
     CHECK(fs::last_write_time(committed) == before);
     if (r.status == 0) CHECK(fs::exists(fs::path(SPH_BENCH_DIR) / "speed_vs_error.png"));
     else CHECK(r.err.find(std::string(SPH_BENCH_DIR) + "/speed_vs_error.csv") != std::string::npos);   // nothing measured there yet
+}
+
+TEST_CASE("the estimate of a run's steps, made at load, is within a factor of 2 of the steps it takes, for every preset") {
+    // At N = 200, where the real steps are 0.76 to 1.43 times the estimate
+    // (at each preset's own N, 0.77 to 1.39: steps and estimate change alike
+    // with N). A factor of 2 is what the estimate promises (scenes/README.md):
+    // enough to tell minutes from hours.
+    int presets = 0;
+    for (const auto& [name, description] : sph::list_presets()) {
+        CAPTURE(name);
+        const sph::Scene sc = sph::load_scene(name, {.n = 200});
+        const sph::RunEstimate estimate = sph::estimate_run(sc);
+        const sph::Run run = sph::run_scene(sc);
+        REQUIRE_FALSE(run.stopped);
+        const double ratio = double(run.steps) / estimate.steps;
+        MESSAGE(name << ": " << run.steps << " steps, estimated " << estimate.steps << " (" << ratio << ")");
+        CHECK(ratio >= 0.5);
+        CHECK(ratio <= 2.0);
+        CHECK_FALSE(estimate.reaches_step_limit);
+        CHECK(estimate.seconds == doctest::Approx(estimate.steps * 200 * estimate.ns_per_particle_step * 1e-9));
+        ++presets;
+    }
+    CHECK(presets == 11);
 }
 
 }  // TEST_SUITE
