@@ -44,8 +44,9 @@ if(NOT SPH_RENDER_BACKEND MATCHES "^(auto|osmesa|egl)$")
   message(FATAL_ERROR "SPH_RENDER_BACKEND=${SPH_RENDER_BACKEND}: expected auto, osmesa or egl")
 endif()
 set(SPH_RENDERER ${SPH_RENDER_BACKEND})
+pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
+find_package(OpenGL QUIET COMPONENTS EGL OpenGL)
 if(SPH_RENDERER STREQUAL "auto")
-  pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
   if(OSMESA_FOUND)
     set(SPH_RENDERER osmesa)
   else()
@@ -54,14 +55,19 @@ if(SPH_RENDERER STREQUAL "auto")
 endif()
 if(SPH_RENDERER STREQUAL "osmesa")
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-  set(SPH_RENDER_SOURCE src/plot/gl_context_osmesa.cpp)
-  set(SPH_RENDER_LIBRARIES PkgConfig::OSMESA)
   message(STATUS "Figures: drawn by OSMesa ${OSMESA_VERSION} (SPH_RENDER_BACKEND=${SPH_RENDER_BACKEND})")
 else()
   find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
-  set(SPH_RENDER_SOURCE src/plot/gl_context_egl.cpp)
-  set(SPH_RENDER_LIBRARIES OpenGL::EGL OpenGL::OpenGL)
   message(STATUS "Figures: drawn by EGL with no window system (SPH_RENDER_BACKEND=${SPH_RENDER_BACKEND})")
+endif()
+# The other back end, where it is installed too: the tests draw the lessons'
+# figures and the renderer's with it as well (label other_backend), from
+# the same objects linked with the other context (see sph_gl below).
+set(SPH_OTHER_RENDERER "")
+if(SPH_RENDERER STREQUAL "osmesa" AND OpenGL_EGL_FOUND AND OpenGL_OpenGL_FOUND)
+  set(SPH_OTHER_RENDERER egl)
+elseif(SPH_RENDERER STREQUAL "egl" AND OSMESA_FOUND)
+  set(SPH_OTHER_RENDERER osmesa)
 endif()
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)   # its crc32, for the chunks of animated PNGs (libpng depends on zlib already)
@@ -151,10 +157,33 @@ sph_layer(sph_scene scene)
 target_compile_definitions(sph_scene PRIVATE SPH_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
 target_link_libraries(sph_scene PUBLIC sph_solver sph_io PRIVATE tomlplusplus::tomlplusplus)
 
-add_library(sph_plot src/plot/apng.cpp src/plot/canvas.cpp src/plot/figure.cpp src/plot/png.cpp src/plot/text.cpp ${SPH_RENDER_SOURCE})
+add_library(sph_plot src/plot/apng.cpp src/plot/canvas.cpp src/plot/figure.cpp src/plot/png.cpp src/plot/text.cpp)
 sph_layer(sph_plot plot)
 target_compile_definitions(sph_plot PRIVATE SPH_FONT_REGULAR="${SPH_FONT_REGULAR}" SPH_FONT_BOLD="${SPH_FONT_BOLD}")
-target_link_libraries(sph_plot PUBLIC sph_io PRIVATE ${SPH_RENDER_LIBRARIES} PNG::PNG ZLIB::ZLIB Freetype::Freetype)
+target_link_libraries(sph_plot PUBLIC sph_io PRIVATE PNG::PNG ZLIB::ZLIB Freetype::Freetype)
+# The OpenGL context (src/plot/gl_context.hpp), one small library per back
+# end; the canvas calls gl* and plot::GlContext, and each program gets one
+# of them: the build's back end, or the other one for a program whose
+# property SPH_OTHER_BACKEND is on (the property is read on the program
+# being linked). With OSMesa, only OSMesa: libGL (OpenGL::GL) beside it
+# would take over the gl* symbols.
+function(sph_gl backend)
+  add_library(sph_gl_${backend} STATIC src/plot/gl_context_${backend}.cpp)
+  target_include_directories(sph_gl_${backend} PRIVATE ${SPH_INCLUDE_ROOTS}/plot)
+  if(backend STREQUAL "osmesa")
+    target_link_libraries(sph_gl_${backend} PUBLIC PkgConfig::OSMESA)
+  else()
+    target_link_libraries(sph_gl_${backend} PUBLIC OpenGL::EGL OpenGL::OpenGL)
+  endif()
+endfunction()
+sph_gl(${SPH_RENDERER})
+if(SPH_OTHER_RENDERER)
+  sph_gl(${SPH_OTHER_RENDERER})
+  target_link_libraries(sph_plot INTERFACE
+    $<IF:$<BOOL:$<TARGET_PROPERTY:SPH_OTHER_BACKEND>>,sph_gl_${SPH_OTHER_RENDERER},sph_gl_${SPH_RENDERER}>)
+else()
+  target_link_libraries(sph_plot INTERFACE sph_gl_${SPH_RENDERER})
+endif()
 
 add_library(sph_lesson_main src/course/lesson_main.cpp)   # every lesson's main: no solver, no plotting
 sph_layer(sph_lesson_main course)
@@ -274,18 +303,42 @@ sph_plain_steps(sph_plain_steps sph_solver)
 # sph_lesson(target dir solver course plain functions...): the functions
 # (one object library per lesson, in order) and the steps (plain) are those
 # given, for the perturbed copies of tests/perturbations.cmake and the
-# learner's build (learner.cmake).
+# learner's build (learner.cmake). The main is compiled once, into the
+# object library TARGET_main, and sph_lesson_program(program target) links
+# it into another program too: with another lesson's functions, or the
+# other OpenGL back end.
 function(sph_lesson target dir solver course plain)
   set(functions ${ARGN})
-  add_executable(${target} ${CMAKE_SOURCE_DIR}/lessons/${dir}/main.cpp)
+  add_library(${target}_main OBJECT ${CMAKE_SOURCE_DIR}/lessons/${dir}/main.cpp)
+  if(dir MATCHES "^01_")
+    target_link_libraries(${target}_main PUBLIC sph_lesson_main ${solver} sph_plot PRIVATE sph_lesson01_headers)
+  elseif(dir MATCHES "^02_")
+    target_link_libraries(${target}_main PUBLIC sph_lesson_main ${solver} sph_plot sph_io PRIVATE sph_lesson02_headers)
+  else()
+    list(GET SPH_LESSON_NUMBERS -1 last)
+    target_link_libraries(${target}_main PUBLIC sph_lesson_main ${course}
+                          PRIVATE sph_lesson${last}_headers)
+  endif()
+  # (The steps and the functions are linked by the program, not the main:
+  # another program may link the same main with other functions.)
+  set_target_properties(${target}_main PROPERTIES SPH_LESSON_DIR ${dir} SPH_PLAIN ${plain})
+  sph_lesson_program(${target} ${target}_main ${functions})
+endfunction()
+# sph_lesson_program(program main functions...): a lesson program from a
+# compiled main (sph_lesson's TARGET_main) and the given functions.
+function(sph_lesson_program program main)
+  set(functions ${ARGN})
+  get_target_property(dir ${main} SPH_LESSON_DIR)
+  get_target_property(plain ${main} SPH_PLAIN)
+  add_executable(${program})
   if(dir MATCHES "^01_")
     list(SUBLIST functions 0 1 functions)
-    target_link_libraries(${target} PRIVATE sph_lesson_main ${solver} sph_plot ${functions})
+    target_link_libraries(${program} PRIVATE ${main} ${functions})
   elseif(dir MATCHES "^02_")
     list(SUBLIST functions 0 2 functions)
-    target_link_libraries(${target} PRIVATE sph_lesson_main ${solver} sph_plot sph_io ${functions})
+    target_link_libraries(${program} PRIVATE ${main} ${functions})
   else()
-    target_link_libraries(${target} PRIVATE sph_lesson_main ${course} ${plain} ${functions})
+    target_link_libraries(${program} PRIVATE ${main} ${plain} ${functions})
   endif()
 endfunction()
 set(SPH_LESSONS "")
@@ -342,3 +395,4 @@ include(tests/learner/learner.cmake)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+

@@ -47,7 +47,7 @@ foreach(source IN LISTS test_sources)
   sph_lesson_test(test_lesson${number} ${source} sph_course sph_plain_steps lesson${number}_${topic} ${SPH_FUNCTIONS})
   doctest_discover_tests(test_lesson${number}
     TEST_PREFIX "lesson${number}: "
-    PROPERTIES LABELS lesson${number} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true"
+    PROPERTIES LABELS lesson${number} ENVIRONMENT "SPH_EXPECT_BACKEND=${SPH_RENDERER}"
       FAIL_REGULAR_EXPRESSION "${no_case_ran}")
 endforeach()
 
@@ -66,31 +66,65 @@ list(REMOVE_ITEM other_sources test_main.cpp)   # doctest's main, in test_suppor
 list(SORT other_sources)
 foreach(source IN LISTS other_sources)
   string(REGEX REPLACE "^test_([a-z_]+)\\.cpp$" "\\1" topic ${source})
-  add_executable(test_${topic} ${source})
-  target_link_libraries(test_${topic} PRIVATE test_support sph_scene sph_course sph_plain_steps ${SPH_FUNCTIONS})
-  target_compile_definitions(test_${topic} PRIVATE SPH_APNGDIS="${SPH_APNGDIS}")
+  # (Compiled into an object library, test_TOPIC_objects, that the
+  # renderer's suite links twice: with each OpenGL back end, below.)
+  add_library(test_${topic}_objects OBJECT ${source})
+  target_link_libraries(test_${topic}_objects PUBLIC test_support sph_scene sph_course sph_plain_steps ${SPH_FUNCTIONS})
+  target_compile_definitions(test_${topic}_objects PRIVATE SPH_APNGDIS="${SPH_APNGDIS}")
+  add_executable(test_${topic})
+  target_link_libraries(test_${topic} PRIVATE test_${topic}_objects)
   if(topic STREQUAL "fuzz")
     # It runs the command in forked children of one process; with every
     # symbol bound at start-up, they need not each look up the same ones.
-    target_link_libraries(test_${topic} PRIVATE sph_cli)
+    target_link_libraries(test_${topic}_objects PUBLIC sph_cli)
     target_link_options(test_${topic} PRIVATE -Wl,-z,now)
-    target_compile_definitions(test_${topic} PRIVATE SPH_FUZZ_DEFAULT_CASES=${SPH_FUZZ_CASES}
+    target_compile_definitions(test_${topic}_objects PRIVATE SPH_FUZZ_DEFAULT_CASES=${SPH_FUZZ_CASES}
                                                      SPH_FUZZ_DEFAULT_MAX_STEPS=${SPH_FUZZ_MAX_STEPS})
   endif()
   if(topic STREQUAL "book")
     # It runs the commands the book gives: sph and the lessons it quotes.
     add_dependencies(test_${topic} lesson02_density lesson03_pressure lesson04_viscosity lesson05_leapfrog lesson06_adaptive_h
                                     lesson07_conductivity lesson08_viscosity_switch lesson10_godunov)
-    target_compile_definitions(test_${topic} PRIVATE SPH_BIN_DIR="$<TARGET_FILE_DIR:sph_command>")
+    target_compile_definitions(test_${topic}_objects PRIVATE SPH_BIN_DIR="$<TARGET_FILE_DIR:sph_command>")
   endif()
   add_dependencies(test_${topic} sph_command)
-  target_compile_definitions(test_${topic} PRIVATE SPH_COMMAND="$<TARGET_FILE:sph_command>"
+  target_compile_definitions(test_${topic}_objects PRIVATE SPH_COMMAND="$<TARGET_FILE:sph_command>"
     SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   doctest_discover_tests(test_${topic}
     TEST_PREFIX "${topic}: "
-    PROPERTIES LABELS ${topic} ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true"
+    PROPERTIES LABELS ${topic} ENVIRONMENT "SPH_EXPECT_BACKEND=${SPH_RENDERER}"
       FAIL_REGULAR_EXPRESSION "${no_case_ran}" TIMEOUT 1200)
 endforeach()
+
+# The other OpenGL back end, where both are installed (SPH_OTHER_RENDERER,
+# CMakeLists.txt): the lessons' programs and the renderer's suite linked once
+# more with the other context (no file compiled again), and their figure
+# checks run on them (label other_backend): "osmesa" and "egl" must draw
+# the same figures.
+option(SPH_OTHER_BACKEND_TESTS "Where both OpenGL back ends are installed, check the figures with the other one too" ON)
+if(SPH_OTHER_RENDERER AND SPH_OTHER_BACKEND_TESTS)
+  set(other ${SPH_OTHER_RENDERER})
+  foreach(dir IN LISTS SPH_LESSON_DIRS)
+    string(SUBSTRING ${dir} 0 2 number)
+    sph_lesson_program(lesson${dir}_${other} lesson${dir}_main ${SPH_FUNCTIONS})
+    set_target_properties(lesson${dir}_${other} PROPERTIES SPH_OTHER_BACKEND ON)
+    add_dependencies(test_lesson${number} lesson${dir}_${other})
+    # Every figure check of the lesson's suite ("figures match ...",
+    # "lesson NN's figure matches ..."), on the program drawn with the other
+    # back end (tests/figure_check.cpp, SPH_LESSON_UNDER_TEST).
+    set(test "${other}: lesson${number}: its figures match the expected ones")
+    add_test(NAME "${test}" COMMAND test_lesson${number} "--test-case=*figure*match*")
+    set_tests_properties("${test}" PROPERTIES LABELS other_backend FAIL_REGULAR_EXPRESSION "${no_case_ran}"
+      ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;SPH_EXPECT_BACKEND=${other};SPH_LESSON_UNDER_TEST=$<TARGET_FILE:lesson${dir}_${other}>")
+  endforeach()
+  add_executable(test_plot_${other})
+  target_link_libraries(test_plot_${other} PRIVATE test_plot_objects)
+  set_target_properties(test_plot_${other} PROPERTIES SPH_OTHER_BACKEND ON)
+  doctest_discover_tests(test_plot_${other}
+    TEST_PREFIX "${other}: plot: "
+    PROPERTIES LABELS other_backend ENVIRONMENT "SPH_EXPECT_BACKEND=${other}"
+      FAIL_REGULAR_EXPRESSION "${no_case_ran}")
+endif()
 
 # The layers hold (label "layers"): code built against the plotting layer
 # cannot include the solver's headers, while the same file without that

@@ -36,6 +36,14 @@ void check_lesson_figures(const std::string& executable, const std::string& less
                   << " levels (at most " << 100.0 * d.tolerance.pixel_fraction << " % may; " << d.renderers
                   << "); diff image: " << d.diff_path);
         CHECK(d.fraction <= d.tolerance.pixel_fraction);
+        // Drawn by the back end ctest asked for (tests/CMakeLists.txt sets
+        // SPH_EXPECT_BACKEND): the other back end's run checks nothing new
+        // if its program drew with the build's own.
+        if (const char* env = std::getenv("SPH_EXPECT_BACKEND"); env && *env) {
+            const std::string backend = env;
+            INFO(name << " was drawn by " << d.drawn_by << ", expected by " << backend);
+            CHECK(d.drawn_by.rfind(backend == "egl" ? "EGL" : "OSMesa", 0) == 0);
+        }
     }
 }
 

@@ -27,7 +27,7 @@ FigureDifference compare_figure_files(const std::filesystem::path& expected_path
                        same ? "both drawn by " + drew_got
                             : "expected drawn by " + (drew_expected.empty() ? std::string("(not recorded)") : drew_expected) +
                                   ", new by " + drew_got,
-                       ""};
+                       "", drew_got};
     // Every frame of an animated PNG (a plain PNG is one frame); the worst
     // frame is the figure's difference.
     const std::vector<plot::Image> expected_frames = plot::read_apng(expected_path);

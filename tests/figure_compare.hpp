@@ -46,6 +46,7 @@ struct FigureDifference {
     Tolerance tolerance;      // the one that applies
     std::string renderers;    // who drew the expected figure and the new one
     std::string diff_path;    // written only when the check fails
+    std::string drawn_by = "";   // the new figure's renderer ("OSMesa; ..." or "EGL, ...; ...")
 };
 
 // The new figure against the expected one; when more pixels differ than the

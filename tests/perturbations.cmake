@@ -18,9 +18,10 @@ function(sph_perturbed_copy name file from to times)
   sph_changed_copy(${CMAKE_BINARY_DIR}/perturbed/${name}/${file} ${file} "${from}" "${to}" ${times})
 endfunction()
 
-# sph_perturbation(name  file from to times  [file from to times ...]): the
-# lessons and their tests built against the changed files.
-function(sph_perturbation name)
+# sph_perturbation(name lessons  file from to times  [file from to times ...]):
+# the lessons numbered in `lessons` (a list: "04;05") and their tests, built
+# against the changed files (only those whose checks are asked to fail below).
+function(sph_perturbation name lessons)
   set(changes ${ARGN})
   set(root ${CMAKE_BINARY_DIR}/perturbed/${name}/src)   # holds sph/HEADER for a changed solver header
   file(MAKE_DIRECTORY ${root}/sph)
@@ -61,12 +62,12 @@ function(sph_perturbation name)
     list(APPEND functions sph_functions${number}_${name})
   endforeach()
   list(APPEND targets ${functions})
-  foreach(dir IN LISTS SPH_LESSON_DIRS)
+  foreach(number IN LISTS lessons)
+    set(dir ${SPH_LESSON_DIR_${number}})
     sph_lesson(lesson${dir}_${name} ${dir} sph_solver_${name} sph_course_${name} sph_plain_steps_${name} ${functions})
-    string(SUBSTRING ${dir} 0 2 number)
     sph_lesson_test(test_lesson${number}_${name} test_${dir}.cpp sph_course_${name} sph_plain_steps_${name}
                     lesson${dir}_${name} ${functions})
-    list(APPEND targets lesson${dir}_${name} test_lesson${number}_${name})
+    list(APPEND targets lesson${dir}_${name}_main test_lesson${number}_${name})
   endforeach()
   # Built for what they show, not for speed: -O1 compiles in half the time,
   # and the perturbation outweighs any round-off it changes.
@@ -104,7 +105,7 @@ function(sph_wrong_function name number file from to times figure_case)
     endif()
   endforeach()
   set(dir ${SPH_LESSON_DIR_${number}})
-  sph_lesson(lesson${dir}_${name} ${dir} sph_solver sph_course sph_plain_steps ${functions})
+  sph_lesson_program(lesson${dir}_${name} lesson${dir}_main ${functions})
   string(REPLACE "," "\\," filter "${figure_case}")
   set(test "perturbed ${name}: lesson${number}: ${figure_case}")
   add_test(NAME "${test}" COMMAND test_lesson${number} "--test-case=${filter}")
@@ -131,12 +132,12 @@ endfunction()
 
 # The M4 kernel 1e-3 too large (W and its gradient), as the lessons run it
 # and in the solver's pair loops.
-sph_perturbation(kernel
+sph_perturbation(kernel "${SPH_LESSON_NUMBERS}"
   lessons/01_kernel/kernel.cpp "return 2.0 / (3.0 * h" "return 1.001 * 2.0 / (3.0 * h" 4
   src/sph/kernel.hpp "return 2.0 / 3.0 *" "return 1.001 * 2.0 / 3.0 *" 2)
 # The linear viscosity term 10 % too strong (as if alpha were 1.1), in the
 # lessons' Pi_ij and in the pair loops'.
-sph_perturbation(viscosity
+sph_perturbation(viscosity "04;05;06;07;08;09"
   lessons/04_viscosity/viscosity.cpp "(-visc.alpha * c_ij * mu_ij" "(-1.1 * visc.alpha * c_ij * mu_ij" 1
   src/sph/viscosity.hpp "(-visc.alpha * c_ij * d" "(-1.1 * visc.alpha * c_ij * d" 1)
 

@@ -2,9 +2,12 @@
 // reproducible bytes, markers where the data says and of the shape named,
 // many markers at once, the text chunks, and the animated PNGs read back by
 // our reader and by Debian's apngdis. Every lesson's figures go through it;
-// tests/CMakeLists.txt builds it again with the other back end (EGL).
+// tests/CMakeLists.txt links it twice where both back ends are installed
+// (test_plot and test_plot_egl, or test_plot_osmesa), and each program
+// writes into a folder of its own: the two may run at once.
 #include <doctest/doctest.h>
 
+#include <errno.h>   // program_invocation_short_name (GNU)
 #include <unistd.h>
 
 #include <cmath>
@@ -20,6 +23,13 @@
 #include "plot/canvas.hpp"
 #include "plot/figure.hpp"
 #include "plot/png.hpp"
+
+namespace {
+// SPH_TEST_OUTPUT_DIR/PROGRAM: test_plot, test_plot_egl, ...
+std::filesystem::path output_dir() {
+    return std::filesystem::path(SPH_TEST_OUTPUT_DIR) / program_invocation_short_name;
+}
+}  // namespace
 
 TEST_SUITE("plot") {
 
@@ -41,6 +51,17 @@ TEST_CASE("renderer: an impossible GL version gives a clear error, not a crash")
     } catch (const std::runtime_error& e) {
         CHECK(std::string(e.what()).find("cannot create an OpenGL 9.9 core profile context") != std::string::npos);
     }
+}
+
+TEST_CASE("renderer: the back end is the one the program was linked with") {
+    // ctest says which (SPH_EXPECT_BACKEND: osmesa or egl, tests/CMakeLists.txt):
+    // a program meant to check the other back end that drew with the
+    // build's own would otherwise check nothing new.
+    const char* expected = std::getenv("SPH_EXPECT_BACKEND");
+    REQUIRE_MESSAGE(expected != nullptr, "SPH_EXPECT_BACKEND is not set (ctest sets it)");
+    const std::string renderer = plot::Canvas::get().renderer();
+    INFO("renderer: " << renderer);
+    CHECK(renderer.rfind(std::string(expected) == "egl" ? "EGL" : "OSMesa", 0) == 0);
 }
 
 TEST_CASE("renderer: same figure, same bytes, and markers land where the data says") {
@@ -89,7 +110,7 @@ TEST_CASE("animated PNG: every frame read back as written (by our reader and by 
     CHECK(film.frames() == 3);
     CHECK_THROWS_AS(film.add(plot::Image(10, 10)), std::runtime_error);   // another size
 
-    const auto dir = std::filesystem::path(SPH_TEST_OUTPUT_DIR) / "apng";
+    const auto dir = output_dir() / "apng";
     std::filesystem::create_directories(dir);
     film.save(dir / "one.png", 80, 1500, {{"Test", "apng"}});
     film.save(dir / "two.png", 80, 1500, {{"Test", "apng"}});
@@ -176,8 +197,8 @@ TEST_CASE("renderer: 1e5 markers, and the parameters in a PNG text chunk") {
     plot::Figure fig(1200, 800);
     fig.metadata = {{"Parameters", "N=100000 test"}};
     fig.add_panel("1e5 markers", "x", "y").add(plot::markers("particles", x, y, plot::blue, 3.0f));
-    const std::string path = std::string(SPH_TEST_OUTPUT_DIR) + "/markers_1e5.png";
-    std::filesystem::create_directories(SPH_TEST_OUTPUT_DIR);
+    const std::string path = (output_dir() / "markers_1e5.png").string();
+    std::filesystem::create_directories(output_dir());
     plot::save_png(fig, path);
     plot::PngText text;
     const plot::Image image = plot::read_png(path, &text);

@@ -23,7 +23,7 @@ foreach(number IN LISTS SPH_LEARNER_LESSONS)
   # program compile, and stop at its first function with its own line.
   sph_learner_set(started ${number} skeleton ${skeletons})
   sph_learner_check(learner_start${number}_check ${number} ${started})
-  sph_lesson(learner_start${number}_lesson ${dir} sph_solver sph_course sph_plain_steps ${started})
+  sph_lesson_program(learner_start${number}_lesson lesson${dir}_main ${started})
   sph_learner_test("started at lesson ${number}, its checks say what to write first"
                    "^lesson ${number}: [^\n]+, is not written yet \\(lessons/${dir}/yours/[a-z_]+\\.cpp:[0-9]+\\)\n"
                    learner_start${number}_check)
