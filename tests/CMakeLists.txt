@@ -63,6 +63,13 @@ set(SPH_FUZZ_MAX_STEPS 100 CACHE STRING "The fuzz test's step limit for each run
 # book: the book's quoted numbers and code against its commands and files).
 file(GLOB other_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS test_[a-z]*.cpp)
 list(REMOVE_ITEM other_sources test_main.cpp)   # doctest's main, in test_support
+# The book check runs again what the lesson suites run, to compare the
+# printed numbers with the book's: the sanitizer build of .ci/setup, which
+# does not run it, does not build it either.
+option(SPH_BOOK_TESTS "Build the book check (label book)" ON)
+if(NOT SPH_BOOK_TESTS)
+  list(REMOVE_ITEM other_sources test_book.cpp)
+endif()
 list(SORT other_sources)
 foreach(source IN LISTS other_sources)
   string(REGEX REPLACE "^test_([a-z_]+)\\.cpp$" "\\1" topic ${source})

@@ -38,6 +38,14 @@ add_executable(compare_figures ${CMAKE_SOURCE_DIR}/tests/learner/compare_figures
 target_include_directories(compare_figures PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(compare_figures PRIVATE sph_plot)
 set_target_properties(compare_figures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/yours/bin)
+# Without the track's own tests (the sanitizer build of .ci/setup), the
+# checks and the comparison are built only when ./learn asks for them.
+if(NOT (BUILD_TESTING AND SPH_LEARNER_TESTS))
+  set_target_properties(sph_judge compare_figures PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  foreach(number IN LISTS SPH_LEARNER_LESSONS)
+    set_target_properties(sph_judge${number} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  endforeach()
+endif()
 
 # sph_learner_copy(out_var number kind root): the object library of lesson
 # `number`'s functions compiled from the copies in root/NN_topic/yours/
