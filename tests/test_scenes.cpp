@@ -275,7 +275,10 @@ TEST_CASE("every preset in scenes/ is covered here") {
 
 // Every field of two models, for the checks that a preset file says what
 // the lessons' C++ does.
+// The whole models equal (Model's operator==, every field, so a field added
+// later is compared too), and the fields one by one, to say which differs.
 void check_same_model(const sph::Model& a, const sph::Model& b) {
+    CHECK(a == b);
     CHECK(a.h_over_dx == b.h_over_dx);
     CHECK(a.boundary == b.boundary);
     CHECK(a.gamma == b.gamma);
@@ -284,6 +287,7 @@ void check_same_model(const sph::Model& a, const sph::Model& b) {
     CHECK(a.viscosity.eta2_over_h2 == b.viscosity.eta2_over_h2);
     CHECK(a.time_step == b.time_step);
     CHECK(a.cfl == b.cfl);
+    CHECK(a.energy_update == b.energy_update);
     CHECK(a.energy == b.energy);
     CHECK(a.smoothing == b.smoothing);
     CHECK(a.conductivity.alpha_u == b.conductivity.alpha_u);
@@ -292,6 +296,7 @@ void check_same_model(const sph::Model& a, const sph::Model& b) {
     CHECK(a.viscosity_switch.sigma == b.viscosity_switch.sigma);
     CHECK(a.kernel == b.kernel);
     CHECK(a.max_steps == b.max_steps);
+    CHECK(a.dt_min == b.dt_min);
     CHECK(a.threads == b.threads);
     CHECK(a.scheme == b.scheme);
     CHECK(a.godunov.solver == b.godunov.solver);

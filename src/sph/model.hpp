@@ -54,11 +54,13 @@ struct Viscosity {
     double alpha = 0.0;         // the linear (bulk) term
     double beta = 0.0;          // the quadratic term, against streaming through in strong shocks
     double eta2_over_h2 = 0.01; // eta^2 / h^2, keeps mu_ij finite when two particles nearly meet
+    bool operator==(const Viscosity&) const = default;
 };
 
 // Lesson 07: Price's artificial conductivity (sph/conductivity.hpp). 0 is none, 1 Price's value.
 struct Conductivity {
     double alpha_u = 0.0;
+    bool operator==(const Conductivity&) const = default;
 };
 
 // Lesson 08: the viscosity switch (sph/viscosity_switch.hpp): each particle's
@@ -67,6 +69,7 @@ struct ViscositySwitch {
     bool on = false;
     double alpha_min = 0.1;   // where nothing is compressed
     double sigma = 0.1;       // decay: alpha_i relaxes to alpha_min over h_i / (sigma c_i)
+    bool operator==(const ViscositySwitch&) const = default;
 };
 
 // Lesson 10: Godunov SPH (Inutsuka 2002, J. Comput. Phys. 179, 238). Each
@@ -88,6 +91,7 @@ struct Godunov {
     // 1: each particle's own state enters the pair's Riemann problem; 2: the
     // states reconstructed to the pair's midpoint with limited slopes.
     int order = 2;
+    bool operator==(const Godunov&) const = default;
 };
 
 struct Model {
@@ -119,6 +123,8 @@ struct Model {
     // Not physics: the OpenMP threads of a step (sph/parallel.hpp). The
     // results are the same, to the last bit, for any number.
     int threads = 1;
+    // Field by field, every field: two models are the same model.
+    bool operator==(const Model&) const = default;
 };
 
 }  // namespace sph
