@@ -11,6 +11,7 @@
 
 #include "checks.hpp"
 #include "figure_check.hpp"
+#include "simpson.hpp"
 #include "lessons/01_kernel/kernel.hpp"
 #include "sph/kernel.hpp"
 
@@ -20,14 +21,7 @@ using sph::plain::W;
 
 namespace {
 
-// Composite Simpson's rule with `panels` panels on [a, b].
-template <class F>
-double simpson(F f, double a, double b, int panels) {
-    const double d = (b - a) / panels;
-    double s = f(a) + f(b);
-    for (int k = 1; k < panels; ++k) s += (k % 2 ? 4.0 : 2.0) * f(a + k * d);
-    return s * d / 3.0;
-}
+using sph::test::simpson;   // tests/simpson.hpp
 
 // sum_j dx W(j dx + offset, h): the density that a uniform lattice of unit
 // density gives at a particle (offset 0).

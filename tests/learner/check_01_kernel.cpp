@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "judge.hpp"
+#include "simpson.hpp"
 #include "lessons/01_kernel/kernel.hpp"
 
 using sph::judge::Check;
@@ -22,14 +23,7 @@ const double hs[] = {0.5, 1.0, 2.5};   // a few smoothing lengths: h must enter 
 
 std::string at(double r, double h) { return "r = " + show(r) + ", h = " + show(h) + " (q = " + show(std::abs(r) / h) + ")"; }
 
-// Composite Simpson's rule, exact for a cubic: `panels` panels on [a, b].
-template <class F>
-double simpson(F f, double a, double b, int panels) {
-    const double d = (b - a) / panels;
-    double s = f(a) + f(b);
-    for (int k = 1; k < panels; ++k) s += (k % 2 ? 4.0 : 2.0) * f(a + k * d);
-    return s * d / 3.0;
-}
+using sph::test::simpson;   // tests/simpson.hpp
 
 }  // namespace
 

@@ -25,7 +25,7 @@
 set(SPH_LEARNER_LESSONS 01 02 03 04 05)
 
 add_library(sph_judge STATIC ${CMAKE_SOURCE_DIR}/tests/learner/judge.cpp ${CMAKE_SOURCE_DIR}/tests/learner/common.cpp)
-target_include_directories(sph_judge PUBLIC ${CMAKE_SOURCE_DIR}/tests/learner)
+target_include_directories(sph_judge PUBLIC ${CMAKE_SOURCE_DIR}/tests/learner ${CMAKE_SOURCE_DIR}/tests)   # (tests/: simpson.hpp)
 target_link_libraries(sph_judge PUBLIC sph_lesson01_headers sph_solver)
 foreach(number IN LISTS SPH_LEARNER_LESSONS)
   set(dir ${SPH_LESSON_DIR_${number}})
