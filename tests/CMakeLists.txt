@@ -122,7 +122,7 @@ if(SPH_OTHER_RENDERER AND SPH_OTHER_BACKEND_TESTS)
     set(test "${other}: lesson${number}: its figures match the expected ones")
     add_test(NAME "${test}" COMMAND test_lesson${number} "--test-case=*figure*match*")
     set_tests_properties("${test}" PROPERTIES LABELS other_backend FAIL_REGULAR_EXPRESSION "${no_case_ran}"
-      ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;SPH_EXPECT_BACKEND=${other};SPH_LESSON_UNDER_TEST=$<TARGET_FILE:lesson${dir}_${other}>")
+      ENVIRONMENT "SPH_EXPECT_BACKEND=${other};SPH_LESSON_UNDER_TEST=$<TARGET_FILE:lesson${dir}_${other}>")
   endforeach()
   add_executable(test_plot_${other})
   target_link_libraries(test_plot_${other} PRIVATE test_plot_objects)

@@ -42,7 +42,7 @@ void check_lesson_figures(const std::string& executable, const std::string& less
         if (const char* env = std::getenv("SPH_EXPECT_BACKEND"); env && *env) {
             const std::string backend = env;
             INFO(name << " was drawn by " << d.drawn_by << ", expected by " << backend);
-            CHECK(d.drawn_by.rfind(backend == "egl" ? "EGL" : "OSMesa", 0) == 0);
+            CHECK(drawn_with(d.drawn_by, backend));
         }
     }
 }

@@ -40,6 +40,12 @@ struct Tolerance {
 constexpr Tolerance same_renderer{32, 0.0005};
 constexpr Tolerance other_renderer{48, 0.002};
 
+// Whether a figure's Renderer text ("OSMesa; ..." or "EGL, ...; ...") says
+// it was drawn by `backend`, as the build names it: "osmesa" or "egl".
+inline bool drawn_with(const std::string& renderer, const std::string& backend) {
+    return renderer.rfind(backend == "egl" ? "EGL" : "OSMesa", 0) == 0;
+}
+
 struct FigureDifference {
     std::string name;
     double fraction;          // of pixels that differ

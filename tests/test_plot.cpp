@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "checks.hpp"
+#include "figure_compare.hpp"
 #include "io/atomic_file.hpp"
 #include "plot/apng.hpp"
 #include "plot/canvas.hpp"
@@ -61,7 +62,7 @@ TEST_CASE("renderer: the back end is the one the program was linked with") {
     REQUIRE_MESSAGE(expected != nullptr, "SPH_EXPECT_BACKEND is not set (ctest sets it)");
     const std::string renderer = plot::Canvas::get().renderer();
     INFO("renderer: " << renderer);
-    CHECK(renderer.rfind(std::string(expected) == "egl" ? "EGL" : "OSMesa", 0) == 0);
+    CHECK(sph::test::drawn_with(renderer, expected));
 }
 
 TEST_CASE("renderer: same figure, same bytes, and markers land where the data says") {
