@@ -8,6 +8,7 @@
 #include "course/plain_steps.hpp"
 #include "sph/forces.hpp"
 #include "sph/model.hpp"
+#include "sph/model_names.hpp"
 #include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
 
@@ -17,17 +18,13 @@ inline double largest(const Array& a) { return a.abs().maxCoeff(); }
 
 // The options of a force test's model by name, for its failure messages.
 inline std::string describe(const Model& m, Layout layout) {
-    const char* smoothing[] = {"fixed", "adaptive", "lagged", "grad_h"};
     std::ostringstream s;
     s << (layout == Layout::equal_mass ? "equal_mass" : "equal_spacing") << " particles, smoothing = "
-      << smoothing[int(m.smoothing)] << ", kernel = " << (m.kernel == Kernel::m4 ? "m4" : "wendland_c2")
-      << ", energy = " << (m.energy == EnergyEquation::pdv ? "pdv" : "symmetric") << ", alpha = " << m.viscosity.alpha
-      << ", beta = " << m.viscosity.beta << ", viscosity_switch = " << (m.viscosity_switch.on ? "on" : "off")
-      << ", conductivity = " << m.conductivity.alpha_u;
-    if (m.scheme == Scheme::gsph) {
-        const char* solver[] = {"exact", "hllc", "two_rarefaction"};
-        s << ", scheme = gsph, riemann = " << solver[int(m.godunov.solver)] << ", order = " << m.godunov.order;
-    }
+      << name(m.smoothing) << ", kernel = " << name(m.kernel) << ", energy = " << name(m.energy)
+      << ", alpha = " << m.viscosity.alpha << ", beta = " << m.viscosity.beta
+      << ", viscosity_switch = " << (m.viscosity_switch.on ? "on" : "off") << ", conductivity = " << m.conductivity.alpha_u;
+    if (m.scheme == Scheme::gsph)
+        s << ", scheme = gsph, riemann = " << name(m.godunov.solver) << ", order = " << m.godunov.order;
     return s.str();
 }
 

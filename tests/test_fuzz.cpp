@@ -41,6 +41,7 @@
 
 #include "commands.hpp"
 #include "io/atomic_file.hpp"
+#include "scene/physics_keys.hpp"
 #include "sph_main.hpp"
 
 namespace fs = std::filesystem;
@@ -72,6 +73,18 @@ const std::vector<std::string> extremes = {
     "{rho = 1, P = 0}", "{rho = 0.25, eps = 0}", "{rho = 1e-12, eps = 1e-12}", "{rho = 1, P = 1e-12, v = 1e6}",
     "5e-324"};
 
+// The extremes, and every choice's name from the loader's table (a
+// "gsph" or an "hllc" where a number or another name should be).
+const std::vector<std::string> key_values = [] {
+    std::vector<std::string> v = extremes;
+    for (const auto& k : sph::physics_keys())
+        for (const auto& [name, value] : k.choices)
+            if (k.type == sph::PhysicsKey::Type::choice) v.push_back("\"" + name + "\"");
+    std::sort(v.begin() + long(extremes.size()), v.end());
+    v.erase(std::unique(v.begin() + long(extremes.size()), v.end()), v.end());
+    return v;
+}();
+
 // A key of `parts` dotted parts: deep past any limit, or just at one.
 std::string dotted_key(Random& rng) {
     const int parts = pick(rng, std::vector<int>{2, 7, 8, 9, 100, 30000, 50000});
@@ -91,14 +104,17 @@ std::string output_list(Random& rng) {
     return line + "]";
 }
 
-// The keys a --set may name, known or not.
-const std::vector<std::string> keys = {
-    "name", "description", "gamma", "t_end", "domain", "x0", "x1", "n", "layout", "left", "middle", "right",
-    "outputs", "boundary", "physics", "left.rho", "left.v", "left.P", "left.eps", "right.rho", "right.P",
-    "right.eps", "right.v", "middle.rho", "middle.P", "physics.alpha", "physics.beta", "physics.cfl",
-    "physics.h_over_dx", "physics.timestep", "physics.energy", "physics.smoothing", "physics.max_steps",
-    "physics.conductivity", "physics.viscosity_switch", "physics.alpha_min", "physics.sigma", "physics.kernel",
-    "physics.nothing", "nothing", "left.nothing", "gamma.x", ""};
+// The keys a --set may name, known or not: every [physics] key from the
+// loader's own table (scene/physics_keys.hpp), so a key added there is
+// fuzzed too.
+const std::vector<std::string> keys = [] {
+    std::vector<std::string> k = {"name", "description", "gamma", "t_end", "domain", "x0", "x1", "n", "layout",
+                                  "left", "middle", "right", "outputs", "boundary", "physics", "left.rho", "left.v",
+                                  "left.P", "left.eps", "right.rho", "right.P", "right.eps", "right.v", "middle.rho",
+                                  "middle.P", "physics.nothing", "nothing", "left.nothing", "gamma.x", ""};
+    for (const auto& name : sph::physics_key_names()) k.push_back("physics." + name);
+    return k;
+}();
 
 // Output paths, relative to the case's folder: plain, hostile, and the
 // files the case starts with (a regular file, a FIFO, a folder, a link).
@@ -159,7 +175,7 @@ std::string mutate_scene(Random& rng, std::string text) {
                 break;
             case 3:   // a value swapped for an extreme
                 if (const auto eq = text.find('=', line); eq != std::string::npos && eq < end)
-                    text.replace(eq + 1, end - eq - 1, " " + pick(rng, extremes));
+                    text.replace(eq + 1, end - eq - 1, " " + pick(rng, key_values));
                 break;
             case 4:   // a hostile name
                 text = "name = " + pick(rng, extremes) + "\n" + text.substr(text.find('\n') + 1);
@@ -194,7 +210,7 @@ std::string mutate_scene(Random& rng, std::string text) {
                 text.insert(line, output_list(rng) + "\n");
                 break;
             default:   // a new line, a key and an extreme value
-                text.insert(line, pick(rng, keys) + " = " + pick(rng, extremes) + "\n");
+                text.insert(line, pick(rng, keys) + " = " + pick(rng, key_values) + "\n");
                 break;
         }
     }
@@ -218,8 +234,8 @@ std::vector<std::string> mutate_command(Random& rng, int max_steps) {
                                                                          "/dev/zero", "/proc/self/maps", "/proc/self/pagemap",
                                                                          "data.csv", std::string(300, 'a'),
                                                                          std::string(300, 'a') + ".toml"}));
-    if (chance(rng, 0.3)) args.insert(args.end(), {"--set", pick(rng, keys) + "=" + pick(rng, extremes)});
-    if (chance(rng, 0.1)) args.insert(args.end(), {"--set", pick(rng, keys) + "=" + pick(rng, extremes)});
+    if (chance(rng, 0.3)) args.insert(args.end(), {"--set", pick(rng, keys) + "=" + pick(rng, key_values)});
+    if (chance(rng, 0.1)) args.insert(args.end(), {"--set", pick(rng, keys) + "=" + pick(rng, key_values)});
     if (chance(rng, 0.05)) args.insert(args.end(), {"--set", pick(rng, extremes)});
     if (chance(rng, 0.1)) args.insert(args.end(), {"--n", pick(rng, extremes)});
     if (chance(rng, 0.1)) args.insert(args.end(), {"--t-end", pick(rng, extremes)});

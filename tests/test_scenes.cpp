@@ -4,6 +4,9 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <iterator>
+#include <fstream>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -16,6 +19,8 @@
 #include "sph/leapfrog.hpp"
 #include "sph/parallel.hpp"
 #include "scene/measures.hpp"
+#include "io/text.hpp"
+#include "scene/physics_keys.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_run.hpp"
 
@@ -47,6 +52,25 @@ void check_contract(const Outcome& o) {
     CHECK(o.run.t == o.scene.t_end);
     CHECK_FALSE(sph::breakdown(o.run.p).has_value());   // finite, rho > 0, eps >= 0, ordered
     CHECK(o.run.p.real_count() == small_n);
+}
+
+}  // namespace
+
+namespace {
+
+std::string slurp_text(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A scene file of the worksheet's tube with the lines of a model.
+std::filesystem::path scene_file_with(const std::string& model_lines, const std::string& stem) {
+    const auto path = std::filesystem::path(SPH_TEST_OUTPUT_DIR) / (stem + ".toml");
+    std::filesystem::create_directories(path.parent_path());
+    std::ofstream(path) << "name = \"" << stem << "\"\nt_end = 0.2\ndomain = [-0.5, 0.5]\nx0 = 0.0\nn = 200\n"
+                        << "left = { rho = 1.0, eps = 2.5 }\nright = { rho = 0.25, eps = 1.795 }\n"
+                        << model_lines;
+    return path;
 }
 
 }  // namespace
@@ -273,34 +297,16 @@ TEST_CASE("every preset in scenes/ is covered here") {
     for (const auto& [name, description] : presets) CHECK_FALSE(description.empty());
 }
 
-// Every field of two models, for the checks that a preset file says what
-// the lessons' C++ does.
-// The whole models equal (Model's operator==, every field, so a field added
-// later is compared too), and the fields one by one, to say which differs.
+// Guards the project: two models the same, every field (Model's
+// operator==, so a field added later is compared too); on a failure both are
+// printed as the scene lines that give them, to say which key differs (and
+// the guards the printer leaves out, dt_min and threads).
 void check_same_model(const sph::Model& a, const sph::Model& b) {
+    CAPTURE(sph::model_line(a));
+    CAPTURE(sph::model_line(b));
+    CAPTURE(a.dt_min);
+    CAPTURE(b.dt_min);
     CHECK(a == b);
-    CHECK(a.h_over_dx == b.h_over_dx);
-    CHECK(a.boundary == b.boundary);
-    CHECK(a.gamma == b.gamma);
-    CHECK(a.viscosity.alpha == b.viscosity.alpha);
-    CHECK(a.viscosity.beta == b.viscosity.beta);
-    CHECK(a.viscosity.eta2_over_h2 == b.viscosity.eta2_over_h2);
-    CHECK(a.time_step == b.time_step);
-    CHECK(a.cfl == b.cfl);
-    CHECK(a.energy_update == b.energy_update);
-    CHECK(a.energy == b.energy);
-    CHECK(a.smoothing == b.smoothing);
-    CHECK(a.conductivity.alpha_u == b.conductivity.alpha_u);
-    CHECK(a.viscosity_switch.on == b.viscosity_switch.on);
-    CHECK(a.viscosity_switch.alpha_min == b.viscosity_switch.alpha_min);
-    CHECK(a.viscosity_switch.sigma == b.viscosity_switch.sigma);
-    CHECK(a.kernel == b.kernel);
-    CHECK(a.max_steps == b.max_steps);
-    CHECK(a.dt_min == b.dt_min);
-    CHECK(a.threads == b.threads);
-    CHECK(a.scheme == b.scheme);
-    CHECK(a.godunov.solver == b.godunov.solver);
-    CHECK(a.godunov.order == b.godunov.order);
 }
 
 TEST_CASE("worksheet_accurate and worksheet_godunov are the models lesson 10 compares") {
@@ -370,6 +376,102 @@ TEST_CASE("periodic ends: a uniform flow goes round and comes back") {
         CHECK(std::abs(run.p.x[run.p.first + k] - start.x[start.first + k]) < 1e-9);
         CHECK_RELATIVE(run.p.rho[run.p.first + k], 1.0, 1e-9);
     }
+}
+
+// --- The table of [physics] keys (scene/physics_keys.hpp): these guard the
+// project, that the one table and what is made from it agree.
+
+
+TEST_CASE("every named model, printed as TOML by model_toml, loads back as itself") {
+    // The printer and the loader read the same table; a key the printer
+    // left out, or one the loader read into another field, would give
+    // another model back. The guards dt_min (a scene's own) and threads are
+    // not physics keys.
+    const std::pair<const char*, sph::Model> named[] = {
+        {"worksheet", sph::worksheet_model()},         {"grad_h", sph::grad_h_model()},
+        {"accurate", sph::accurate_model()},           {"godunov", sph::godunov_model()},
+        {"scene_default", sph::scene_default_model()}, {"godunov_default", sph::godunov_default_model(sph::scene_default_model())},
+    };
+    for (const auto& [label, model] : named) {
+        CAPTURE(label);
+        const std::string lines = sph::model_toml(model);
+        CAPTURE(lines);
+        const sph::Scene sc = sph::load_scene(scene_file_with(lines, std::string("model_") + label).string());
+        sph::Model expected = model;
+        expected.dt_min = sc.model.dt_min;
+        check_same_model(sc.model, expected);
+    }
+}
+
+TEST_CASE("each [physics] key sets its own field and no other key's") {
+    // For every key and a value other than the default's (each choice's
+    // every name, a flipped boolean, another number in its range), the
+    // loaded model has that value under that key and every other key's value
+    // unchanged: two keys wired to one field, or a key to no field, fail.
+    const sph::Model base = sph::scene_default_model(), gsph_base = sph::godunov_default_model(base);
+    for (const auto& k : sph::physics_keys()) {
+        const sph::Model& start = k.scheme == sph::KeyScheme::gsph ? gsph_base : base;
+        std::vector<std::string> values;
+        switch (k.type) {
+            case sph::PhysicsKey::Type::choice:
+                for (const auto& [name, v] : k.choices)
+                    if (v != int(k.get(start))) values.push_back("\"" + name + "\"");
+                break;
+            case sph::PhysicsKey::Type::boolean: values.push_back(k.get(start) != 0.0 ? "false" : "true"); break;
+            case sph::PhysicsKey::Type::integer:
+                for (const auto& [name, v] : k.choices)
+                    if (v != int(k.get(start))) values.push_back(name);
+                if (k.choices.empty()) values.push_back("12345");
+                break;
+            case sph::PhysicsKey::Type::number: {   // 0.61 of the way through its range (the last of its ranges)
+                const sph::KeyRange* r = nullptr;
+                for (const auto& range : sph::key_ranges)
+                    if (range.key == "physics." + k.key) r = &range;
+                REQUIRE(r != nullptr);
+                const double v = r->lo + 0.61 * (r->hi - r->lo);
+                REQUIRE(v != k.get(start));
+                values.push_back(sph::shortest(v));
+                break;
+            }
+        }
+        REQUIRE_FALSE(values.empty());
+        for (const auto& value : values) {
+            CAPTURE(k.key);
+            CAPTURE(value);
+            std::vector<std::string> set = {"physics." + k.key + "=" + value};
+            if (k.scheme == sph::KeyScheme::gsph) set.insert(set.begin(), "physics.scheme=\"gsph\"");
+            if (k.key == "alpha_min") set.push_back("physics.alpha=3.0");   // at most alpha with the switch on
+            if (k.key == "alpha") set.push_back("physics.alpha_min=0.0");
+            sph::Model m;
+            try {
+                m = sph::load_scene("sod", {.set = set}).model;
+            } catch (const sph::SceneError& e) {
+                FAIL_CHECK(std::string(e.what()));
+                continue;
+            }
+            CHECK(sph::toml_value(k, m) == value);
+            sph::Model expected = start;
+            if (k.key == "scheme") expected = sph::godunov_default_model(base);   // its own defaults
+            for (const auto& other : sph::physics_keys()) {
+                if (other.key == k.key || (k.key == "alpha_min" && other.key == "alpha")) continue;
+                if (k.key == "alpha" && other.key == "alpha_min") continue;
+                CAPTURE(other.key);
+                CHECK(other.get(m) == other.get(expected));
+            }
+        }
+    }
+}
+
+TEST_CASE("scenes/README's table of [physics] keys is the loader's") {
+    const std::string readme = slurp_text(std::filesystem::path(SPH_SOURCE_DIR) / "scenes" / "README.md");
+    const std::string begin = "<!-- physics keys: made by sph::physics_keys_markdown() (src/scene/physics_keys.hpp); "
+                              "tests/test_scenes.cpp holds them equal -->\n",
+                      end = "<!-- end of physics keys -->";
+    const auto b = readme.find(begin), e = readme.find(end);
+    REQUIRE(b != std::string::npos);
+    REQUIRE(e != std::string::npos);
+    CHECK_MESSAGE(readme.substr(b + begin.size(), e - b - begin.size()) == sph::physics_keys_markdown(),
+                  "scenes/README.md's table of keys should read:\n" << sph::physics_keys_markdown());
 }
 
 }  // TEST_SUITE

@@ -22,10 +22,10 @@
 
 constexpr int N = 1000;
 constexpr double t_end = 0.2;
-// The model: h = 2 dx, fixed boundary particles, the ideal gas with
-// gamma = 1.4, no viscosity yet (lesson 04), and dt = CFL h / max c_s at
-// t = 0, then fixed.
-constexpr sph::Model model{.h_over_dx = 2.0, .boundary = sph::Boundary::fixed, .gamma = 1.4, .cfl = 0.25};
+// The model: Model's defaults, which are lesson 03's (sph/model.hpp): h = 2 dx,
+// fixed boundary particles, the ideal gas with gamma = 1.4, no viscosity yet
+// (lesson 04), and dt = CFL h / max c_s with CFL 0.25 at t = 0, then fixed.
+constexpr sph::Model model{};
 
 int main(int argc, char** argv) {
     return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {

@@ -17,17 +17,17 @@
 #include "sph/errors.hpp"
 #include "sph/integrate.hpp"
 #include "sph/model.hpp"
+#include "sph/models.hpp"
 #include "sph/particles.hpp"
 #include "sph/riemann.hpp"
 
 constexpr int N = 1000;
 constexpr double t_end = 0.2;
-// This lesson's viscosity, Monaghan's with alpha = 1, beta = 2, eta^2 = 0.01 h^2.
-constexpr sph::Viscosity viscosity{.alpha = 1.0, .beta = 2.0, .eta2_over_h2 = 0.01};
-// Lesson 03's model, and the same with the viscosity.
-constexpr sph::Model unviscous{.h_over_dx = 2.0, .boundary = sph::Boundary::fixed, .gamma = 1.4, .cfl = 0.25};
-constexpr sph::Model viscous{.h_over_dx = 2.0, .boundary = sph::Boundary::fixed, .gamma = 1.4, .viscosity = viscosity,
-                             .cfl = 0.25};
+// Lesson 03's model, and the worksheet's scheme: the same with this lesson's
+// viscosity, Monaghan's with alpha = 1, beta = 2, eta^2 = 0.01 h^2
+// (sph/models.hpp).
+constexpr sph::Model unviscous{};
+constexpr sph::Model viscous = sph::worksheet_model();
 
 int main(int argc, char** argv) {
     return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {

@@ -26,18 +26,15 @@
 #include "sph/integrate.hpp"
 #include "sph/leapfrog.hpp"
 #include "sph/model.hpp"
+#include "sph/models.hpp"
 #include "sph/particles.hpp"
 #include "sph/riemann.hpp"
 
 constexpr int N = 1000;
 constexpr double figure_times[] = {0.025, 0.063, 0.127, 0.2};   // Figures 2, 3, 4, 5
-// Lesson 04's model, now stepped by eq. (4) with CFL 0.25.
-constexpr sph::Model model{.h_over_dx = 2.0,
-                           .boundary = sph::Boundary::fixed,
-                           .gamma = 1.4,
-                           .viscosity = {.alpha = 1.0, .beta = 2.0, .eta2_over_h2 = 0.01},
-                           .time_step = sph::TimeStep::sound,
-                           .cfl = 0.25};
+// Lesson 04's model, the worksheet's scheme (sph/models.hpp), now stepped by
+// eq. (4) with CFL 0.25.
+constexpr sph::Model model = sph::worksheet_model();
 
 int main(int argc, char** argv) {
     return sph::run_lesson(argc, argv, [](const std::filesystem::path& figures) {

@@ -20,6 +20,7 @@
 #include "io/text.hpp"
 #include "plot/figure.hpp"
 #include "scene/measures.hpp"
+#include "scene/physics_keys.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_run.hpp"
 #include "sph/conserved.hpp"
@@ -74,7 +75,7 @@ sph::Scene default_scene(const std::string& preset, const std::vector<std::strin
     std::vector<std::string> set = {"physics={}"};
     if (godunov) set.push_back("physics.scheme=\"gsph\"");
     for (const auto& s : sets)
-        if (!sets_one_of(s, godunov ? sph::sph_only_physics_keys : sph::godunov_only_physics_keys)) set.push_back(s);
+        if (!sets_one_of(s, sph::physics_key_names(godunov ? sph::KeyScheme::sph : sph::KeyScheme::gsph))) set.push_back(s);
     return sph::load_scene(preset, {.n = n, .set = set});
 }
 

@@ -16,7 +16,9 @@
 #include "io/input_file.hpp"
 #include "io/text.hpp"
 #include "scene/limits.hpp"
+#include "scene/physics_keys.hpp"
 #include "scene/scene_run.hpp"
+#include "sph/model_names.hpp"
 #include "sph/particles.hpp"
 #include "sph/riemann.hpp"
 
@@ -27,9 +29,11 @@ namespace {
 const std::vector<std::string> top_keys = {"name", "description", "gamma", "t_end", "domain", "x0", "x1", "n",
                                            "layout", "left", "middle", "right", "outputs", "boundary", "physics"};
 const std::vector<std::string> state_keys = {"rho", "v", "P", "eps"};
-const std::vector<std::string> physics_keys = {"alpha", "beta", "cfl", "h_over_dx", "timestep", "energy", "smoothing",
-                                               "max_steps", "conductivity", "viscosity_switch", "alpha_min", "sigma",
-                                               "kernel", "scheme", "riemann", "order", "energy_update"};
+// (A function: the table is another file's, not ready before main.)
+const std::vector<std::string>& physics_key_list() {
+    static const std::vector<std::string> names = physics_key_names();   // scene/physics_keys.hpp
+    return names;
+}
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
     std::vector<std::size_t> row(b.size() + 1);
@@ -307,7 +311,7 @@ private:
         }
         if (dot == std::string::npos) return;
         const std::string tail = key.substr(dot + 1);
-        const auto& allowed = head == "physics" ? physics_keys
+        const auto& allowed = head == "physics" ? physics_key_list()
                               : (head == "left" || head == "right" || head == "middle") ? state_keys
                                                                                          : std::vector<std::string>{};
         if (allowed.empty())
@@ -559,74 +563,85 @@ bool read_tube(const Source& s, double gamma, Scene& sc) {
     return auto_domain;
 }
 
-// The boundary and the [physics] table, on top of scene_default_model().
+// One [physics] key, read as its table entry says (scene/physics_keys.hpp),
+// with m's value where the scene does not set it.
+void read_physics_key(const Source& s, const PhysicsKey& k, Model& m) {
+    const std::string key = "physics." + k.key;
+    switch (k.type) {
+        case PhysicsKey::Type::number: {
+            // h_over_dx: its range depends on the smoothing, read before it.
+            const std::string note = k.key != "h_over_dx"                ? ""
+                                     : m.smoothing == Smoothing::fixed ? "with smoothing = \"fixed\""
+                                                                       : "where h follows rho (every other smoothing)";
+            k.set(m, ranged(s, key, number(s, key, k.get(m)), note));
+            return;
+        }
+        case PhysicsKey::Type::integer: {
+            const toml::node* n = s.get(key);
+            if (!n) return;
+            if (!k.choices.empty()) {   // one of a few values
+                std::vector<std::string> names;
+                for (const auto& [name, v] : k.choices) names.push_back(name);
+                std::string listed;
+                for (std::size_t i = 0; i < names.size(); ++i)
+                    listed += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+                if (n->is_integer())
+                    for (const auto& [name, v] : k.choices)
+                        if (n->value<std::int64_t>().value() == v) return k.set(m, v);
+                s.fail(key, "expected " + listed);
+            }
+            if (!n->is_integer()) s.fail(key, "expected an integer, got " + type_name(*n));
+            const std::int64_t v = n->value<std::int64_t>().value();
+            const KeyRange& r = range_of(key);
+            if (!(double(v) >= r.lo && double(v) <= r.hi))
+                s.fail(key, "must be in " + range_text(r) + ", got " + std::to_string(v));
+            k.set(m, double(v));
+            return;
+        }
+        case PhysicsKey::Type::boolean: {
+            const toml::node* b = s.get(key);
+            if (!b) return;
+            if (!b->is_boolean()) s.fail(key, "expected true or false, got " + type_name(*b));
+            k.set(m, b->value<bool>().value() ? 1.0 : 0.0);
+            return;
+        }
+        case PhysicsKey::Type::choice: {
+            std::vector<std::pair<std::string, int>> options(k.choices.begin(), k.choices.end());
+            k.set(m, choice<int>(s, key, options, int(k.get(m))));
+            return;
+        }
+    }
+}
+
+// The boundary and the [physics] table, on top of scene_default_model(); a
+// key of one scheme set with the other is refused.
 Model read_model(const Source& s, double gamma) {
     Model m = scene_default_model();
     m.gamma = gamma;
-    m.boundary = choice<Boundary>(
-        s, "boundary", {{"fixed", Boundary::fixed}, {"reflecting", Boundary::reflecting}, {"periodic", Boundary::periodic}},
-        Boundary::fixed);
+    std::vector<std::pair<std::string, Boundary>> ends;   // every boundary but lessons 01-02's "none"
+    for (const auto& b : names(Boundary{}))
+        if (b.value != Boundary::none) ends.emplace_back(b.name, b.value);
+    m.boundary = choice<Boundary>(s, "boundary", ends, Boundary::fixed);
     if (const toml::node* p = s.get("physics"); p && !p->is_table()) s.fail("physics", "expected a table");
-    m.scheme = choice<Scheme>(s, "physics.scheme", {{"sph", Scheme::sph}, {"gsph", Scheme::gsph}}, m.scheme);
-    if (m.scheme == Scheme::gsph) {
-        for (const auto& key : sph_only_physics_keys)
-            if (s.get("physics." + key))
-                s.fail("physics." + key, "has no meaning with scheme = \"gsph\": the pair's Riemann problem takes "
-                                         "the place of the viscosity, the conductivity and the energy equation (to "
-                                         "replace a whole [physics] table: --set 'physics={scheme=\"gsph\"}')");
-        m = godunov_default_model(m);
-    } else {
-        for (const auto& key : godunov_only_physics_keys)
-            if (s.get("physics." + key))
-                s.fail("physics." + key, "belongs to Godunov SPH: set physics.scheme = \"gsph\" with it");
+    for (const PhysicsKey& k : physics_keys()) {
+        read_physics_key(s, k, m);
+        if (k.key == "scheme") {   // first: it picks the defaults of the rest
+            const bool gsph = m.scheme == Scheme::gsph;
+            for (const auto& other : physics_key_names(gsph ? KeyScheme::sph : KeyScheme::gsph))
+                if (s.get("physics." + other))
+                    s.fail("physics." + other,
+                           gsph ? "has no meaning with scheme = \"gsph\": the pair's Riemann problem takes the place of the "
+                                  "viscosity, the conductivity and the energy equation (to replace a whole [physics] "
+                                  "table: --set 'physics={scheme=\"gsph\"}')"
+                                : "belongs to Godunov SPH: set physics.scheme = \"gsph\" with it");
+            if (gsph) m = godunov_default_model(m);
+        }
+        // Checked whether or not the switch is on: a value out of range is an
+        // error even where it has no effect yet.
+        if (k.key == "alpha_min" && m.viscosity_switch.on && !(m.viscosity_switch.alpha_min <= m.viscosity.alpha))
+            s.fail("physics.alpha_min", "must be at most alpha (" + shortest(m.viscosity.alpha) +
+                                            ") when the switch is on, got " + shortest(m.viscosity_switch.alpha_min));
     }
-    m.godunov.solver = choice<RiemannSolver>(
-        s, "physics.riemann",
-        {{"exact", RiemannSolver::exact}, {"hllc", RiemannSolver::hllc}, {"two_rarefaction", RiemannSolver::two_rarefaction}},
-        m.godunov.solver);
-    if (const toml::node* n = s.get("physics.order")) {
-        if (!n->is_integer() || (n->value<std::int64_t>().value() != 1 && n->value<std::int64_t>().value() != 2))
-            s.fail("physics.order", "expected 1 or 2");
-        m.godunov.order = int(n->value<std::int64_t>().value());
-    }
-    m.viscosity.alpha = ranged(s, "physics.alpha", number(s, "physics.alpha", m.viscosity.alpha));
-    m.viscosity.beta = ranged(s, "physics.beta", number(s, "physics.beta", m.viscosity.beta));
-    m.cfl = ranged(s, "physics.cfl", number(s, "physics.cfl", m.cfl));
-    m.time_step = choice<TimeStep>(s, "physics.timestep", {{"sound", TimeStep::sound}, {"signal", TimeStep::signal}},
-                                   m.time_step);
-    m.energy_update = choice<EnergyUpdate>(
-        s, "physics.energy_update", {{"euler", EnergyUpdate::euler}, {"trapezoid", EnergyUpdate::trapezoid}},
-        m.energy_update);
-    m.energy = choice<EnergyEquation>(s, "physics.energy",
-                                      {{"pdv", EnergyEquation::pdv}, {"symmetric", EnergyEquation::symmetric}}, m.energy);
-    if (const toml::node* n = s.get("physics.max_steps")) {
-        if (!n->is_integer()) s.fail("physics.max_steps", "expected an integer, got " + type_name(*n));
-        const std::int64_t steps = n->value<std::int64_t>().value();
-        const KeyRange& r = range_of("physics.max_steps");
-        if (!(double(steps) >= r.lo && double(steps) <= r.hi))
-            s.fail("physics.max_steps", "must be in " + range_text(r) + ", got " + std::to_string(steps));
-        m.max_steps = long(steps);
-    }
-    m.smoothing = choice<Smoothing>(s, "physics.smoothing",
-                                    {{"adaptive", Smoothing::adaptive}, {"lagged", Smoothing::lagged},
-                                     {"fixed", Smoothing::fixed}, {"grad_h", Smoothing::grad_h}},
-                                    m.smoothing);
-    m.h_over_dx = ranged(s, "physics.h_over_dx", number(s, "physics.h_over_dx", m.h_over_dx),
-                         m.smoothing == Smoothing::fixed ? "with smoothing = \"fixed\""
-                                                         : "where h follows rho (every other smoothing)");
-    m.conductivity.alpha_u = ranged(s, "physics.conductivity", number(s, "physics.conductivity", m.conductivity.alpha_u));
-    if (const toml::node* b = s.get("physics.viscosity_switch")) {
-        if (!b->is_boolean()) s.fail("physics.viscosity_switch", "expected true or false, got " + type_name(*b));
-        m.viscosity_switch.on = b->value<bool>().value();
-    }
-    // Checked whether or not the switch is on: a value out of range is an
-    // error even where it has no effect yet.
-    m.viscosity_switch.alpha_min = ranged(s, "physics.alpha_min", number(s, "physics.alpha_min", m.viscosity_switch.alpha_min));
-    if (m.viscosity_switch.on && !(m.viscosity_switch.alpha_min <= m.viscosity.alpha))
-        s.fail("physics.alpha_min", "must be at most alpha (" + shortest(m.viscosity.alpha) + ") when the switch is on, got " +
-                                        shortest(m.viscosity_switch.alpha_min));
-    m.viscosity_switch.sigma = ranged(s, "physics.sigma", number(s, "physics.sigma", m.viscosity_switch.sigma));
-    m.kernel = choice<Kernel>(s, "physics.kernel", {{"m4", Kernel::m4}, {"wendland_c2", Kernel::wendland_c2}}, m.kernel);
     return m;
 }
 
@@ -682,39 +697,6 @@ void read_outputs(const Source& s, const SceneOverrides& overrides, Scene& sc) {
 }
 
 }  // namespace
-
-Model scene_default_model() {
-    Model m;
-    m.viscosity = {.alpha = 1.0, .beta = 2.0};
-    m.time_step = TimeStep::signal;
-    m.energy = EnergyEquation::pdv;
-    // h = m/rho with its grad-h terms (lesson 06; Springel & Hernquist 2002,
-    // MNRAS 333, 649; Price 2012, J. Comput. Phys. 231, 759): at h_over_dx 1 an M4 particle sees two
-    // neighbours a side, and the grad-h terms keep the force conservative as h
-    // follows the density. At 2 the hot side of a strong shock pairs up.
-    m.smoothing = Smoothing::grad_h;
-    m.h_over_dx = 1.0;
-    // Price's conductivity (lesson 07; Price 2008, J. Comput. Phys. 227, 10040)
-    // at 0.3: it smooths the pressure blip a contact leaves (Sod 12.8 % -> 2.0 %)
-    // while it spreads the contact's density less than 1.0 does.
-    m.conductivity.alpha_u = 0.3;
-    return m;
-}
-
-Model godunov_default_model(Model m) {
-    m.scheme = Scheme::gsph;
-    m.viscosity = {.alpha = 0.0, .beta = 0.0};   // the Riemann problem's own dissipation instead
-    m.conductivity.alpha_u = 0.0;
-    m.viscosity_switch.on = false;
-    m.godunov = {};   // the exact solver, second order
-    // h = m/rho with the grad-h terms, as the SPH default: with M4 each
-    // particle meets its two nearest neighbours, so the scheme is close to a
-    // Lagrangian Godunov scheme. (Lesson 06's adaptive h, without the solve,
-    // is more accurate on the worksheet but lets LeBlanc's shock lag: its
-    // light particle next to the 1000:1 mass jump gets an h far below its
-    // spacing.)
-    return m;
-}
 
 const KeyRange& range_of(const std::string& key, const std::string& note) {
     for (const auto& r : key_ranges)

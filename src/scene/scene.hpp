@@ -15,6 +15,7 @@
 
 #include "scene/limits.hpp"
 #include "sph/model.hpp"
+#include "sph/models.hpp"   // scene_default_model(), godunov_default_model()
 #include "sph/particles.hpp"
 #include "sph/shock_tube.hpp"
 
@@ -43,24 +44,6 @@ struct Scene {
     ShockTube tube() const { return {x_min, x_max, x0, left, right}; }
     bool has_exact_solution() const { return !middle.has_value(); }
 };
-
-// What a scene runs with where its [physics] table is silent: the choices
-// the hard cases need (scenes/README.md says why each): Monaghan's viscosity,
-// h = m/rho with grad-h terms, conductivity 0.3, the signal-speed step and
-// the P dV energy. One set for every scene: no preset carries a crutch.
-Model scene_default_model();
-
-// Lesson 10: what physics.scheme = "gsph" runs with where the table says no
-// more: m (the defaults above, and the boundary and gas) with no viscosity
-// and no conductivity, the exact Riemann solver at second order.
-Model godunov_default_model(Model m);
-
-// The [physics] keys of one scheme only: what Godunov SPH replaces (a scene
-// that sets one with scheme = "gsph" is refused rather than quietly
-// ignored), and Godunov SPH's own (refused without it).
-inline const std::vector<std::string> sph_only_physics_keys = {"alpha", "beta", "energy", "conductivity",
-                                                               "viscosity_switch", "alpha_min", "sigma"};
-inline const std::vector<std::string> godunov_only_physics_keys = {"riemann", "order"};
 
 // Each member may be left out of a designated initializer, e.g.
 // load_scene("worksheet", {.n = 500, .set = {"physics.alpha=0.5"}}).

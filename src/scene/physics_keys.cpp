@@ -1,0 +1,205 @@
+#include "scene/physics_keys.hpp"
+
+#include <cmath>
+
+#include "io/text.hpp"
+#include "scene/limits.hpp"
+#include "sph/model_names.hpp"
+#include "sph/models.hpp"
+
+namespace sph {
+
+namespace {
+
+using Type = PhysicsKey::Type;
+
+// A choice's get and set: the enum as its integer value.
+// A choice's names and values (sph/model_names.hpp).
+template <class E>
+std::vector<std::pair<std::string, int>> choices_of() {
+    std::vector<std::pair<std::string, int>> out;
+    for (const auto& n : names(E{})) out.emplace_back(n.name, int(n.value));
+    return out;
+}
+
+template <class E, E Model::*field>
+double get_enum(const Model& m) { return double(int(m.*field)); }
+template <class E, E Model::*field>
+void set_enum(Model& m, double v) { m.*field = E(int(v)); }
+
+const std::vector<PhysicsKey>& table() {
+    static const std::vector<PhysicsKey> keys = {
+    {"scheme", "scheme", Type::choice, KeyScheme::both, choices_of<Scheme>(),
+     "\"sph\": lessons 03-09; \"gsph\": Godunov SPH (lesson 10), which sets no viscosity or conductivity and "
+     "takes the exact solver at second order, the rest as here (below)",
+     get_enum<Scheme, &Model::scheme>, set_enum<Scheme, &Model::scheme>},
+    {"riemann", "godunov.solver", Type::choice, KeyScheme::gsph,
+     choices_of<RiemannSolver>(),
+     "who solves each pair's Riemann problem",
+     [](const Model& m) { return double(int(m.godunov.solver)); },
+     [](Model& m, double v) { m.godunov.solver = RiemannSolver(int(v)); }},
+    {"order", "godunov.order", Type::integer, KeyScheme::gsph, {{"1", 1}, {"2", 2}},
+     "2: the states carried to the pair's midpoint with limited slopes; 1: each particle's own",
+     [](const Model& m) { return double(m.godunov.order); }, [](Model& m, double v) { m.godunov.order = int(v); }},
+    {"alpha", "viscosity.alpha", Type::number, KeyScheme::sph, {}, "Monaghan's viscosity, its linear term (lesson 04)",
+     [](const Model& m) { return m.viscosity.alpha; }, [](Model& m, double v) { m.viscosity.alpha = v; }},
+    {"beta", "viscosity.beta", Type::number, KeyScheme::sph, {}, "... and its quadratic term",
+     [](const Model& m) { return m.viscosity.beta; }, [](Model& m, double v) { m.viscosity.beta = v; }},
+    {"cfl", "cfl", Type::number, KeyScheme::both, {}, "the time-step factor",
+     [](const Model& m) { return m.cfl; }, [](Model& m, double v) { m.cfl = v; }},
+    {"timestep", "time_step", Type::choice, KeyScheme::both,
+     choices_of<TimeStep>(),
+     "\"sound\": eq. (4), the worksheet's; \"signal\": also sees approaching particles",
+     get_enum<TimeStep, &Model::time_step>, set_enum<TimeStep, &Model::time_step>},
+    {"energy_update", "energy_update", Type::choice, KeyScheme::both,
+     choices_of<EnergyUpdate>(),
+     "\"euler\": eq. (11) as printed; \"trapezoid\": eps by the mean of the step's two rates",
+     get_enum<EnergyUpdate, &Model::energy_update>, set_enum<EnergyUpdate, &Model::energy_update>},
+    {"energy", "energy", Type::choice, KeyScheme::sph,
+     choices_of<EnergyEquation>(),
+     "\"symmetric\": eq. (12), the worksheet's; \"pdv\": each particle its own P dV work",
+     get_enum<EnergyEquation, &Model::energy>, set_enum<EnergyEquation, &Model::energy>},
+    {"max_steps", "max_steps", Type::integer, KeyScheme::both, {}, "the guard that stops a run which would never end",
+     [](const Model& m) { return double(m.max_steps); }, [](Model& m, double v) { m.max_steps = long(v); }},
+    {"smoothing", "smoothing", Type::choice, KeyScheme::both,
+     choices_of<Smoothing>(),
+     "how h is found: \"fixed\" (the worksheet's), \"adaptive\", \"lagged\", \"grad_h\" (lesson 06)",
+     get_enum<Smoothing, &Model::smoothing>, set_enum<Smoothing, &Model::smoothing>},
+    {"h_over_dx", "h_over_dx", Type::number, KeyScheme::both, {},
+     "h over the particle spacing (m/rho where h follows rho)",
+     [](const Model& m) { return m.h_over_dx; }, [](Model& m, double v) { m.h_over_dx = v; }},
+    {"conductivity", "conductivity.alpha_u", Type::number, KeyScheme::sph, {},
+     "alpha_u of Price's artificial conductivity, 0 is none, 1 Price's value (lesson 07)",
+     [](const Model& m) { return m.conductivity.alpha_u; }, [](Model& m, double v) { m.conductivity.alpha_u = v; }},
+    {"viscosity_switch", "viscosity_switch.on", Type::boolean, KeyScheme::sph, {},
+     "true: each particle's alpha between alpha_min and alpha (lesson 08)",
+     [](const Model& m) { return m.viscosity_switch.on ? 1.0 : 0.0; },
+     [](Model& m, double v) { m.viscosity_switch.on = v != 0.0; }},
+    {"alpha_min", "viscosity_switch.alpha_min", Type::number, KeyScheme::sph, {}, "the switch's floor",
+     [](const Model& m) { return m.viscosity_switch.alpha_min; },
+     [](Model& m, double v) { m.viscosity_switch.alpha_min = v; }},
+    {"sigma", "viscosity_switch.sigma", Type::number, KeyScheme::sph, {},
+     "the switch's decay: alpha_i relaxes over h / (sigma c_s)",
+     [](const Model& m) { return m.viscosity_switch.sigma; }, [](Model& m, double v) { m.viscosity_switch.sigma = v; }},
+    {"kernel", "kernel", Type::choice, KeyScheme::both,
+     choices_of<Kernel>(),
+     "\"m4\": eq. (10); \"wendland_c2\": lesson 09, wants h_over_dx 3 or more",
+     get_enum<Kernel, &Model::kernel>, set_enum<Kernel, &Model::kernel>},
+    };
+    return keys;
+}
+
+// A TOML float that reads back as the same double: 1.0, 0.25, 1e-12.
+std::string toml_float(double v) {
+    std::string s = shortest(v);
+    if (std::isfinite(v) && s.find_first_of(".e") == std::string::npos) s += ".0";
+    return s;
+}
+
+bool of_scheme(const PhysicsKey& k, Scheme scheme) {
+    return k.scheme == KeyScheme::both || (k.scheme == KeyScheme::gsph) == (scheme == Scheme::gsph);
+}
+
+// Between two marks, appended rather than added: GCC 12's -Wrestrict
+// misfires on "literal" + std::string.
+std::string between(char mark, const std::string& s) {
+    std::string t(1, mark);
+    t += s;
+    t += mark;
+    return t;
+}
+std::string quoted(const std::string& s) { return between('"', s); }
+
+// Where a choice's value has no name (a Model no scene can give).
+std::string choice_name(const PhysicsKey& k, int value) {
+    for (const auto& [name, v] : k.choices)
+        if (v == value) return name;
+    return between('?', std::to_string(value));
+}
+
+// A key's ranges from the table of limits: "[0, 10]", or, where it has
+// two, each with when it holds.
+std::string ranges(const std::string& key) {
+    std::vector<const KeyRange*> of_key;
+    for (const auto& r : key_ranges)
+        if (r.key == "physics." + key) of_key.push_back(&r);
+    std::string text;
+    for (const KeyRange* r : of_key) {
+        if (!text.empty()) text += "; ";
+        text += range_text(*r);
+        if (of_key.size() > 1) text += " " + r->note;
+    }
+    return text;
+}
+
+}  // namespace
+
+const std::vector<PhysicsKey>& physics_keys() { return table(); }
+
+std::vector<std::string> physics_key_names() { return physics_key_names(KeyScheme::both); }
+
+std::vector<std::string> physics_key_names(KeyScheme only) {
+    std::vector<std::string> names;
+    for (const auto& k : table())
+        if (only == KeyScheme::both || k.scheme == only) names.push_back(k.key);
+    return names;
+}
+
+std::string toml_value(const PhysicsKey& k, const Model& m) {
+    const double v = k.get(m);
+    switch (k.type) {
+        case Type::number: return toml_float(v);
+        case Type::integer: return std::to_string(static_cast<long long>(v));
+        case Type::boolean: return v != 0.0 ? "true" : "false";
+        case Type::choice: return quoted(choice_name(k, int(v)));
+    }
+    return "";
+}
+
+std::string model_toml(const Model& m) {
+    std::string s = "gamma = " + toml_float(m.gamma) + "\nboundary = " + quoted(name(m.boundary)) + "\n\n[physics]\n";
+    for (const auto& k : table())
+        if (of_scheme(k, m.scheme)) s += k.key + " = " + toml_value(k, m) + "\n";
+    return s;
+}
+
+std::string model_line(const Model& m) {
+    std::string s = "gamma = " + toml_float(m.gamma) + ", boundary = " + quoted(name(m.boundary));
+    for (const auto& k : table())
+        if (of_scheme(k, m.scheme)) s += ", " + k.key + " = " + toml_value(k, m);
+    return s;
+}
+
+std::string physics_keys_markdown() {
+    const Model sph_default = scene_default_model(), gsph_default = godunov_default_model(sph_default);
+    std::string md = "| key | default | takes | scheme | what it sets (`sph::Model`) |\n|---|---|---|---|---|\n";
+    for (const auto& k : table()) {
+        std::string takes;
+        switch (k.type) {
+            case Type::number: takes = "a number in " + ranges(k.key); break;
+            case Type::integer:
+                if (k.choices.empty()) takes = "an integer in " + ranges(k.key);
+                for (const auto& [name, v] : k.choices) takes += (takes.empty() ? "" : " or ") + name;
+                break;
+            case Type::boolean: takes = "true or false"; break;
+            case Type::choice:
+                for (const auto& [name, v] : k.choices) {
+                    if (!takes.empty()) takes += ", ";
+                    takes += between('`', quoted(name));
+                }
+                break;
+        }
+        const char* scheme = k.scheme == KeyScheme::both ? "both" : k.scheme == KeyScheme::sph ? "sph" : "gsph";
+        const Model& d = k.scheme == KeyScheme::gsph ? gsph_default : sph_default;
+        for (const std::string& cell : {between('`', k.key), between('`', toml_value(k, d)), takes, std::string(scheme),
+                                        between('`', k.field) + ": " + k.help}) {
+            md += "| ";
+            md += cell;
+            md += " ";
+        }
+        md += "|\n";
+    }
+    return md;
+}
+
+}  // namespace sph

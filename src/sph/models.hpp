@@ -1,0 +1,100 @@
+// The named models: each one written here and nowhere else. The lessons,
+// the scenes (src/scene/), the report and the bench refer to these, and the
+// presets that mean one of them (scenes/worksheet*.toml) are tested equal to
+// it (tests/test_scenes.cpp).
+//
+//   Model{}                   lesson 03's defaults (sph/model.hpp), no viscosity
+//   worksheet_model()         the worksheet's scheme: lessons 04 and 05
+//   grad_h_model()            lesson 06's, which lessons 07-09 build on
+//   accurate_model()          the most accurate SPH of lessons 06-09 on the worksheet's tube
+//   godunov_model()           lesson 10's Godunov SPH on the worksheet's tube
+//   scene_default_model()     what a scene runs where its [physics] table is silent
+//   godunov_default_model(m)  what physics.scheme = "gsph" runs where the table says no more
+#pragma once
+
+#include "sph/model.hpp"
+#include "sph/viscosity.hpp"
+
+namespace sph {
+
+// Lessons 04 and 05, the worksheet's scheme: lesson 03's defaults (M4,
+// h = 2 dx fixed, eq. (12), fixed boundary particles, eq. (4) with CFL
+// 0.25) and lesson 04's viscosity.
+constexpr Model worksheet_model() {
+    Model m;
+    m.viscosity = monaghan_viscosity;   // alpha = 1, beta = 2
+    return m;
+}
+
+// Lesson 06's, which lessons 07-09 build on: lesson 05's with h that
+// follows the density, on equal-mass particles (sph::equal_mass_lattice: with
+// the worksheet's 4:1 mass jump at the contact the grad-h form breaks down).
+constexpr Model grad_h_model() {
+    Model m = worksheet_model();
+    m.smoothing = Smoothing::grad_h;        // h and rho solved together, with the grad-h terms in the forces
+    m.h_over_dx = 1.0;                      // h = 1 x m/rho: M4 is exact on a lattice at whole h/dx; 1 is the narrowest
+    m.energy = EnergyEquation::pdv;         // the energy equation that goes with the grad-h force
+    m.time_step = TimeStep::signal;         // a step that also sees approaching particles
+    return m;
+}
+
+// The most accurate SPH of lessons 06-09 on the worksheet's tube, the
+// worksheet_accurate preset's: lesson 06's particles with h = m/rho from the
+// density sum, the switch, Price's conductivity at 0.5, and eps advanced by
+// the mean of the step's two rates (eq. (11) as printed stops converging
+// beyond N ~ 8000; worksheet/10_godunov.md).
+constexpr Model accurate_model() {
+    Model m = grad_h_model();
+    m.smoothing = Smoothing::adaptive;
+    m.viscosity_switch.on = true;
+    m.conductivity.alpha_u = 0.5;
+    m.energy_update = EnergyUpdate::trapezoid;
+    return m;
+}
+
+// What a scene runs with where its [physics] table is silent: lesson 06's
+// model with Price's conductivity (lesson 07; Price 2008, J. Comput. Phys.
+// 227, 10040) at 0.3. One set for every scene: no preset carries a crutch.
+//   h = m/rho with its grad-h terms (Springel & Hernquist 2002, MNRAS 333,
+//   649; Price 2012, J. Comput. Phys. 231, 759): at h_over_dx 1 an M4
+//   particle sees two neighbours a side, and the grad-h terms keep the force
+//   conservative as h follows the density. At 2 the hot side of a strong
+//   shock pairs up.
+//   The conductivity at 0.3 smooths the pressure blip a contact leaves (Sod
+//   12.8 % -> 2.0 %) while it spreads the contact's density less than 1.0 does.
+// (scenes/README.md, "The default physics", gives the measures.)
+constexpr Model scene_default_model() {
+    Model m = grad_h_model();
+    m.conductivity.alpha_u = 0.3;
+    return m;
+}
+
+// Lesson 10: what physics.scheme = "gsph" runs with where the table says no
+// more: m (its h, step, boundary and gas) with no viscosity and no
+// conductivity, the exact Riemann solver at second order. On a scene's
+// defaults that is grad-h smoothing at h = m/rho and CFL 0.25: the robust
+// choice (lesson 06's adaptive h, without the solve, is more accurate on the
+// worksheet, godunov_model() below, but lets LeBlanc's shock lag: its light
+// particle next to the 1000:1 mass jump gets an h far below its spacing).
+constexpr Model godunov_default_model(Model m) {
+    m.scheme = Scheme::gsph;
+    m.viscosity = no_viscosity;   // the Riemann problem's own dissipation instead
+    m.conductivity.alpha_u = 0.0;
+    m.viscosity_switch.on = false;
+    m.godunov = {};   // the exact solver, second order
+    return m;
+}
+
+// Lesson 10's: Godunov SPH (sph/godunov.hpp) on lesson 06's particles, the
+// worksheet_godunov preset's. h comes from the density sum (lesson 06's
+// adaptive h, without the grad-h terms), as in accurate_model(), and the step
+// factor 0.15 (at CFL 0.25 the leap-frog's time error is a tenth of the L1
+// error at N = 1000).
+constexpr Model godunov_model() {
+    Model m = godunov_default_model(grad_h_model());
+    m.smoothing = Smoothing::adaptive;
+    m.cfl = 0.15;
+    return m;
+}
+
+}  // namespace sph
