@@ -152,7 +152,7 @@ sph_solver_library(sph_solver)
 add_library(sph_io src/io/atomic_file.cpp src/io/csv.cpp src/io/text.cpp src/io/input_file.cpp)
 sph_layer(sph_io io)
 
-add_library(sph_scene src/scene/scene.cpp src/scene/physics_keys.cpp src/scene/scene_run.cpp src/scene/measures.cpp)
+add_library(sph_scene src/scene/scene.cpp src/scene/scene_source.cpp src/scene/nesting.cpp src/scene/limits.cpp src/scene/physics_keys.cpp src/scene/scene_run.cpp src/scene/measures.cpp)
 sph_layer(sph_scene scene)
 target_compile_definitions(sph_scene PRIVATE SPH_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
 target_link_libraries(sph_scene PUBLIC sph_solver sph_io PRIVATE tomlplusplus::tomlplusplus)

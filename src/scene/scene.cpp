@@ -1,22 +1,17 @@
+// A scene: the tube's keys (states, interfaces, domain, layout, outputs) and
+// the model's (the boundary and the [physics] table), each read with its type
+// and range checked (scene/scene_source.hpp reads the TOML; the keys of
+// [physics] are scene/physics_keys.hpp's table; the defaults sph/models.hpp's).
 #include "scene/scene.hpp"
 
-#include <toml++/toml.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <set>
-#include <sstream>
 
-#include "io/atomic_file.hpp"
-#include "io/input_file.hpp"
 #include "io/text.hpp"
 #include "scene/limits.hpp"
 #include "scene/physics_keys.hpp"
+#include "scene/scene_source.hpp"
 #include "scene/scene_run.hpp"
 #include "sph/model_names.hpp"
 #include "sph/particles.hpp"
@@ -25,346 +20,20 @@
 namespace sph {
 namespace {
 
-// The keys a scene may have, table by table.
-const std::vector<std::string> top_keys = {"name", "description", "gamma", "t_end", "domain", "x0", "x1", "n",
-                                           "layout", "left", "middle", "right", "outputs", "boundary", "physics"};
-const std::vector<std::string> state_keys = {"rho", "v", "P", "eps"};
-// (A function: the table is another file's, not ready before main.)
-const std::vector<std::string>& physics_key_list() {
-    static const std::vector<std::string> names = physics_key_names();   // scene/physics_keys.hpp
-    return names;
-}
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
-}
-
-std::string nearest(const std::string& word, const std::vector<std::string>& choices) {
-    std::string best;
-    std::size_t best_d = 1000;
-    for (const auto& c : choices)
-        if (const auto d = edit_distance(word, c); d < best_d) { best_d = d; best = c; }
-    return best_d <= std::max<std::size_t>(2, word.size() / 3) ? best : "";
-}
-
-std::string join(const std::vector<std::string>& words) {
-    std::string s;
-    for (const auto& w : words) s += (s.empty() ? "" : ", ") + w;
-    return s;
-}
-
-// --- How deep TOML text nests, found before toml++ reads it (limits.hpp:
-// max_nesting). A small pass over TOML's lexical structure: strings (basic,
-// literal, multi-line), comments, keys (bare, quoted, dotted), table
-// headers, arrays and inline tables. Each part of a key adds a level to
-// the table it is in, and each array a level to its elements. Text that is
-// not TOML is passed over loosely (toml++ then says what is wrong), but
-// nothing is counted shallower than toml++ would nest it, and the pass keeps
-// no stack of its own beyond the limit.
-class NestingScan {
-public:
-    NestingScan(std::string_view text, int limit) : t_(text), limit_(limit) {}
-
-    // The line where the nesting first passes the limit, or 0.
-    std::size_t first_line_too_deep() {
-        int header = 0;   // the parts of the current [table] header
-        while (i_ < t_.size() && !found_) {
-            const char c = t_[i_];
-            if (c == '\n') { ++line_; ++i_; }
-            else if (c == ' ' || c == '\t' || c == '\r') ++i_;
-            else if (c == '#') skip_comment();
-            else if (c == '[') {
-                ++i_;
-                if (i_ < t_.size() && t_[i_] == '[') ++i_;
-                header = key(0);
-                while (i_ < t_.size() && t_[i_] == ']') ++i_;
-            } else {
-                const std::size_t at = i_;
-                const int depth = key(header);
-                skip_blanks();
-                if (i_ < t_.size() && t_[i_] == '=') {
-                    ++i_;
-                    value(depth);
-                } else if (i_ == at) {
-                    ++i_;   // not TOML: toml++ will say so
-                }
-            }
-        }
-        return found_ ? found_line_ : 0;
-    }
-
-private:
-    void check(int depth) {
-        if (depth > limit_ && !found_) { found_ = true; found_line_ = line_; }
-    }
-    void skip_blanks() {
-        while (i_ < t_.size() && (t_[i_] == ' ' || t_[i_] == '\t')) ++i_;
-    }
-    void skip_comment() {
-        while (i_ < t_.size() && t_[i_] != '\n') ++i_;
-    }
-    // A string starting at i_ ("...", '...', """...""", '''...'''), to just after its end.
-    void skip_string() {
-        const char q = t_[i_];
-        const bool multi = t_.substr(i_, 3) == std::string(3, q);
-        i_ += multi ? 3 : 1;
-        while (i_ < t_.size()) {
-            const char c = t_[i_];
-            if (c == '\\' && q == '"') {   // an escape; in a multi-line string it may end the line
-                if (i_ + 1 < t_.size() && t_[i_ + 1] == '\n') ++line_;
-                i_ += 2;
-                continue;
-            }
-            if (c == '\n') {
-                if (!multi) return;   // unterminated: toml++ will say so
-                ++line_;
-            }
-            if (c == q && (!multi || t_.substr(i_, 3) == std::string(3, q))) {
-                i_ += multi ? 3 : 1;
-                while (multi && i_ < t_.size() && t_[i_] == q) ++i_;   // up to two quotes may end the content
-                return;
-            }
-            ++i_;
-        }
-    }
-    static bool bare(char c) {
-        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-    }
-    // A key (its dotted parts) starting at i_, in a table at depth base;
-    // returns the depth of what it names.
-    int key(int base) {
-        int parts = 0;
-        for (;;) {
-            skip_blanks();
-            if (i_ < t_.size() && (t_[i_] == '"' || t_[i_] == '\'')) skip_string();
-            else if (i_ < t_.size() && bare(t_[i_])) while (i_ < t_.size() && bare(t_[i_])) ++i_;
-            else break;
-            ++parts;
-            check(base + parts);
-            if (found_) break;
-            skip_blanks();
-            if (i_ < t_.size() && t_[i_] == '.') ++i_;
-            else break;
-        }
-        return base + parts;
-    }
-    // A value at depth d, starting at i_: a scalar, or arrays and inline
-    // tables nested in it, to its end. What is open is counted, not kept:
-    // the scan fails before more than limit_ levels are open.
-    void value(int d) {
-        std::string open;      // '[' or '{' for each level open, at most limit_ + 1 of them
-        std::vector<int> at;   // the depth of each open level's elements (an array) or of the table (an inline table)
-        const auto after_key_in_table = [&] {   // within { }: KEY = VALUE
-            skip_blanks();
-            if (i_ < t_.size() && t_[i_] == '}') return;
-            const int depth = key(at.back());
-            skip_blanks();
-            if (i_ < t_.size() && t_[i_] == '=') ++i_;
-            d = depth;
-        };
-        while (i_ < t_.size() && !found_) {
-            const char c = t_[i_];
-            if (c == ' ' || c == '\t' || c == '\r') ++i_;
-            else if (c == '\n') {
-                if (open.empty()) return;
-                ++line_;
-                ++i_;
-            } else if (c == '#') {
-                skip_comment();
-            } else if (c == '"' || c == '\'') {
-                skip_string();
-                if (open.empty()) return;
-            } else if (c == '[') {
-                ++i_;
-                check(d + 1);
-                open += '[';
-                at.push_back(d + 1);
-                d += 1;
-            } else if (c == '{') {
-                ++i_;
-                check(d + 1);
-                open += '{';
-                at.push_back(d);
-                after_key_in_table();
-            } else if (c == ']' || c == '}') {
-                ++i_;
-                if (open.empty()) return;
-                open.pop_back();
-                at.pop_back();
-                if (open.empty()) return;
-                d = at.back();
-            } else if (c == ',') {
-                ++i_;
-                if (open.empty()) return;
-                d = at.back();
-                if (open.back() == '{') after_key_in_table();
-            } else {
-                // A number, a boolean, a date: to the next separator.
-                while (i_ < t_.size() && std::string_view(" \t\r\n,]}#").find(t_[i_]) == std::string_view::npos) ++i_;
-                if (open.empty()) return;
-            }
-        }
-    }
-
-    std::string_view t_;
-    int limit_;
-    std::size_t i_ = 0, line_ = 1, found_line_ = 0;
-    bool found_ = false;
-};
-
-// The scene's keys, from the file or a --set override, with where each came from.
-class Source {
-public:
-    Source(std::string file, toml::table table) : file_(std::move(file)), table_(std::move(table)) {}
-
-    // KEY=VALUE, VALUE in TOML syntax (a bare word is a string). A table,
-    // --set 'left={rho=5, P=1}', replaces the file's whole table.
-    void add_override(const std::string& assignment) {
-        const std::string shown = "--set " + printable(assignment);
-        const auto eq = assignment.find('=');
-        if (eq == std::string::npos || eq == 0)
-            throw SceneError(shown + ": expected KEY=VALUE, e.g. --set physics.alpha=0.5");
-        const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
-        check_known(key, shown);
-        // One value: a line break would make the rest a document of its own,
-        // with keys of its own.
-        if (std::any_of(value.begin(), value.end(), [](char c) { return (c >= 0 && c < 0x20 && c != '\t') || c == 0x7f; }))
-            throw SceneError(shown + ": the value holds a line break or a control character; a --set value is one TOML value on one line");
-        if (NestingScan("value = " + value, max_nesting - int(std::count(key.begin(), key.end(), '.'))).first_line_too_deep())
-            throw SceneError(shown + ": the value nests more than " + std::to_string(max_nesting) +
-                             " deep (arrays, inline tables, dotted keys); a scene's keys go 2 deep");
-        toml::table parsed;
-        try {
-            parsed = toml::parse("value = " + value);
-        } catch (const toml::parse_error& e) {
-            // Bare words are strings: --set layout=equal_mass.
-            try {
-                if (value.find_first_of("\"\\\n\r") != std::string::npos) throw;
-                parsed = toml::parse("value = \"" + value + "\"");
-            } catch (const toml::parse_error&) {
-                throw SceneError(shown + ": the value is not a TOML value: " + std::string(e.description()));
-            }
-        }
-        if (const toml::table* t = parsed.get("value")->as_table())
-            for (auto&& [k, node] : *t) {
-                (void)node;
-                check_known(key + "." + std::string(k.str()), shown);
-            }
-        overrides_[key] = {assignment, std::move(parsed)};
-    }
-
-    // The node at a dotted key, or null: from a --set of the key, or of the
-    // table it is in, or else from the file.
-    const toml::node* get(const std::string& key) const {
-        if (auto it = overrides_.find(key); it != overrides_.end()) return it->second.table.get("value");
-        if (const Override* o = table_override(key)) return o->table.get("value")->as_table()->get(key.substr(key.find('.') + 1));
-        return table_.at_path(key).node();
-    }
-
-    std::string where(const std::string& key) const {
-        if (auto it = overrides_.find(key); it != overrides_.end()) return "--set " + printable(it->second.assignment);
-        if (const Override* o = table_override(key)) return "--set " + printable(o->assignment);
-        if (const toml::node* n = table_.at_path(key).node(); n && n->source().begin.line)
-            return file_ + ":" + std::to_string(n->source().begin.line);
-        return file_;
-    }
-
-    [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-        throw SceneError(where(key) + ": " + key + ": " + what);
-    }
-
-    // Unknown keys anywhere in the file, with the nearest known one.
-    void check_file_keys() const {
-        for (auto&& [k, node] : table_) {
-            const std::string key(k.str());
-            check_known(key, file_ + ":" + std::to_string(k.source().begin.line));
-            if (const toml::table* t = node.as_table()) {
-                for (auto&& [k2, node2] : *t) {
-                    (void)node2;
-                    check_known(key + "." + std::string(k2.str()),
-                                file_ + ":" + std::to_string(k2.source().begin.line ? k2.source().begin.line
-                                                                                  : k.source().begin.line));
-                }
-            }
-        }
-    }
-
-private:
-    static void check_known(const std::string& key, const std::string& where) {
-        const auto dot = key.find('.');
-        const std::string head = key.substr(0, dot);
-        if (std::find(top_keys.begin(), top_keys.end(), head) == top_keys.end()) {
-            const std::string guess = nearest(head, top_keys);
-            throw SceneError(where + ": unknown key '" + printable(head) + "'" +
-                             (guess.empty() ? "; known keys: " + join(top_keys) : " (did you mean '" + guess + "'?)"));
-        }
-        if (dot == std::string::npos) return;
-        const std::string tail = key.substr(dot + 1);
-        const auto& allowed = head == "physics" ? physics_key_list()
-                              : (head == "left" || head == "right" || head == "middle") ? state_keys
-                                                                                         : std::vector<std::string>{};
-        if (allowed.empty())
-            throw SceneError(where + ": '" + head + "' has no sub-keys, so '" + printable(key) + "' is unknown");
-        if (std::find(allowed.begin(), allowed.end(), tail) == allowed.end()) {
-            const std::string guess = nearest(tail, allowed);
-            throw SceneError(where + ": unknown key '" + printable(key) + "'" +
-                             (guess.empty() ? "; " + head + " takes " + join(allowed)
-                                            : " (did you mean '" + head + "." + guess + "'?)"));
-        }
-    }
-
-    struct Override {
-        std::string assignment;
-        toml::table table;
-    };
-    // The --set that gave the whole table a dotted key is in, if one did.
-    const Override* table_override(const std::string& key) const {
-        const auto dot = key.find('.');
-        if (dot == std::string::npos) return nullptr;
-        const auto it = overrides_.find(key.substr(0, dot));
-        if (it == overrides_.end() || !it->second.table.get("value")->is_table()) return nullptr;
-        return &it->second;
-    }
-    std::string file_;
-    toml::table table_;
-    std::map<std::string, Override> overrides_;
-};
-
-// "string", "integer", "table", ...: toml++'s own name of a node's type.
-std::string type_name(const toml::node& n) {
-    std::ostringstream out;
-    out << n.type();
-    return out.str();
-}
-
-// A number node's value as a double: a float as it is, an integer converted
-// (toml++ will not convert one that a double cannot hold exactly).
-double to_double(const toml::node& n) {
-    if (const auto* i = n.as_integer()) return double(i->get());
-    return n.as_floating_point()->get();
-}
-
-double number(const Source& s, const std::string& key, const std::optional<double>& fallback = std::nullopt) {
-    const toml::node* n = s.get(key);
-    if (!n) {
-        if (fallback) return *fallback;
-        s.fail(key, "missing: expected a number");
-    }
-    if (!n->is_number()) s.fail(key, "expected a number, got " + type_name(*n));
-    const double v = to_double(*n);
-    if (!std::isfinite(v)) s.fail(key, "expected a finite number, got " + shortest(v));
-    return v;
+// The keys a scene may have, table by table: [physics]'s from its table
+// (scene/physics_keys.hpp).
+const KeySchema& scene_keys() {
+    static const std::vector<std::string> state_keys = {"rho", "v", "P", "eps"};
+    static const std::vector<std::string> physics = physics_key_names();
+    static const KeySchema schema = {
+        {"name", "description", "gamma", "t_end", "domain", "x0", "x1", "n", "layout", "left", "middle", "right",
+         "outputs", "boundary", "physics"},
+        [](const std::string& head) -> const std::vector<std::string>* {
+            if (head == "physics") return &physics;
+            if (head == "left" || head == "right" || head == "middle") return &state_keys;
+            return nullptr;
+        }};
+    return schema;
 }
 
 // A number in its key's range (limits.hpp); the message names the range.
@@ -381,28 +50,6 @@ double ranged(const Source& s, const std::string& key, double v, const std::stri
                         (soundless ? ": a gas with no pressure carries no sound (vacuum is not modelled)" : ""));
     }
     return v;
-}
-
-std::string text(const Source& s, const std::string& key, const std::optional<std::string>& fallback = std::nullopt) {
-    const toml::node* n = s.get(key);
-    if (!n) {
-        if (fallback) return *fallback;
-        s.fail(key, "missing: expected a string");
-    }
-    if (!n->is_string()) s.fail(key, "expected a string, got " + type_name(*n));
-    return n->value<std::string>().value();
-}
-
-template <class E>
-E choice(const Source& s, const std::string& key, const std::vector<std::pair<std::string, E>>& options, E fallback) {
-    if (!s.get(key)) return fallback;
-    const std::string v = text(s, key);
-    std::vector<std::string> names;
-    for (const auto& [name, e] : options) {
-        if (v == name) return e;
-        names.push_back("\"" + name + "\"");
-    }
-    s.fail(key, "\"" + printable(v) + "\" is not one of " + join(names));
 }
 
 GasState state(const Source& s, const std::string& side, double gamma) {
@@ -445,35 +92,6 @@ bool looks_like_path(const std::string& s) {
     return s.find('/') != std::string::npos || (s.size() > 5 && s.substr(s.size() - 5) == ".toml");
 }
 
-// --- Parsing: the file, every key known, and the --set overrides on top.
-
-// shown: how the messages name the file (a preset as scenes/NAME.toml, not
-// by where this machine keeps it).
-Source parse(const std::filesystem::path& path, const std::string& shown, const std::vector<std::string>& set) {
-    const std::string file = printable(shown);
-    std::string content;
-    try {
-        content = read_text(path, file, {"scene file"}, scene_file_limits);
-    } catch (const InputError& e) {
-        throw SceneError(e.what());
-    }
-    if (const std::size_t line = NestingScan(content, max_nesting).first_line_too_deep())
-        throw SceneError(file + ":" + std::to_string(line) + ": keys nest more than " + std::to_string(max_nesting) +
-                         " deep here (dotted parts, table headers, arrays and inline tables); a scene's go 2 deep, "
-                         "as physics.alpha");
-    toml::table table;
-    try {
-        table = toml::parse(content, path.string());
-    } catch (const toml::parse_error& e) {
-        throw SceneError(file + ":" + std::to_string(e.source().begin.line) + ": malformed TOML: " +
-                         printable(e.description()));
-    }
-    Source s(file, std::move(table));
-    s.check_file_keys();
-    for (const auto& assignment : set) s.add_override(assignment);
-    return s;
-}
-
 // --- Validation: each key read with its type and range checked.
 
 double read_t_end(const Source& s, const SceneOverrides& overrides) {
@@ -503,27 +121,20 @@ int read_n(const Source& s, const SceneOverrides& overrides) {
 }
 
 void check_particles_per_state(const Source& s, const Scene& sc, const SceneOverrides& overrides) {
-    struct Stretch { const char* name; double lo, hi; GasState state; };
-    std::vector<Stretch> stretches;
-    if (sc.middle)
-        stretches = {{"left", sc.x_min, sc.x0, sc.left}, {"middle", sc.x0, *sc.x1, *sc.middle}, {"right", *sc.x1, sc.x_max, sc.right}};
-    else
-        stretches = {{"left", sc.x_min, sc.x0, sc.left}, {"right", sc.x0, sc.x_max, sc.right}};
-    std::vector<Region> regions;
+    const std::vector<Region> regions = sph::regions(sc);   // scene/scene_run.hpp: what a run lays out
+    const std::vector<const char*> names = sc.middle ? std::vector{"left", "middle", "right"} : std::vector{"left", "right"};
     double total = 0;   // length or mass, as the layout shares out the particles
-    for (const auto& r : stretches) {
-        regions.push_back({r.lo, r.hi, r.state});
-        total += (sc.layout == Layout::equal_mass ? r.state.rho : 1.0) * (r.hi - r.lo);
-    }
+    for (const auto& r : regions) total += (sc.layout == Layout::equal_mass ? r.state.rho : 1.0) * (r.x_hi - r.x_lo);
     const Lattice lattice = sph::lattice(regions, sc.n, sc.layout);
-    for (const auto& r : stretches) {
-        const long count = std::count_if(lattice.x.begin(), lattice.x.end(), [&](double x) { return x > r.lo && x <= r.hi; });
+    for (std::size_t k = 0; k < regions.size(); ++k) {
+        const Region& r = regions[k];
+        const long count = std::count_if(lattice.x.begin(), lattice.x.end(), [&](double x) { return x > r.x_lo && x <= r.x_hi; });
         if (count >= min_particles_per_state) continue;
-        const double share = (sc.layout == Layout::equal_mass ? r.state.rho : 1.0) * (r.hi - r.lo) / total;
+        const double share = (sc.layout == Layout::equal_mass ? r.state.rho : 1.0) * (r.x_hi - r.x_lo) / total;
         const double needed = std::ceil(min_particles_per_state / share);
         const std::string layout = sc.layout == Layout::equal_mass ? "equal_mass" : "equal_spacing";
         const std::string other = sc.layout == Layout::equal_mass ? "equal_spacing" : "equal_mass";
-        throw SceneError((overrides.n ? std::string("--n") : s.where("n") + ": n") + ": the " + r.name +
+        throw SceneError((overrides.n ? std::string("--n") : s.where("n") + ": n") + ": the " + names[k] +
                          " state gets " + std::to_string(count) + " of " + std::to_string(sc.n) + " particles (layout " +
                          layout + "), and a state needs at least " + std::to_string(min_particles_per_state) +
                          ": raise n to " + (needed <= max_particles ? shortest(needed) : "more than allowed") +
@@ -698,46 +309,6 @@ void read_outputs(const Source& s, const SceneOverrides& overrides, Scene& sc) {
 
 }  // namespace
 
-const KeyRange& range_of(const std::string& key, const std::string& note) {
-    for (const auto& r : key_ranges)
-        if (r.key == key && (note.empty() || r.note == note)) return r;
-    throw std::logic_error("no range for the key " + key + (note.empty() ? "" : " (" + note + ")"));
-}
-
-std::string range_text(const KeyRange& r) {
-    const auto number = [&](double v) { return r.integer ? std::to_string(std::int64_t(v)) : shortest(v); };
-    return std::string(r.lo_open ? "(" : "[") + number(r.lo) + ", " + number(r.hi) + "]";
-}
-
-std::string limits_markdown() {
-    std::string md = "| key | range | where, or what else |\n|---|---|---|\n";
-    const auto row = [&](const std::string& key, const std::string& range, const std::string& note) {
-        md += "| `" + key + "` | " + range + " |" + (note.empty() ? "" : " " + note) + " |\n";
-    };
-    for (const auto& r : key_ranges) row(r.key, range_text(r), r.note);
-    row("outputs", "at most " + std::to_string(max_outputs) + " times", "each in (0, t_end]");
-    row("name", "1 to " + std::to_string(max_name_length) + " characters",
-        "letters, digits, `_`, `-` or `.`, not starting with `.` or `-`");
-    md += "\n| what | limit |\n|---|---|\n";
-    md += "| a scene file | " + size_text(scene_file_limits.max_bytes) + ", " + std::to_string(scene_file_limits.max_lines) +
-          " lines; keys nested at most " + std::to_string(max_nesting) + " deep |\n";
-    md += "| a CSV that `sph compare` or `--reference` reads | " + size_text(csv_limits.file.max_bytes) + ", " +
-          std::to_string(csv_limits.file.max_lines) + " lines of at most " +
-          std::to_string(csv_limits.file.max_line_length) + " bytes, " + std::to_string(csv_limits.max_columns) +
-          " columns, values within ±" + shortest(csv_limits.max_magnitude) + " |\n";
-    md += "| an output's name | at most the file system's NAME_MAX (255 bytes on most) less " +
-          std::to_string(temporary_suffix_length()) + ", its temporary's suffix |\n";
-    md += "| a `--reference` line on a figure | drawn whole up to " + std::to_string(reference_drawn_whole) +
-          " rows, past that from " + std::to_string(reference_drawn_stretches) + " stretches of x |\n";
-    md += "| the CSV that `sph bench --replot` reads | " + size_text(bench_csv_limits.max_bytes) + ", " +
-          std::to_string(bench_csv_limits.max_lines) + " lines of at most " +
-          std::to_string(bench_csv_limits.max_line_length) + " bytes |\n";
-    md += "| a run, unless `--yes` | " + std::to_string(max_files_without_yes) + " files written, " +
-          size_text(std::uintmax_t(max_bytes_without_yes)) + " written (estimated), " +
-          shortest(max_seconds_without_yes / 60) + " minutes (estimated) |\n";
-    return md;
-}
-
 std::vector<std::pair<std::string, std::string>> list_presets() {
     std::vector<std::pair<std::string, std::string>> out;
     std::error_code ec;
@@ -774,7 +345,7 @@ Scene load_scene(const std::string& name_or_path, const SceneOverrides& override
                              "; or give the path of a .toml file");
         }
     }
-    const Source s = parse(path, preset ? "scenes/" + name_or_path + ".toml" : path.string(), overrides.set);
+    const Source s = parse(path, preset ? "scenes/" + name_or_path + ".toml" : path.string(), overrides.set, scene_keys());
 
     Scene sc;
     sc.source = preset ? "scenes/" + name_or_path + ".toml" : path.filename().string();

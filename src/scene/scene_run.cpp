@@ -10,11 +10,6 @@
 namespace sph {
 namespace {
 
-std::vector<Region> regions(const Scene& sc) {
-    if (sc.middle) return {{sc.x_min, sc.x0, sc.left}, {sc.x0, *sc.x1, *sc.middle}, {*sc.x1, sc.x_max, sc.right}};
-    return {{sc.x_min, sc.x0, sc.left}, {sc.x0, sc.x_max, sc.right}};
-}
-
 // A likely remedy for each kind of breakdown, for the diagnosis.
 std::string remedy(const std::string& why, const Model& model) {
     if (why.find("step limit") != std::string::npos) return " (too many steps: try fewer particles with --n)";   // before "eps": "steps" holds it
@@ -31,6 +26,11 @@ std::string remedy(const std::string& why, const Model& model) {
 }
 
 }  // namespace
+
+std::vector<Region> regions(const Scene& sc) {
+    if (sc.middle) return {{sc.x_min, sc.x0, sc.left}, {sc.x0, *sc.x1, *sc.middle}, {*sc.x1, sc.x_max, sc.right}};
+    return {{sc.x_min, sc.x0, sc.left}, {sc.x0, sc.x_max, sc.right}};
+}
 
 Particles make_particles(const Scene& sc) {
     return make_particles(lattice(regions(sc), sc.n, sc.layout), sc.model);

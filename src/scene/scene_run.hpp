@@ -14,6 +14,9 @@
 
 namespace sph {
 
+// The scene's uniform stretches, left to right: left, (middle,) right.
+std::vector<Region> regions(const Scene& scene);
+
 // The scene's real particles (equal spacing: the lessons' lattice with
 // m = rho dx; equal mass: each uniform region split into particles of as
 // nearly one mass as whole numbers allow, so its density is exact), h =
