@@ -21,6 +21,7 @@
 #include "io/atomic_file.hpp"
 #include "scene/limits.hpp"
 #include "scene/scene.hpp"
+#include "sph/models.hpp"
 #include "scene/scene_run.hpp"
 #include "sph/errors.hpp"
 
@@ -37,16 +38,17 @@ struct Variant {
 };
 
 // What lessons 06-09's variants share, on top of the worksheet scene:
-// equal-mass particles and h = 1 x m/rho (lesson 06 says why), with the
-// signal-speed step and the P dV energy; then the smoothing of each. And eps
+// lesson 06's model (equal-mass particles and h = 1 x m/rho, lesson 06 says
+// why, with the signal-speed step and the P dV energy); then the smoothing
+// of each. And eps
 // advanced by the mean of the step's two rates: with eq. (11) as printed
 // (the lessons' own runs) every one of these stops converging between N = 2000
 // and 8000 and then gets worse (worksheet/10_godunov.md measures why).
 void lesson06_setting(sph::Scene& sc, sph::Smoothing smoothing) {
     sc.layout = sph::Layout::equal_mass;
-    sc.model.h_over_dx = 1.0;
-    sc.model.time_step = sph::TimeStep::signal;
-    sc.model.energy = sph::EnergyEquation::pdv;
+    const double dt_min = sc.model.dt_min;   // the scene's guard
+    sc.model = sph::grad_h_model();          // sph/models.hpp, on the worksheet preset's gas and ends
+    sc.model.dt_min = dt_min;
     sc.model.energy_update = sph::EnergyUpdate::trapezoid;
     sc.model.smoothing = smoothing;
 }
