@@ -41,6 +41,7 @@
 
 namespace fs = std::filesystem;
 
+namespace sph_cli {
 namespace {
 
 struct BadInput : std::runtime_error {
@@ -581,12 +582,6 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
     }
     return 0;
 }
-
-
-}  // namespace
-
-namespace sph_cli {
-namespace {
 
 int dispatch(int argc, char** argv) {
     CLI::App app{"sph: a shock tube of your choice, solved with smoothed particle hydrodynamics.\n"
