@@ -30,7 +30,9 @@
 #include "bad_input.hpp"
 #include "bench.hpp"
 #include "paths.hpp"
+#include "progress.hpp"
 #include "report.hpp"
+#include "spacetime.hpp"
 #include "sph_main.hpp"
 #include "plot/figure.hpp"
 #include "course/figures.hpp"
@@ -45,83 +47,6 @@ namespace fs = std::filesystem;
 
 namespace sph_cli {
 namespace {
-
-// Progress on stderr: a bar, the simulated time and an estimate of the time
-// left; only on a terminal, only once the run has lasted a second.
-class Progress {
-public:
-    Progress(double t_end, bool enabled) : t_end_(t_end), enabled_(enabled && ::isatty(2)) {}
-    void update(double t) {
-        if (!enabled_) return;
-        const double elapsed = seconds_since(start_);
-        if (elapsed < 1.0 || seconds_since(last_) < 0.1) return;
-        last_ = clock::now();
-        const double f = std::clamp(t / t_end_, 0.0, 1.0);
-        const int filled = int(f * 30);
-        const double left = f > 0 ? elapsed * (1 - f) / f : 0;
-        std::fprintf(stderr, "\r[%.*s%*s] t = %.4g / %.4g, about %.0f s left  ", filled,
-                     "##############################", 30 - filled, "", t, t_end_, left);
-        shown_ = true;
-    }
-    // Clears the bar (before the summary line is printed).
-    void finish() {
-        if (shown_) std::fprintf(stderr, "\r\033[K");
-        shown_ = false;
-    }
-    ~Progress() { finish(); }
-
-private:
-    using clock = std::chrono::steady_clock;
-    static double seconds_since(clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); }
-    double t_end_;
-    bool enabled_, shown_ = false;
-    clock::time_point start_ = clock::now(), last_ = start_;
-};
-
-// Density on a grid of x and t for the space-time figure: each row is the
-// particles' density interpolated linearly to the grid, recorded as soon as
-// the run passes the row's time.
-class SpaceTime {
-public:
-    SpaceTime(const sph::Scene& sc) : sc_(sc) { h_.nx = 480; h_.ny = 360; }
-    void record(const sph::Particles& p, double t) {
-        while (rows_ < h_.ny && t >= sc_.t_end * rows_ / (h_.ny - 1) - 1e-15) {
-            for (int c = 0; c < h_.nx; ++c) {
-                const double x = sc_.x_min + (c + 0.5) * (sc_.x_max - sc_.x_min) / h_.nx;
-                h_.values.push_back(density_at(p, x));
-            }
-            ++rows_;
-        }
-    }
-    plot::Heatmap finish() {
-        // Strong contrasts read better on a log scale.
-        double lo = 1e300, hi = 0;
-        for (double v : h_.values) if (v > 0) { lo = std::min(lo, v); hi = std::max(hi, v); }
-        const bool log = hi > 20 * lo;
-        if (log) for (double& v : h_.values) v = v > 0 ? std::log10(v) : NAN;
-        h_.label = log ? "log₁₀ ρ" : "ρ";
-        while (rows_ < h_.ny) { h_.values.insert(h_.values.end(), h_.nx, NAN); ++rows_; }   // a run cut short
-        h_.x_min = sc_.x_min; h_.x_max = sc_.x_max; h_.y_min = 0; h_.y_max = sc_.t_end;
-        return h_;
-    }
-
-private:
-    static double density_at(const sph::Particles& p, double x) {
-        const double* b = p.x.data() + p.first;
-        const double* e = p.x.data() + p.last;
-        const double* it = std::lower_bound(b, e, x);
-        // Beyond the end particles: their value within one smoothing length
-        // (the gas reaches the wall), no gas farther out.
-        if (it == b) return x > p.x[p.first] - p.h[p.first] ? p.rho[p.first] : NAN;
-        if (it == e) return x < p.x[p.last - 1] + p.h[p.last - 1] ? p.rho[p.last - 1] : NAN;
-        const sph::Index j = p.first + (it - b);
-        const double f = (x - p.x[j - 1]) / (p.x[j] - p.x[j - 1]);
-        return p.rho[j - 1] + f * (p.rho[j] - p.rho[j - 1]);
-    }
-    const sph::Scene& sc_;
-    plot::Heatmap h_;
-    int rows_ = 0;
-};
 
 // A run to compare with, from a CSV that sph run --csv wrote (a converged
 // high-N run, say): x and rho, and v, P, eps where it has them.
