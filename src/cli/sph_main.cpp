@@ -29,8 +29,10 @@
 
 #include "bad_input.hpp"
 #include "bench.hpp"
+#include "compare.hpp"
 #include "paths.hpp"
 #include "progress.hpp"
+#include "reference.hpp"
 #include "report.hpp"
 #include "spacetime.hpp"
 #include "sph_main.hpp"
@@ -47,112 +49,6 @@ namespace fs = std::filesystem;
 
 namespace sph_cli {
 namespace {
-
-// A run to compare with, from a CSV that sph run --csv wrote (a converged
-// high-N run, say): x and rho, and v, P, eps where it has them.
-struct Reference {
-    std::string label;
-    std::vector<double> x;
-    std::map<sph::Quantity, std::vector<double>> values;
-};
-
-Reference load_reference(const std::string& file, const std::string& flag = "--reference") {
-    const auto fail = [&](const std::string& why) {
-        return BadInput(flag + " " + sph::printable(file) + ": " + why);
-    };
-    std::vector<sph::Column> columns;
-    try {
-        columns = sph::read_csv(file, sph::csv_limits);
-    } catch (const std::runtime_error& e) {
-        throw fail(e.what());
-    }
-    Reference ref;
-    ref.label = "reference: " + fs::path(file).filename().string();
-    const std::pair<const char*, sph::Quantity> names[] = {
-        {"rho", sph::Quantity::rho}, {"v", sph::Quantity::v}, {"P", sph::Quantity::P}, {"eps", sph::Quantity::eps}};
-    for (auto& c : columns) {
-        if (c.name == "x") {
-            ref.x = std::move(c.values);
-            continue;
-        }
-        for (const auto& [name, q] : names)
-            if (c.name == name && !ref.values.count(q)) ref.values[q] = std::move(c.values);
-    }
-    if (ref.x.empty() || !ref.values.count(sph::Quantity::rho)) throw fail("needs columns x and rho (as sph run --csv writes)");
-    if (ref.x.size() < 2) throw fail("needs two rows at least");
-    for (std::size_t k = 1; k < ref.x.size(); ++k)
-        if (!(ref.x[k] > ref.x[k - 1])) throw fail("x must increase down the file (line " + std::to_string(k + 2) + ")");
-    return ref;
-}
-
-// A reference thinned for drawing: a line of a million rows on a panel
-// 700 pixels wide costs the renderer over 600 MB and shows no more than one
-// of a few thousand. Past `most` rows, each of `bins` equal stretches of x
-// keeps its first and last row and, for every quantity, its least and
-// greatest, so that the line's envelope is drawn as it is; up to `most`
-// rows (the course's reference has 6400) nothing changes.
-Reference drawn(const Reference& r, std::size_t most = sph::reference_drawn_whole,
-                std::size_t bins = sph::reference_drawn_stretches) {
-    if (r.x.size() <= most) return r;
-    std::vector<std::size_t> keep;
-    const double lo = r.x.front(), span = r.x.back() - r.x.front();
-    for (std::size_t begin = 0; begin < r.x.size();) {
-        const auto bin = [&](std::size_t k) { return std::min(bins - 1, std::size_t((r.x[k] - lo) / span * double(bins))); };
-        std::size_t end = begin + 1;
-        while (end < r.x.size() && bin(end) == bin(begin)) ++end;
-        keep.push_back(begin);
-        keep.push_back(end - 1);
-        for (const auto& [q, values] : r.values) {
-            const auto first = values.begin() + std::ptrdiff_t(begin), last = values.begin() + std::ptrdiff_t(end);
-            keep.push_back(std::size_t(std::min_element(first, last) - values.begin()));
-            keep.push_back(std::size_t(std::max_element(first, last) - values.begin()));
-        }
-        begin = end;
-    }
-    std::sort(keep.begin(), keep.end());
-    keep.erase(std::unique(keep.begin(), keep.end()), keep.end());
-    Reference thin;
-    thin.label = r.label;
-    for (const std::size_t k : keep) thin.x.push_back(r.x[k]);
-    for (const auto& [q, values] : r.values)
-        for (const std::size_t k : keep) thin.values[q].push_back(values[k]);
-    return thin;
-}
-
-// The density of a run between its rows, linear in x.
-double rho_at(const Reference& r, double x) {
-    const auto it = std::lower_bound(r.x.begin(), r.x.end(), x);
-    if (it == r.x.begin()) return r.values.at(sph::Quantity::rho).front();
-    if (it == r.x.end()) return r.values.at(sph::Quantity::rho).back();
-    const std::size_t k = std::size_t(it - r.x.begin());
-    const auto& rho = r.values.at(sph::Quantity::rho);
-    const double f = (x - r.x[k - 1]) / (r.x[k] - r.x[k - 1]);
-    return rho[k - 1] + f * (rho[k] - rho[k - 1]);
-}
-
-// sph compare A.csv B.csv: the L1 distance of two runs' densities, the mean
-// of |rho_A(x) - rho_B(x)| over the x both cover (each linear between its
-// particles; the midpoint rule on 20000 points, far finer than any run's
-// spacing), as for the convergence of a scene with no exact solution.
-int compare_command(const std::string& a_file, const std::string& b_file) {
-    const Reference a = load_reference(a_file, "compare"), b = load_reference(b_file, "compare");
-    const double lo = std::max(a.x.front(), b.x.front()), hi = std::min(a.x.back(), b.x.back());
-    if (!(hi > lo)) throw BadInput("compare " + sph::printable(a_file) + " " + sph::printable(b_file) + ": no x in common");
-    constexpr int points = 20000;
-    double sum = 0.0;
-    for (int k = 0; k < points; ++k) {
-        const double x = lo + (hi - lo) * (k + 0.5) / points;
-        sum += std::abs(rho_at(a, x) - rho_at(b, x));
-    }
-    // Within csv_limits' magnitudes no sum here can overflow; should one
-    // all the same, no number that is not one is printed as the answer.
-    if (!std::isfinite(sum / points))
-        throw BadInput("compare " + sph::printable(a_file) + " " + sph::printable(b_file) + ": the distance is not finite");
-    std::printf("sph compare: L1(rho) = %.4g between %s (%zu rows) and %s (%zu rows), over [%.4g, %.4g]\n",
-                sum / points, sph::printable(fs::path(a_file).filename().string()).c_str(), a.x.size(),
-                sph::printable(fs::path(b_file).filename().string()).c_str(), b.x.size(), lo, hi);
-    return 0;
-}
 
 void four_panels(const sph::Scene& sc, const sph::Run& run, const sph::ExactRiemann* exact, const fs::path& png,
                  const std::string& note, const Reference* ref = nullptr) {
