@@ -197,7 +197,8 @@ sph_course_library(sph_course sph_solver)
 
 # The `sph` command: scenes from TOML files (scenes/), run from the command line.
 # (The command as a library too, for the fuzz test that runs it in one process.)
-add_library(sph_cli src/cli/sph_main.cpp src/cli/paths.cpp src/cli/reference.cpp src/cli/panels.cpp src/cli/compare.cpp src/cli/bench.cpp src/cli/report.cpp)
+add_library(sph_cli src/cli/sph_main.cpp src/cli/run.cpp src/cli/paths.cpp src/cli/reference.cpp src/cli/panels.cpp
+  src/cli/compare.cpp src/cli/bench.cpp src/cli/report.cpp)
 target_include_directories(sph_cli PUBLIC src/cli)
 target_link_libraries(sph_cli PUBLIC sph_scene sph_course PRIVATE CLI11::CLI11)
 target_compile_definitions(sph_cli PRIVATE SPH_BENCH_DIR="${SPH_BENCH_DIR}")
