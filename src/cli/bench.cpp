@@ -19,6 +19,7 @@
 #include "plot/figure.hpp"
 #include "io/input_file.hpp"
 #include "io/atomic_file.hpp"
+#include "io/text.hpp"
 #include "scene/limits.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_run.hpp"
@@ -151,11 +152,7 @@ double fitted_exponent(const std::vector<double>& x, const std::vector<double>& 
     return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
-std::string fmt(const char* f, double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, f, v);
-    return b;
-}
+using sph::printf_string;   // the numbers of the summary and the tables
 
 // The figure: L1 against wall time, one curve per variant, N at the points.
 void plot_report(const std::vector<Row>& rows, const std::filesystem::path& out_dir) {
@@ -222,8 +219,8 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
         }
         std::sort(per_step.begin(), per_step.end());
         summary << "N = 1e5, fixed h = 2 dx, " << threads << (threads == 1 ? " thread: " : " threads (OpenMP): ")
-                << fmt("%.1f", per_step[1]) << " ns per particle-step (median of 3, " << fmt("%.1f", per_step[0])
-                << " to " << fmt("%.1f", per_step[2]) << ").\n";
+                << printf_string("%.1f", per_step[1]) << " ns per particle-step (median of 3, " << printf_string("%.1f", per_step[0])
+                << " to " << printf_string("%.1f", per_step[2]) << ").\n";
     }
     // The default physics of a scene (grad-h h = m/rho, conductivity: what the
     // hard cases run with) on the same tube, N and end time, against the
@@ -241,37 +238,37 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
         std::sort(per_step.begin(), per_step.end());
         std::sort(ratio.begin(), ratio.end());
         summary << "N = 1e5, the default physics of a scene (grad-h, h = m/ρ, conductivity 0.3), 1 thread: "
-                << fmt("%.1f", per_step[1]) << " ns per particle-step, " << fmt("%.2f", ratio[1])
+                << printf_string("%.1f", per_step[1]) << " ns per particle-step, " << printf_string("%.2f", ratio[1])
                 << " times the worksheet scheme's (medians of 3, alternated).\n";
     }
     // The issue's two wall-time targets: the worksheet at N = 1000, and the
     // quickest run of any variant that reaches L1 <= 2e-3.
     for (const auto& r : rows)
         if (r.variant == variants.front().name && r.N == 1000)
-            summary << "The worksheet (fixed h) at N = 1000: " << fmt("%.4f", r.median) << " s, L1 "
-                    << fmt("%.3e", r.L1_window) << ".\n";
+            summary << "The worksheet (fixed h) at N = 1000: " << printf_string("%.4f", r.median) << " s, L1 "
+                    << printf_string("%.3e", r.L1_window) << ".\n";
     for (const auto& [target, written] : {std::pair{2e-3, "2e-3"}, {1e-4, "1e-4"}}) {
         const Row* quickest = nullptr;
         for (const auto& r : rows)
             if (r.L1_window <= target && (!quickest || r.median < quickest->median)) quickest = &r;
         if (quickest)
             summary << "Quickest to L1 <= " << written << ": " << quickest->variant << " at N = "
-                    << quickest->N << ", L1 " << fmt("%.3e", quickest->L1_window) << " in "
-                    << fmt("%.4f", quickest->median) << " s.\n";
+                    << quickest->N << ", L1 " << printf_string("%.3e", quickest->L1_window) << " in "
+                    << printf_string("%.4f", quickest->median) << " s.\n";
     }
     // Where any variant's error grows with N (a negative order).
     std::string rising;
     for (const auto& r : rows)
         if (std::isfinite(r.order) && r.order < 0)
             rising += (rising.empty() ? "" : "; ") + r.variant + " at N = " + std::to_string(r.N) + " (order " +
-                      fmt("%.2f", r.order) + ")";
+                      printf_string("%.2f", r.order) + ")";
     summary << (rising.empty() ? "No variant's error grows with N." : "Error grows with N: " + rising + ".") << "\n";
     for (const auto& v : variants) {
         std::vector<double> n, t;
         for (const auto& r : rows)
             if (r.variant == v.name && r.N >= 1000) { n.push_back(r.N); t.push_back(r.median); }
         if (n.size() >= 2)
-            summary << v.name << ": wall time grows as N^" << fmt("%.2f", fitted_exponent(n, t))
+            summary << v.name << ": wall time grows as N^" << printf_string("%.2f", fitted_exponent(n, t))
                     << " (fitted over N >= 1000).\n";
     }
     // The accurate preset's targets (issue 13): L1 at N = 1000 and 4000, and
@@ -284,12 +281,12 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
     const std::string best = variants.back().name;
     const int N_last = std::min(N_max, variants.back().N_max);
     const double e1000 = L1_of(best, 1000), e4000 = L1_of(best, 4000), e_last = L1_of(best, N_last);
-    summary << best << ": L1 " << fmt("%.3e", e1000) << " at N = 1000, " << fmt("%.3e", e4000) << " at N = 4000, ";
-    if (N_last != 4000) summary << fmt("%.3e", e_last) << " at N = " << N_last << ", ";
+    summary << best << ": L1 " << printf_string("%.3e", e1000) << " at N = 1000, " << printf_string("%.3e", e4000) << " at N = 4000, ";
+    if (N_last != 4000) summary << printf_string("%.3e", e_last) << " at N = " << N_last << ", ";
     summary << "order "
-            << fmt("%.2f", std::log(e1000 / e_last) / std::log(N_last / 1000.0)) << " from N = 1000 to " << N_last
+            << printf_string("%.2f", std::log(e1000 / e_last) / std::log(N_last / 1000.0)) << " from N = 1000 to " << N_last
             << ".\n";
-    summary << "Peak memory: " << fmt("%.0f", 1024.0 * (rss_after - rss_before) / N_max)
+    summary << "Peak memory: " << printf_string("%.0f", 1024.0 * (rss_after - rss_before) / N_max)
             << " bytes per particle above the start-up footprint (at N = " << N_max << ").\n";
     std::printf("\n%s", summary.str().c_str());
 
@@ -299,16 +296,16 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
         for (const auto& r : rows)
             out << '"' << r.variant << "\"," << r.N << ',' << r.steps << ',' << r.median << ',' << r.fastest << ','
                 << r.slowest << ',' << r.ns_per_particle_step << ',' << r.L1_window << ',' << r.L1_tube << ','
-                << (std::isfinite(r.order) ? fmt("%.3f", r.order) : "") << '\n';
+                << (std::isfinite(r.order) ? printf_string("%.3f", r.order) : "") << '\n';
     });
     sph::write_file_atomically(out_dir / "speed_vs_error.md", [&](std::ostream& out) {
         out << "| variant | N | steps | wall (median) | spread | ns / particle-step | L1 on [-0.4, 0.4] | L1 over the tube | order |\n"
             << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
         for (const auto& r : rows)
-            out << "| " << r.variant << " | " << r.N << " | " << r.steps << " | " << fmt("%.4f s", r.median) << " | "
-                << fmt("%.4f s", r.slowest - r.fastest) << " | " << fmt("%.1f", r.ns_per_particle_step) << " | "
-                << fmt("%.3e", r.L1_window) << " | " << fmt("%.3e", r.L1_tube) << " | "
-                << (std::isfinite(r.order) ? fmt("%.2f", r.order) : "") << " |\n";
+            out << "| " << r.variant << " | " << r.N << " | " << r.steps << " | " << printf_string("%.4f s", r.median) << " | "
+                << printf_string("%.4f s", r.slowest - r.fastest) << " | " << printf_string("%.1f", r.ns_per_particle_step) << " | "
+                << printf_string("%.3e", r.L1_window) << " | " << printf_string("%.3e", r.L1_tube) << " | "
+                << (std::isfinite(r.order) ? printf_string("%.2f", r.order) : "") << " |\n";
         out << "\n" << summary.str();
     });
     plot_report(rows, out_dir);
