@@ -1,5 +1,5 @@
-// Output paths checked before a run or report starts, so that a bad one is
-// refused with nothing written rather than found out at the end.
+// The checks of output paths, made before anything is written so that a bad
+// one is refused at the start, not found out at the end.
 #pragma once
 
 #include <filesystem>

@@ -1,5 +1,4 @@
-// The progress bar of `sph run`, so that a long run shows it is moving and
-// about how long it has left.
+// The progress bar of `sph run`.
 #pragma once
 
 #include <unistd.h>

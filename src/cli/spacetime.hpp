@@ -1,6 +1,5 @@
-// The space-time image of an `sph run --out` run: the density recorded as
-// the run goes, so that the whole history is one figure without keeping
-// every step's particles.
+// The space-time image of `sph run --out`, recorded while the run goes so
+// that no step's particles need be kept.
 #pragma once
 
 #include <algorithm>
