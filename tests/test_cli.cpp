@@ -234,6 +234,29 @@ TEST_CASE("sph list and sph --help") {
     CHECK(h.out.find("Examples") != std::string::npos);
 }
 
+TEST_CASE("sph physics: the whole model a scene runs with, as the keys that give it") {
+    // Guards the project: what the user is told is what runs. Godunov SPH
+    // alone keeps the scenes' h and step (not worksheet_godunov's), and no
+    // key of the other scheme is printed.
+    const Result g = run_sph("physics sod --set 'physics={scheme=\"gsph\"}'");
+    CHECK(g.status == 0);
+    for (const char* line : {"scheme = \"gsph\"\n", "riemann = \"exact\"\n", "order = 2\n", "smoothing = \"grad_h\"\n",
+                             "cfl = 0.25\n", "boundary = \"fixed\"\n"})
+        CHECK_MESSAGE(g.out.find(line) != std::string::npos, line);
+    CHECK(g.out.find("alpha") == std::string::npos);
+    const Result w = run_sph("physics worksheet_godunov");
+    CHECK(w.status == 0);
+    CHECK(w.out.find("smoothing = \"adaptive\"\n") != std::string::npos);
+    CHECK(w.out.find("cfl = 0.15\n") != std::string::npos);
+    const Result d = run_sph("physics");   // the worksheet: its own scheme, every SPH key
+    CHECK(d.out.find("alpha = 1.0\nbeta = 2.0\n") != std::string::npos);
+    CHECK(d.out.find("riemann") == std::string::npos);
+    const Result bad = run_sph("physics sod --set physics.alhpa=1");
+    CHECK(bad.status == 2);
+    CHECK(bad.out.empty());
+    CHECK(bad.err.find("did you mean 'physics.alpha'") != std::string::npos);
+}
+
 TEST_CASE("a run that breaks down: exit 3, a diagnosis, the last good state written") {
     // Lesson 03's failure: the worksheet without viscosity.
     const Result r = run_sph("run --set physics.alpha=0 --set physics.beta=0 --quiet --csv last.csv");

@@ -3,6 +3,7 @@
 //   sph run [SCENE] [--n N] [--t-end T] [--out DIR] [--csv FILE] [--png FILE]
 //           [--reference FILE] [--set KEY=VALUE]... [--quiet] [--yes]
 //   sph list
+//   sph physics [SCENE] [--set KEY=VALUE]...
 //   sph compare A.csv B.csv
 //
 // Exit status: 0 done; 2 bad input (nothing written); 3 the flow broke down
@@ -33,6 +34,7 @@
 #include "sph_main.hpp"
 #include "io/atomic_file.hpp"
 #include "io/text.hpp"
+#include "scene/physics_keys.hpp"
 #include "scene/scene.hpp"
 
 namespace fs = std::filesystem;
@@ -96,6 +98,13 @@ int dispatch(int argc, char** argv) {
 
     auto* list = app.add_subcommand("list", "list the preset scenes");
 
+    auto* physics = app.add_subcommand(
+        "physics", "print the model a scene runs with: gamma, boundary and every [physics] key, as scene lines");
+    std::string physics_scene = "worksheet";
+    std::vector<std::string> physics_sets;
+    physics->add_option("SCENE", physics_scene, "a preset name or the path of a .toml scene file (default: worksheet)");
+    physics->add_option("--set", physics_sets, "override a scene key first, as sph run does (repeatable)");
+
     auto* compare = app.add_subcommand("compare", "the L1 distance of two runs' densities (CSVs of sph run --csv), over the x both cover");
     std::string compare_a, compare_b;
     compare->add_option("A", compare_a, "a CSV of sph run --csv")->required();
@@ -147,6 +156,15 @@ int dispatch(int argc, char** argv) {
                                    *report_n_opt ? std::optional<int>(report_n) : std::nullopt);
         });
     if (compare->parsed()) return exit_status_of([&] { return compare_command(compare_a, compare_b); });
+    if (physics->parsed())
+        return exit_status_of([&] {
+            // Every key of the model's scheme, defaults and all: what a scene
+            // that says little (scheme = "gsph" alone) really runs with.
+            const sph::Scene sc = sph::load_scene(physics_scene, {.set = physics_sets});
+            std::printf("# %s: the model it runs with (scenes/README.md says what each key does)\n%s",
+                        sph::printable(sc.source).c_str(), sph::model_toml(sc.model).c_str());
+            return 0;
+        });
     if (list->parsed()) {
         for (const auto& [name, description] : sph::list_presets())
             std::printf("%-22s %s\n", sph::printable(name).c_str(), sph::printable(description).c_str());
