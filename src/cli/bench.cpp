@@ -249,7 +249,7 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
         if (r.variant == variants.front().name && r.N == 1000)
             summary << "The worksheet (fixed h) at N = 1000: " << printf_string("%.4f", r.median) << " s, L1 "
                     << printf_string("%.3e", r.L1_window) << ".\n";
-    for (const auto& [target, written] : {std::pair{2e-3, "2e-3"}, {1e-4, "1e-4"}}) {
+    for (const auto& [target, written] : {std::pair{2e-3, "2e-3"}, {1e-4, "1e-4"}, {3e-5, "3e-5"}}) {
         const Row* quickest = nullptr;
         for (const auto& r : rows)
             if (r.L1_window <= target && (!quickest || r.median < quickest->median)) quickest = &r;
@@ -257,6 +257,28 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
             summary << "Quickest to L1 <= " << written << ": " << quickest->variant << " at N = "
                     << quickest->N << ", L1 " << printf_string("%.3e", quickest->L1_window) << " in "
                     << printf_string("%.4f", quickest->median) << " s.\n";
+        else
+            summary << "No variant reaches L1 <= " << written << " at the N run (up to " << N_max << ").\n";
+    }
+    // What each variant costs per particle-step against the worksheet's
+    // fixed h, both measured in this run at one N that every variant runs:
+    // a ratio, which holds from machine to machine where a time does not.
+    {
+        constexpr int N_cost = 4000;
+        const Row* fixed = nullptr;
+        for (const auto& r : rows)
+            if (r.variant == variants.front().name && r.N == N_cost) fixed = &r;
+        if (fixed) {
+            summary << "Cost per particle-step at N = " << N_cost << ", relative to fixed h = 2 dx in this run ("
+                    << printf_string("%.1f", fixed->ns_per_particle_step) << " ns):";
+            const char* separator = " ";
+            for (const auto& r : rows)
+                if (r.N == N_cost && &r != fixed) {
+                    summary << separator << r.variant << " " << printf_string("%.2f", r.ns_per_particle_step / fixed->ns_per_particle_step);
+                    separator = "; ";
+                }
+            summary << ".\n";
+        }
     }
     // Where any variant's error grows with N (a negative order).
     std::string rising;
