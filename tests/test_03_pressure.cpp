@@ -4,12 +4,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <map>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "checks.hpp"
+#include "course/worksheet_runs.hpp"
 #include "figure_check.hpp"
 #include "force_paths.hpp"
 #include "lessons/03_pressure/pressure.hpp"
@@ -18,6 +24,7 @@
 #include "sph/errors.hpp"
 #include "sph/forces.hpp"
 #include "sph/integrate.hpp"
+#include "sph/leapfrog.hpp"
 #include "sph/model.hpp"
 #include "sph/particles.hpp"
 #include "sph/riemann.hpp"
@@ -307,6 +314,229 @@ TEST_CASE("(8), (12) the pair sums conserve energy: sum_i m_i (v_i a_i + deps_i/
             }
         }
     MESSAGE("largest energy rate: " << worst << " of the sum of its terms' magnitudes");
+}
+
+// ---------------------------------------------------------------------------
+// Every field of Model, one at a time. A project check that guards the
+// project rather than the physics: an option added to Model and forgotten by
+// a fast path (the choice of force loop in sph/forces.cpp, Model::
+// worksheet_forces_suffice) makes that path ignore it; the lessons' plain
+// sums, which do it, then differ from it. The list of options below is held
+// to Model itself, so that a field added later fails the check until it is
+// switched on here.
+
+// A switch without a default names every enumerator; made an error here, an
+// enumerator added to one of Model's enums stops this file compiling until
+// it is named below. every_value() lists the enumerators from the switch.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic error "-Wswitch"
+bool named(sph::Kernel e) {
+    switch (e) { case sph::Kernel::m4: case sph::Kernel::wendland_c2: return true; }
+    return false;
+}
+bool named(sph::Smoothing e) {
+    switch (e) {
+        case sph::Smoothing::fixed: case sph::Smoothing::adaptive: case sph::Smoothing::lagged: case sph::Smoothing::grad_h:
+            return true;
+    }
+    return false;
+}
+bool named(sph::Boundary e) {
+    switch (e) {
+        case sph::Boundary::none: case sph::Boundary::fixed: case sph::Boundary::reflecting: case sph::Boundary::periodic:
+            return true;
+    }
+    return false;
+}
+bool named(sph::EnergyEquation e) {
+    switch (e) { case sph::EnergyEquation::symmetric: case sph::EnergyEquation::pdv: return true; }
+    return false;
+}
+bool named(sph::TimeStep e) {
+    switch (e) { case sph::TimeStep::sound: case sph::TimeStep::signal: return true; }
+    return false;
+}
+bool named(sph::EnergyUpdate e) {
+    switch (e) { case sph::EnergyUpdate::euler: case sph::EnergyUpdate::trapezoid: return true; }
+    return false;
+}
+bool named(sph::Scheme e) {
+    switch (e) { case sph::Scheme::sph: case sph::Scheme::gsph: return true; }
+    return false;
+}
+bool named(sph::RiemannSolver e) {
+    switch (e) {
+        case sph::RiemannSolver::exact: case sph::RiemannSolver::hllc: case sph::RiemannSolver::two_rarefaction: return true;
+    }
+    return false;
+}
+#pragma GCC diagnostic pop
+
+// The enumerators of E as text (their numbers): Model's enums number theirs
+// from 0 without gaps, far fewer than 64.
+template <class E>
+std::set<std::string> every_value() {
+    std::set<std::string> values;
+    for (int k = 0; k < 64; ++k)
+        if (named(E(k))) values.insert(std::to_string(k));
+    return values;
+}
+
+// Calls f(name, value) for every field of m, the parts' fields one by one.
+// A structured binding must name every field of its struct: a field added
+// to Model or to one of its parts stops this compiling until it is named
+// here (and then the test fails until an option below changes it).
+#define SPH_FIELD_(prefix, x) f(prefix #x, x)
+template <class F>
+void for_each_field(const sph::Model& m, F f) {
+    const auto& [h_over_dx, boundary, gamma, viscosity, time_step, cfl, energy_update, energy, smoothing, conductivity,
+                 viscosity_switch, kernel, scheme, godunov, max_steps, dt_min, threads] = m;
+    const auto& [alpha, beta, eta2_over_h2] = viscosity;
+    const auto& [alpha_u] = conductivity;
+    const auto& [on, alpha_min, sigma] = viscosity_switch;
+    const auto& [solver, order] = godunov;
+    SPH_FIELD_("", h_over_dx), SPH_FIELD_("", boundary), SPH_FIELD_("", gamma), SPH_FIELD_("viscosity.", alpha),
+        SPH_FIELD_("viscosity.", beta), SPH_FIELD_("viscosity.", eta2_over_h2), SPH_FIELD_("", time_step),
+        SPH_FIELD_("", cfl), SPH_FIELD_("", energy_update), SPH_FIELD_("", energy), SPH_FIELD_("", smoothing),
+        SPH_FIELD_("conductivity.", alpha_u), SPH_FIELD_("viscosity_switch.", on),
+        SPH_FIELD_("viscosity_switch.", alpha_min), SPH_FIELD_("viscosity_switch.", sigma), SPH_FIELD_("", kernel),
+        SPH_FIELD_("", scheme), SPH_FIELD_("godunov.", solver), SPH_FIELD_("godunov.", order),
+        SPH_FIELD_("", max_steps), SPH_FIELD_("", dt_min), SPH_FIELD_("", threads);
+}
+#undef SPH_FIELD_
+
+// Every field's value as text (an enum's by its number, a double to the last bit).
+std::map<std::string, std::string> field_values(const sph::Model& m) {
+    std::map<std::string, std::string> values;
+    for_each_field(m, [&](const char* name, const auto& value) {
+        using T = std::decay_t<decltype(value)>;
+        std::ostringstream s;
+        s.precision(17);
+        if constexpr (std::is_enum_v<T>) s << int(value);
+        else s << value;
+        values[name] = s.str();
+    });
+    return values;
+}
+
+// The enumerators each enum field can take, by field name.
+std::map<std::string, std::set<std::string>> enum_fields() {
+    std::map<std::string, std::set<std::string>> fields;
+    for_each_field(sph::Model{}, [&](const char* name, const auto& value) {
+        using T = std::decay_t<decltype(value)>;
+        if constexpr (std::is_enum_v<T>) fields[name] = every_value<T>();
+    });
+    return fields;
+}
+
+// One option switched on: `change` from `base` (the worksheet's model, or
+// it with what the option needs first: the switch needs the switch on to
+// have an alpha_min, a Riemann solver needs Godunov SPH), one field.
+struct Option {
+    const char* what;
+    std::function<void(sph::Model&)> change;
+    std::function<void(sph::Model&)> base = [](sph::Model&) {};
+};
+
+std::vector<Option> every_option() {
+    using namespace sph;
+    const auto switch_on = [](Model& m) { m.viscosity_switch.on = true; };
+    const auto gsph = [](Model& m) { m.scheme = Scheme::gsph; };
+    return {
+        {"h = 1.5 dx", [](Model& m) { m.h_over_dx = 1.5; }},
+        {"no boundary particles", [](Model& m) { m.boundary = Boundary::none; }},
+        {"reflecting ends", [](Model& m) { m.boundary = Boundary::reflecting; }},
+        {"periodic ends", [](Model& m) { m.boundary = Boundary::periodic; }},
+        {"gamma = 5/3", [](Model& m) { m.gamma = 5.0 / 3.0; }},
+        {"alpha = 0.5", [](Model& m) { m.viscosity.alpha = 0.5; }},
+        {"beta = 1", [](Model& m) { m.viscosity.beta = 1.0; }},
+        {"no viscosity (beta = 0 after alpha = 0)", [](Model& m) { m.viscosity.beta = 0.0; },
+         [](Model& m) { m.viscosity.alpha = 0.0; }},
+        {"eta^2/h^2 = 0.04", [](Model& m) { m.viscosity.eta2_over_h2 = 0.04; }},
+        {"the signal time step", [](Model& m) { m.time_step = TimeStep::signal; }},
+        {"CFL 0.1", [](Model& m) { m.cfl = 0.1; }},
+        {"the trapezoid energy update", [](Model& m) { m.energy_update = EnergyUpdate::trapezoid; }},
+        {"the P dV energy", [](Model& m) { m.energy = EnergyEquation::pdv; }},
+        {"adaptive h", [](Model& m) { m.smoothing = Smoothing::adaptive; }},
+        {"lagged adaptive h", [](Model& m) { m.smoothing = Smoothing::lagged; }},
+        {"grad-h", [](Model& m) { m.smoothing = Smoothing::grad_h; }},
+        {"conductivity", [](Model& m) { m.conductivity.alpha_u = 1.0; }},
+        {"the viscosity switch", switch_on},
+        {"the switch's alpha_min = 0.3", [](Model& m) { m.viscosity_switch.alpha_min = 0.3; }, switch_on},
+        {"the switch's sigma = 0.2", [](Model& m) { m.viscosity_switch.sigma = 0.2; }, switch_on},
+        {"Wendland C2", [](Model& m) { m.kernel = Kernel::wendland_c2; }},
+        {"Godunov SPH", gsph},
+        {"Godunov SPH, HLLC", [](Model& m) { m.godunov.solver = RiemannSolver::hllc; }, gsph},
+        {"Godunov SPH, two rarefactions", [](Model& m) { m.godunov.solver = RiemannSolver::two_rarefaction; }, gsph},
+        {"Godunov SPH, first order", [](Model& m) { m.godunov.order = 1; }, gsph},
+        {"a step limit of 3", [](Model& m) { m.max_steps = 3; }},
+        {"a floor under the time step above it", [](Model& m) { m.dt_min = 0.01; }},
+        {"two threads", [](Model& m) { m.threads = 2; }},
+    };
+}
+
+TEST_CASE("every field of Model, switched on one at a time from the worksheet's model: the fast path does it as the lessons' sums do") {
+    // Which kind of check: a project check, a guard for the code rather
+    // than the physics. For each option, the forces at a disturbed state
+    // (fast path against the lessons' plain sums, the tolerances of the
+    // tests above: 1e-13, and 1e-12 for Godunov SPH, whose exact solver
+    // stops its Newton loop at 1e-12) and a short run, fast steps against
+    // plain steps, to t = 0.01 (8-18 steps).
+    const sph::Model worksheet = sph::worksheet_model();
+    const auto worksheet_values = field_values(worksheet);
+    std::map<std::string, std::set<std::string>> seen;   // the values each field took
+    for (const auto& [name, value] : worksheet_values) seen[name].insert(value);
+    double worst_forces = 0.0, worst_run = 0.0;
+    for (const Option& option : every_option()) {
+        CAPTURE(std::string(option.what));
+        sph::Model base = worksheet;
+        option.base(base);
+        sph::Model model = base;
+        option.change(model);
+        // One field at a time: the option changes one field of its base.
+        const auto before = field_values(base), after = field_values(model);
+        std::vector<std::string> changed;
+        for (const auto& [name, value] : after)
+            if (before.at(name) != value) changed.push_back(name);
+        REQUIRE(changed.size() == 1);
+        for (const auto& [name, value] : after) seen[name].insert(value);
+        CAPTURE(model.worksheet_forces_suffice());   // which loop the fast path ran
+
+        const double force_tolerance = model.godunov_sph() ? 1e-12 : 1e-13;
+        const auto paths = sph::test::run_both_force_paths(disturbed(model, sph::Layout::equal_spacing), model);
+        REQUIRE(largest(paths.plain.a) > 0.0);
+        REQUIRE(paths.da <= force_tolerance);
+        REQUIRE(paths.de <= force_tolerance);
+        worst_forces = std::max({worst_forces, paths.da / force_tolerance, paths.de / force_tolerance});
+
+        // The whole step: density and h, forces, the switch, the time step,
+        // the energy update and the guards. Each step's parts agree as
+        // above, and lesson 06's solve to 1e-12 (tests/test_06_adaptive_h.cpp);
+        // the dozen steps add dt times those differences: 1e-12 of each
+        // quantity's largest value (the runs measured agree to 2e-15).
+        const sph::Particles start = sph::make_particles(sph::worksheet_tube, 300, model);
+        const sph::Run fast = sph::run_leapfrog(start, model, {0.01}, {}, {}, sph::fast_steps());
+        const sph::Run plain = sph::run_leapfrog(start, model, {0.01}, {}, {}, sph::plain_steps());
+        REQUIRE(fast.stopped == plain.stopped);
+        REQUIRE(fast.steps == plain.steps);
+        REQUIRE(fast.p.size() == plain.p.size());
+        for (const auto field : {&sph::Particles::x, &sph::Particles::v, &sph::Particles::eps, &sph::Particles::rho,
+                                 &sph::Particles::h}) {
+            const double scale = largest(plain.p.*field);   // 0 for v where a run stops before its first step
+            const double d = largest(fast.p.*field - plain.p.*field) / (scale > 0.0 ? scale : 1.0);
+            REQUIRE(d <= 1e-12);
+            worst_run = std::max(worst_run, d / 1e-12);
+        }
+    }
+    // The options cover the model: every field changed by one of them, and
+    // every enumerator of every enum taken.
+    const auto enums = enum_fields();
+    for (const auto& [name, values] : seen) {
+        CAPTURE(name);
+        CHECK(values.size() >= 2);
+        if (enums.count(name)) CHECK(values == enums.at(name));
+    }
+    MESSAGE("largest difference, as a fraction of its tolerance: forces " << worst_forces << ", runs " << worst_run);
 }
 
 TEST_CASE("figures match the committed expected figures") {

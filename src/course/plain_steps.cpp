@@ -36,7 +36,7 @@ KernelFunctions kernel_of(const Model& model) {
 // viscosity, with the divergence of lesson 08 (for a figure or a switch).
 void godunov_forces(Particles& p, const Model& model, const std::vector<Pair>& pairs, const Array& v_n) {
     const plain::KernelFunction dW = kernel_of(model).dW;
-    const bool own_h = model.smoothing == Smoothing::grad_h, second = model.godunov.order == 2;
+    const bool own_h = model.grad_h(), second = model.godunov.order == 2;
     plain::Slopes s;
     if (second) plain::limited_slopes(p, pairs, v_n, dW, own_h, s);
     for (const auto [i, j] : pairs) {   // i < j: i is the left particle
@@ -63,18 +63,19 @@ void plain_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v
     p.a.setZero(n);
     p.deps.setZero(n);
     p.div_v.setZero(n);
-    if (model.scheme == Scheme::gsph) {
+    if (model.godunov_sph()) {
         godunov_forces(p, model, list, v_n);
         hold_boundary_particles(p, model);
         return;
     }
     const plain::KernelFunction dW = kernel_of(model).dW;                            // lesson 01, or 09
-    const bool own_h = model.smoothing == Smoothing::grad_h;                         // lesson 06
-    const bool worksheet_form = !own_h && model.energy == EnergyEquation::symmetric;   // lesson 03
+    const bool own_h = model.grad_h();                                               // lesson 06
+    const bool worksheet_form = !own_h && !model.pdv();                              // lesson 03
     const Viscosity& visc = model.viscosity;
-    const bool viscous = visc.alpha > 0.0 || visc.beta > 0.0;                        // lesson 04
+    const bool viscous = model.viscous();                                            // lesson 04
     const double alpha_u = model.conductivity.alpha_u;                               // lesson 07
-    const bool switched = model.viscosity_switch.on;                                 // lesson 08
+    const bool conducts = model.conducts();
+    const bool switched = model.switched();                                          // lesson 08
     for (const auto [i, j] : list) {
         const double x_ij = p.x[i] - p.x[j], v_ij = v_n[i] - v_n[j];
         const double h_ij = 0.5 * (p.h[i] + p.h[j]);
@@ -87,7 +88,7 @@ void plain_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v
         const double dW_i = dW(x_ij, own_h ? p.h[i] : h_ij), dW_j = own_h ? dW(x_ij, p.h[j]) : dW_i;
         if (worksheet_form) plain::add_pair_forces(p, v_n, i, j, Pi_ij, dW);           // (8), (12): lesson 03
         else plain::add_grad_h_pair_forces(p, i, j, v_ij, dW_i, dW_j, Pi_ij, model.energy);   // lesson 06
-        if (alpha_u > 0.0) plain::add_pair_conduction(p, i, j, 0.5 * (dW_i + dW_j), alpha_u);   // lesson 07
+        if (conducts) plain::add_pair_conduction(p, i, j, 0.5 * (dW_i + dW_j), alpha_u);   // lesson 07
         if (switched) plain::add_pair_divergence(p, i, j, v_ij, dW_i, dW_j);            // lesson 08
     }
     if (switched) plain::finish_divergence(p);

@@ -104,8 +104,8 @@ void compute_worksheet_forces(Particles& p, const Model& model, Pairs& pairs, co
     // Only the physics that is switched on; one_h was found with these h by
     // the neighbour search.
     with_flag(pairs.one_h, [&](auto one_h) {
-        with_flag(visc.alpha > 0.0 || visc.beta > 0.0, [&](auto viscous) {
-            with_flag(model.energy == EnergyEquation::pdv, [&](auto pdv) {
+        with_flag(model.viscous(), [&](auto viscous) {
+            with_flag(model.pdv(), [&](auto pdv) {
                 pairs.for_each_range(model.threads, [&](const Pairs::Range& r) {
                     add_pair_forces<one_h, viscous, pdv>(x, h, v, c, rho, m, P_over_rho2, F_k, heat_j, a, deps, r.k,
                                                          r.begin, r.end, visc);
@@ -178,11 +178,11 @@ void compute_general_forces(Particles& p, const Model& model, Pairs& pairs, cons
     const Viscosity& visc = model.viscosity;
     const double alpha_u = model.conductivity.alpha_u;
     with_kernel(model.kernel, [&](auto kernel) {
-      with_flag(model.smoothing == Smoothing::grad_h, [&](auto grad_h) {
-        with_flag(model.energy == EnergyEquation::pdv, [&](auto pdv) {
-          with_flag(visc.alpha > 0.0 || visc.beta > 0.0, [&](auto viscous) {
-            with_flag(model.viscosity_switch.on, [&](auto switched) {
-              with_flag(alpha_u > 0.0, [&](auto conducting) {
+      with_flag(model.grad_h(), [&](auto grad_h) {
+        with_flag(model.pdv(), [&](auto pdv) {
+          with_flag(model.viscous(), [&](auto viscous) {
+            with_flag(model.switched(), [&](auto switched) {
+              with_flag(model.conducts(), [&](auto conducting) {
                 pairs.for_each_range(model.threads, [&](const Pairs::Range& r) {
                     general_pair_forces<decltype(kernel), grad_h, pdv, viscous, switched, conducting>(
                         p, v, A, inv_h, F_k, heat_j, div_v_j, a, deps, div_v_sum, r.k, r.begin, r.end, visc, alpha_u);
@@ -199,13 +199,12 @@ void compute_general_forces(Particles& p, const Model& model, Pairs& pairs, cons
 }  // namespace
 
 void compute_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v_n) {
-    if (model.scheme == Scheme::gsph)
+    if (model.godunov_sph())
         compute_godunov_forces(p, model, pairs, v_n);
-    else if (model.smoothing == Smoothing::grad_h || model.conductivity.alpha_u > 0.0 || model.viscosity_switch.on ||
-        model.kernel != Kernel::m4)
-        compute_general_forces(p, model, pairs, v_n);
-    else
+    else if (model.worksheet_forces_suffice())
         compute_worksheet_forces(p, model, pairs, v_n);
+    else
+        compute_general_forces(p, model, pairs, v_n);
     hold_boundary_particles(p, model);
 }
 

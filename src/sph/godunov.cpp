@@ -101,7 +101,7 @@ void add_pair_forces(Particles& p, const Model& model, const Array& v, const Slo
 }  // namespace
 
 void compute_godunov_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v_n) {
-    const bool grad_h = model.smoothing == Smoothing::grad_h;
+    const bool grad_h = model.grad_h();
     auto& scratch = pairs.scratch;
     const SlopeSums s{scratch.slope_sums.data(), scratch.slopes.data()};
     zero(s, p);

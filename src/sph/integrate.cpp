@@ -29,7 +29,7 @@ SmoothingStats update_density(Particles& p, const Model& model, Pairs& pairs, co
     // pairs for the forces, which need the new h. (Ghosts take their
     // sources' new h when rebuilt: their own h lags one solve behind while
     // the real particles' is solved.)
-    if (model.smoothing == Smoothing::grad_h) {
+    if (model.grad_h()) {
         rebuild_ghosts(p, model.boundary);
         find_pairs(p.x, p.h, pairs, model.threads);   // with the h before the solve: its first sums
         const SmoothingStats work = steps.solve_smoothing_lengths(p, model, pairs);

@@ -53,13 +53,13 @@ double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double
 
 std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs& pairs, double dt,
                                          double dt_before, SmoothingStats* h_work, const Steps& steps) {
-    const bool trapezoid = model.energy_update == EnergyUpdate::trapezoid && dt_before > 0.0;
+    const bool trapezoid = model.trapezoid() && dt_before > 0.0;
     Array& deps_before = pairs.scratch.deps_before;
     if (trapezoid) deps_before = p.deps;   // d eps/dt of the step before
     const Sums sums{
         .forces = [&](Particles& q, const Array& v_n) {
             steps.forces(q, model, pairs, v_n);   // (8), (12)
-            if (model.viscosity_switch.on) steps.viscosity_switch(q, model, dt);
+            if (model.switched()) steps.viscosity_switch(q, model, dt);
         },
         .density = [&](Particles& q) {
             // eps^n had the step before's rate for all of that step: now the
@@ -100,7 +100,7 @@ std::optional<std::string> advance_to(Particles& p, const Model& model, Pairs& p
             std::snprintf(why, sizeof why, "stopped at t = %.6g after %ld steps (the step limit)", clock.t, clock.steps);
             return std::string(why);
         }
-        clock.dt_old = model.time_step == TimeStep::signal
+        clock.dt_old = model.signal_step()
                            ? signal_time_step(p, pairs, p.v, model.cfl)
                            : steps.time_step(p, model, clock.dt_old);   // (4)
         if (!(clock.dt_old > model.dt_min)) {
@@ -149,7 +149,7 @@ Run run_leapfrog(const Particles& start, const Model& model, const std::vector<d
         run.v = run.p.v;
         return run;
     }
-    if (model.viscosity_switch.on) start_viscosity_switch(run.p, model);
+    if (model.switched()) start_viscosity_switch(run.p, model);
     LeapFrog clock;
     auto step_seen = [&](const Particles& q, const LeapFrog& c) {
         if (after_step) after_step(q, c.t);

@@ -125,6 +125,28 @@ struct Model {
     int threads = 1;
     // Field by field, every field: two models are the same model.
     bool operator==(const Model&) const = default;
+
+    // Is this option on? Each question asked here once, and every loop and
+    // update that depends on the answer asks it here.
+    bool viscous() const { return viscosity.alpha > 0.0 || viscosity.beta > 0.0; }   // lesson 04: alpha = beta = 0 is none
+    bool grad_h() const { return smoothing == Smoothing::grad_h; }          // lesson 06: own h each side, and Omega
+    bool pdv() const { return energy == EnergyEquation::pdv; }              // each its own P dV work
+    bool conducts() const { return conductivity.alpha_u > 0.0; }           // lesson 07: alpha_u = 0 is none
+    bool switched() const { return viscosity_switch.on; }                  // lesson 08: alpha_i per particle
+    bool godunov_sph() const { return scheme == Scheme::gsph; }            // lesson 10
+    bool signal_step() const { return time_step == TimeStep::signal; }     // the hard cases' step, not eq. (4)
+    bool trapezoid() const { return energy_update == EnergyUpdate::trapezoid; }
+
+    // Does lesson 03-05's pair loop (sph/forces.cpp's fast worksheet loop)
+    // compute this model's forces? It knows one h or two, the viscosity and
+    // either energy equation, with M4; everything else it does not do, and
+    // the general loop of lessons 06-09 (or lesson 10's) takes over. A
+    // field added to Model fails lesson 03's test "every field of Model,
+    // switched on one at a time" until the test switches it on, and then
+    // until this loop does it or this answer hands it over.
+    bool worksheet_forces_suffice() const {
+        return scheme == Scheme::sph && kernel == Kernel::m4 && !grad_h() && !conducts() && !switched();
+    }
 };
 
 }  // namespace sph
