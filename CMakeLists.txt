@@ -121,6 +121,7 @@ set(SPH_OUTPUT_DIR ${CMAKE_BINARY_DIR}/figures)
 set(SPH_BENCH_DIR ${CMAKE_BINARY_DIR}/bench)
 
 set(SPH_SOLVER_SOURCES
+  src/sph/breakdown.cpp
   src/sph/density.cpp
   src/sph/forces.cpp
   src/sph/godunov.cpp

@@ -181,6 +181,11 @@ TEST_CASE("without viscosity the run stops cleanly and says why") {
     CHECK(run.steps == 7);
     CHECK(run.stopped->find("step 8") != std::string::npos);
     CHECK(run.stopped->find("particles 501 and 502") != std::string::npos);
+    REQUIRE(run.why_stopped);   // the same, as the typed value
+    CHECK(run.why_stopped->kind == sph::Breakdown::Kind::crossed);
+    CHECK(run.why_stopped->particle == 502);
+    CHECK(run.why_stopped->step == 8);
+    CHECK(*run.stopped == run.why_stopped->message());
     CHECK_ABSOLUTE(sph::l1_density_error(run.p, sph::exact_solution(sph::worksheet_tube, 1.4), run.t, -0.4, 0.4),
                    7.41e-4, 5e-7);
 }
@@ -192,25 +197,72 @@ TEST_CASE("breakdown() names each kind of failure, for a particle anywhere") {
     const auto good = sph::make_particles(sph::worksheet_tube, 200, sph::Model{});
     REQUIRE_FALSE(sph::breakdown(good).has_value());
     const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
-    struct Case { sph::Array sph::Particles::*field; double value; const char* says; };
-    const Case cases[] = {{&sph::Particles::x, nan, "x = nan"},    {&sph::Particles::v, inf, "v = inf"},
-                          {&sph::Particles::v, -inf, "v = -inf"},  {&sph::Particles::eps, nan, "eps = nan"},
-                          {&sph::Particles::P, inf, "P = inf"},    {&sph::Particles::rho, 0.0, "rho = 0 <= 0"},
-                          {&sph::Particles::rho, -1.0, "rho = -1"}, {&sph::Particles::eps, -1e-3, "eps = -0.001"}};
+    using Kind = sph::Breakdown::Kind;
+    struct Case { sph::Array sph::Particles::*field; double value; const char* says; Kind kind; };
+    const Case cases[] = {{&sph::Particles::x, nan, "x = nan", Kind::not_finite},
+                          {&sph::Particles::v, inf, "v = inf", Kind::not_finite},
+                          {&sph::Particles::v, -inf, "v = -inf", Kind::not_finite},
+                          {&sph::Particles::eps, nan, "eps = nan", Kind::not_finite},
+                          {&sph::Particles::P, inf, "P = inf", Kind::not_finite},
+                          {&sph::Particles::rho, 0.0, "rho = 0 <= 0", Kind::density_not_positive},
+                          {&sph::Particles::rho, -1.0, "rho = -1", Kind::density_not_positive},
+                          {&sph::Particles::eps, -1e-3, "eps = -0.001", Kind::energy_negative}};
     for (const sph::Index i : {good.first, (good.first + good.last) / 2, good.last - 1})
         for (const auto& c : cases) {
             auto p = good;
             (p.*c.field)[i] = c.value;
             const auto why = sph::breakdown(p);
             REQUIRE(why.has_value());
-            CHECK_MESSAGE(why->find(c.says) != std::string::npos, *why);
-            CHECK_MESSAGE(why->find("particle " + std::to_string(i - good.first)) != std::string::npos, *why);
+            const std::string says = why->message();
+            CHECK_MESSAGE(says.find(c.says) != std::string::npos, says);
+            CHECK_MESSAGE(says.find("particle " + std::to_string(i - good.first)) != std::string::npos, says);
+            CHECK(why->kind == c.kind);
+            CHECK(why->particle == long(i - good.first));
         }
     auto crossed = good;
     std::swap(crossed.x[good.last - 2], crossed.x[good.last - 1]);
     const auto why = sph::breakdown(crossed);
     REQUIRE(why.has_value());
-    CHECK(why->find("crossed") != std::string::npos);
+    CHECK(why->message().find("crossed") != std::string::npos);
+    CHECK(why->kind == Kind::crossed);
+    CHECK(why->particle == long(good.last - 1 - good.first));
+}
+
+TEST_CASE("a breakdown's message says each kind, where and when, as it always has") {
+    // A project check: the sentences as the runs, the book and the scenes'
+    // advice have printed them, character for character, made from the
+    // typed value (what broke, where, when).
+    using sph::Breakdown;
+    using Kind = Breakdown::Kind;
+    using When = Breakdown::When;
+    const auto says = [](Breakdown b) { return b.message(); };
+    CHECK(says({.kind = Kind::not_finite, .particle = 3, .quantity = "v", .value = -INFINITY}) ==
+          "particle 3: v = -inf is not finite");
+    CHECK(says({.kind = Kind::density_not_positive, .particle = 0, .value = -1.0}) == "particle 0: rho = -1 <= 0");
+    CHECK(says({.kind = Kind::energy_negative, .particle = 7, .x = 0.25, .value = -1e-3}) ==
+          "particle 7 at x = 0.2500: eps = -0.001 < 0 (more heat taken than there was)");
+    CHECK(says({.kind = Kind::crossed, .particle = 502, .x = 0.0012345}) ==
+          "particles 501 and 502 at x = 0.0012 crossed (interpenetration)");
+    CHECK(says({.kind = Kind::out_of_order, .particle = 2, .x = 0.5, .x_before = 1.0}) ==
+          "particles out of order: x[2] = 0.500000 < x[1] = 1.000000");
+    CHECK(says({.kind = Kind::no_smoothing_length, .particle = 4}) ==
+          "particle 4: no smoothing length satisfies h = eta m / rho");
+    CHECK(says({.kind = Kind::failed, .detail = "its own words"}) == "its own words");
+    CHECK(says({.kind = Kind::step_limit, .step = 475, .t = 0.125}) == "stopped at t = 0.125 after 475 steps (the step limit)");
+    CHECK(says({.kind = Kind::step_collapsed, .t = 0.5, .dt = 1e-5, .dt_min = 1e-4}) ==
+          "at t = 0.5 the time step fell to 1e-05, below its floor 0.0001");
+    const Breakdown crossed{.kind = Kind::crossed, .particle = 502, .x = 0.0012345};
+    Breakdown b = crossed;
+    b.when = When::start;
+    CHECK(says(b) == "at t = 0: particles 501 and 502 at x = 0.0012 crossed (interpenetration)");
+    b.when = When::step;
+    b.step = 8;
+    b.t = 0.0034;
+    CHECK(says(b) == "broke down in step 8, at t = 0.0034: particles 501 and 502 at x = 0.0012 crossed (interpenetration)");
+    b.when = When::step_gone_back;
+    b.t_good = 0.003;
+    CHECK(says(b) == "broke down in step 8, at t = 0.0034 (last good state: t = 0.003): particles 501 and 502 at x = "
+                     "0.0012 crossed (interpenetration)");
 }
 
 // Every combination of the model's switches that the force loops know:

@@ -33,7 +33,7 @@ struct Snapshot {
 struct WorksheetRun {
     sph::Particles start;
     std::vector<Snapshot> snapshots;
-    std::optional<std::string> stopped;
+    std::optional<sph::Breakdown> stopped;
     WorksheetRun() {
         const sph::Model model = sph::worksheet_model();
         sph::Particles p = sph::make_particles(sph::worksheet_tube, 1000, model);

@@ -231,7 +231,7 @@ TEST_CASE("the time-step floor stops a run instead of letting it crawl") {
     sph::LeapFrog clock;
     const auto why = sph::advance_to(p, model, pairs, clock, 0.2);
     REQUIRE(why.has_value());
-    CHECK(why->find("time step fell") != std::string::npos);
+    CHECK(why->message().find("time step fell") != std::string::npos);
     CHECK(clock.steps == 0);
     CHECK((p.x == x0).all());
 }

@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
             const auto started = std::chrono::steady_clock::now();
             const auto stopped = sph::advance_to(p, model, pairs, clock, t_out, record, steps);
             seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-            if (stopped) throw std::runtime_error(*stopped);
+            if (stopped) throw std::runtime_error(stopped->message());
             const sph::Array v = sph::velocity_at_time(p, clock);
 
             const std::string name = "figure" + std::to_string(k + 2);
@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
             const long n_steps = long(std::ceil(0.2 / sph::cfl_time_step(q, model.cfl) - 1e-9));
             for (long n = 1; n <= n_steps; ++n) {
                 if (const auto why = sph::symplectic_euler_step(q, model, q_pairs, 0.2 / n_steps, steps))
-                    throw std::runtime_error(*why);
+                    throw std::runtime_error(why->message());
                 t_euler.push_back(0.2 * n / n_steps);
                 drift_euler.push_back((sph::total_energy(q, q.v) - E0) / E0);
             }
@@ -134,7 +134,7 @@ int main(int argc, char** argv) {
             sph::LeapFrog c;
             for (int k = 1; k <= 80; ++k) {
                 if (const auto why = sph::advance_to(q, model, q_pairs, c, 0.2 * k / 80, {}, steps))
-                    throw std::runtime_error(*why);
+                    throw std::runtime_error(why->message());
                 t_leap.push_back(c.t);
                 drift_leap.push_back((sph::total_energy(q, sph::velocity_at_time(q, c)) - E0) / E0);
             }

@@ -16,17 +16,24 @@ std::vector<Region> regions(const Scene& sc) {
 }
 
 // A likely remedy for each kind of breakdown, for the diagnosis.
-std::string remedy(const std::string& why, const Model& model) {
-    if (why.find("step limit") != std::string::npos) return " (too many steps: try fewer particles with --n)";   // before "eps": "steps" holds it
-    if (why.find("crossed") != std::string::npos && model.scheme == Scheme::gsph)   // no viscosity to raise
-        return " (particles interpenetrated: try --set physics.riemann=exact, --set physics.order=1, or a smaller "
-               "--set physics.cfl)";
-    if (why.find("crossed") != std::string::npos)
-        return " (particles interpenetrated: try more viscosity, e.g. --set physics.beta=3, or a smaller --set physics.cfl)";
-    if (why.find("eps") != std::string::npos)
-        return " (try a smaller --set physics.cfl)";
-    if (why.find("time step") != std::string::npos)
-        return " (the flow became too violent to follow: try more particles or a smaller --set physics.cfl)";
+std::string remedy(const Breakdown& why, const Model& model) {
+    switch (why.kind) {
+        case Breakdown::Kind::step_limit: return " (too many steps: try fewer particles with --n)";
+        case Breakdown::Kind::crossed:
+            if (model.godunov_sph())   // no viscosity to raise
+                return " (particles interpenetrated: try --set physics.riemann=exact, --set physics.order=1, or a smaller "
+                       "--set physics.cfl)";
+            return " (particles interpenetrated: try more viscosity, e.g. --set physics.beta=3, or a smaller --set "
+                   "physics.cfl)";
+        case Breakdown::Kind::step_collapsed:
+            return " (the flow became too violent to follow: try more particles or a smaller --set physics.cfl)";
+        case Breakdown::Kind::not_finite:           // a step too long for the flow: values run away,
+        case Breakdown::Kind::density_not_positive: // or more heat is taken than there was
+        case Breakdown::Kind::energy_negative:
+        case Breakdown::Kind::out_of_order:
+        case Breakdown::Kind::no_smoothing_length:
+        case Breakdown::Kind::failed: break;
+    }
     return " (try a smaller --set physics.cfl)";
 }
 
@@ -142,7 +149,7 @@ std::pair<double, double> error_window(const Scene& sc, double t) {
 Run run_scene(const Scene& sc, const std::function<void(const Run&)>& at_output,
               const std::function<void(const Particles&, double)>& after_step) {
     Run run = run_leapfrog(make_particles(sc), sc.model, sc.outputs, at_output, after_step);
-    if (run.stopped) *run.stopped += remedy(*run.stopped, sc.model);
+    if (run.why_stopped) *run.stopped += remedy(*run.why_stopped, sc.model);
     return run;
 }
 

@@ -64,73 +64,15 @@ void drift_boundary_particles(Particles& p, const Model& model, double dt) {
     p.x.tail(right) += dt * p.v.tail(right);
 }
 
-std::optional<std::string> breakdown(const Particles& p, int threads) {
-    // Almost always all is well: one branch-free count of the particles that
-    // fail a test says so (it vectorises), and only a failure pays for the
-    // search below that names the particle. A comparison with NaN is false,
-    // and |value| <= max is false for an infinity: the tests fail for values
-    // that are not finite.
-    {
-        constexpr double max = std::numeric_limits<double>::max();
-        const double *x = p.x.data(), *v = p.v.data(), *eps = p.eps.data(), *rho = p.rho.data(), *P = p.P.data();
-        Index failures = 0;
-        for_each_piece(0, p.size(), threads, [&](Index b, Index e) {
-            Index mine = 0;
-            for (Index i = std::max(b, p.first); i < std::min(e, p.last); ++i)
-                mine += !((std::abs(x[i]) <= max) & (std::abs(v[i]) <= max) & (std::abs(P[i]) <= max) &
-                          (eps[i] >= 0.0) & (eps[i] <= max) & (rho[i] > 0.0) & (rho[i] <= max));
-            for (Index i = std::max(b, Index(1)); i < e; ++i) mine += !(x[i] > x[i - 1]);
-#pragma omp atomic
-            failures += mine;
-        });
-        if (failures == 0) return std::nullopt;
-    }
-    char why[200];
-    for (Index i = p.first; i < p.last; ++i) {
-        const double values[] = {p.x[i], p.v[i], p.eps[i], p.rho[i], p.P[i]};
-        const char* names[] = {"x", "v", "eps", "rho", "P"};
-        for (int k = 0; k < 5; ++k)
-            if (!std::isfinite(values[k])) {
-                std::snprintf(why, sizeof why, "particle %ld: %s = %g is not finite", long(i - p.first), names[k],
-                              values[k]);
-                return why;
-            }
-        if (!(p.rho[i] > 0.0)) {
-            std::snprintf(why, sizeof why, "particle %ld: rho = %g <= 0", long(i - p.first), p.rho[i]);
-            return why;
-        }
-        if (p.eps[i] < 0.0) {
-            std::snprintf(why, sizeof why, "particle %ld at x = %.4f: eps = %.3g < 0 (more heat taken than there was)",
-                          long(i - p.first), p.x[i], p.eps[i]);
-            return why;
-        }
-    }
-    for (Index i = 1; i < p.size(); ++i)
-        if (!(p.x[i] > p.x[i - 1])) {
-            std::snprintf(why, sizeof why, "particles %ld and %ld at x = %.4f crossed (interpenetration)",
-                          long(i - 1 - p.first), long(i - p.first), p.x[i]);
-            return why;
-        }
-    return std::nullopt;
-}
-
-std::optional<std::string> symplectic_euler_step(Particles& p, const Model& model, Pairs& pairs, double dt,
-                                                 const Steps& steps) {
+std::optional<Breakdown> symplectic_euler_step(Particles& p, const Model& model, Pairs& pairs, double dt,
+                                               const Steps& steps) {
     const Sums sums{
         .forces = [&](Particles& q, const Array& v_n) { steps.forces(q, model, pairs, v_n); },
         .density = [&](Particles& q) {
             drift_boundary_particles(q, model, dt);
             update_density(q, model, pairs, steps);
         }};
-    try {
-        steps.symplectic_euler(p, model, dt, sums);
-    } catch (const std::runtime_error& e) {
-        // Particles out of order (breakdown() names them), or no smoothing
-        // length found for one (the solve names it).
-        if (auto why = breakdown(p, model.threads)) return why;
-        return std::string(e.what());
-    }
-    return breakdown(p, model.threads);
+    return checked_step(p, model.threads, [&] { steps.symplectic_euler(p, model, dt, sums); });
 }
 
 Run run_symplectic_euler(const Particles& start, const Model& model, double dt, double t_end, const Steps& steps) {
@@ -139,13 +81,19 @@ Run run_symplectic_euler(const Particles& start, const Model& model, double dt, 
     Run run;
     run.p = start;
     Particles p = start;
-    Pairs pairs = find_pairs(p.x, p.h, model.threads);
+    Pairs pairs;
+    if (auto why = at_start([&] { find_pairs(p.x, p.h, pairs, model.threads); })) {   // particles out of order
+        run.stop(*why);
+        run.v = run.p.v;
+        return run;
+    }
     const auto started = std::chrono::steady_clock::now();
     for (; run.steps < steps_to_take; ++run.steps) {
         if (auto why = symplectic_euler_step(p, model, pairs, dt, steps)) {
-            char when[64];
-            std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.6g: ", run.steps + 1, run.t + dt);
-            run.stopped = when + *why;
+            why->when = Breakdown::When::step;
+            why->step = run.steps + 1;
+            why->t = run.t + dt;
+            run.stop(*why);
             break;
         }
         run.t = (run.steps + 1) * dt;

@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 
+#include "sph/breakdown.hpp"
 #include "sph/model.hpp"
 #include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
@@ -36,14 +37,10 @@ Pairs update_density(Particles& p, const Model& model, const Steps& steps = fast
 // it as the undisturbed gas beyond the ends would (at rest in the lessons).
 void drift_boundary_particles(Particles& p, const Model& model, double dt);
 
-// What went wrong, or nothing: a value that is not finite, rho <= 0,
-// eps < 0, or particles out of order (one overtook another). threads: as
-// for the step (sph/parallel.hpp); the answer does not depend on them.
-std::optional<std::string> breakdown(const Particles& p, int threads = 1);
-
-// One step; on breakdown returns the diagnosis, and p holds the broken state.
-std::optional<std::string> symplectic_euler_step(Particles& p, const Model& model, Pairs& pairs, double dt,
-                                                 const Steps& steps = fast_steps());
+// One step; on breakdown returns the diagnosis (sph/breakdown.hpp), and p
+// holds the broken state.
+std::optional<Breakdown> symplectic_euler_step(Particles& p, const Model& model, Pairs& pairs, double dt,
+                                               const Steps& steps = fast_steps());
 
 // What a run ends with.
 struct Run {
@@ -53,7 +50,15 @@ struct Run {
     long steps = 0;
     double seconds = 0.0;   // wall time of the stepping
     SmoothingStats h_work;  // lesson 06's solve for h over all steps (not the start's)
-    std::optional<std::string> stopped;   // why the run stopped before its end time, if it did
+    // Why the run stopped before its end time, if it did: what broke, where
+    // and when, and the sentence that says so (to which a scene adds advice,
+    // sph/scene_run.cpp).
+    std::optional<Breakdown> why_stopped;
+    std::optional<std::string> stopped;
+    void stop(const Breakdown& why) {
+        why_stopped = why;
+        stopped = why.message();
+    }
 };
 
 // Steps of symplectic Euler from `start` at t = 0 (rho, P, c_s up to date)

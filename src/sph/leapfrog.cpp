@@ -51,8 +51,8 @@ double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double
     return p.last > p.first ? s.dt_limit.segment(p.first, p.last - p.first).minCoeff() : none;
 }
 
-std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs& pairs, double dt,
-                                         double dt_before, SmoothingStats* h_work, const Steps& steps) {
+std::optional<Breakdown> leapfrog_step(Particles& p, const Model& model, Pairs& pairs, double dt,
+                                       double dt_before, SmoothingStats* h_work, const Steps& steps) {
     const bool trapezoid = model.trapezoid() && dt_before > 0.0;
     Array& deps_before = pairs.scratch.deps_before;
     if (trapezoid) deps_before = p.deps;   // d eps/dt of the step before
@@ -72,15 +72,7 @@ std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs
             const SmoothingStats work = update_density(q, model, pairs, steps);
             if (h_work) *h_work += work;
         }};
-    try {
-        steps.leapfrog(p, model, dt, sums);
-    } catch (const std::runtime_error& e) {
-        // Particles out of order (breakdown() names them), or no smoothing
-        // length found for one (the solve names it).
-        if (auto why = breakdown(p, model.threads)) return why;
-        return std::string(e.what());
-    }
-    return breakdown(p, model.threads);
+    return checked_step(p, model.threads, [&] { steps.leapfrog(p, model, dt, sums); });
 }
 
 namespace {
@@ -89,36 +81,30 @@ namespace {
 constexpr long snapshot_interval = 32;
 }  // namespace
 
-std::optional<std::string> advance_to(Particles& p, const Model& model, Pairs& pairs, LeapFrog& clock, double t_out,
-                                      const std::function<void(const Particles&, const LeapFrog&)>& after_step,
-                                      const Steps& steps) {
+std::optional<Breakdown> advance_to(Particles& p, const Model& model, Pairs& pairs, LeapFrog& clock, double t_out,
+                                    const std::function<void(const Particles&, const LeapFrog&)>& after_step,
+                                    const Steps& steps) {
     Particles last_good = p;
     double t_good = clock.t;
     while (clock.t < t_out) {
-        if (clock.steps >= model.max_steps) {
-            char why[160];
-            std::snprintf(why, sizeof why, "stopped at t = %.6g after %ld steps (the step limit)", clock.t, clock.steps);
-            return std::string(why);
-        }
+        if (clock.steps >= model.max_steps)
+            return Breakdown{.kind = Breakdown::Kind::step_limit, .step = clock.steps, .t = clock.t};
         clock.dt_old = model.signal_step()
                            ? signal_time_step(p, pairs, p.v, model.cfl)
                            : steps.time_step(p, model, clock.dt_old);   // (4)
-        if (!(clock.dt_old > model.dt_min)) {
-            char why[160];
-            std::snprintf(why, sizeof why, "at t = %.6g the time step fell to %.3g, below its floor %.3g", clock.t,
-                          clock.dt_old, model.dt_min);
-            return std::string(why);
-        }
+        if (!(clock.dt_old > model.dt_min))
+            return Breakdown{.kind = Breakdown::Kind::step_collapsed, .t = clock.t, .dt = clock.dt_old, .dt_min = model.dt_min};
         const bool lands = clock.t + clock.dt_old >= t_out;
         const double dt = lands ? t_out - clock.t : clock.dt_old;   // the last step lands on t_out
         if (auto why = leapfrog_step(p, model, pairs, dt, clock.steps > 0 ? clock.dt_last : 0.0, &clock.h_work, steps)) {
-            char when[160];
-            std::snprintf(when, sizeof when, "broke down in step %ld, at t = %.6g (last good state: t = %.6g): ",
-                          clock.steps + 1, clock.t + dt, t_good);
+            why->when = Breakdown::When::step_gone_back;
+            why->step = clock.steps + 1;
+            why->t = clock.t + dt;
+            why->t_good = t_good;
             p = last_good;
             clock.t = t_good;
             find_pairs(p.x, p.h, pairs, model.threads);
-            return when + *why;
+            return why;
         }
         clock.t = lands ? t_out : clock.t + dt;
         clock.dt_last = dt;
@@ -142,10 +128,8 @@ Run run_leapfrog(const Particles& start, const Model& model, const std::vector<d
     Run run;
     run.p = start;
     Pairs pairs;
-    try {
-        update_density(run.p, model, pairs, steps);
-    } catch (const std::runtime_error& e) {   // the start itself: no smoothing length, particles out of order
-        run.stopped = std::string("at t = 0: ") + e.what();
+    if (auto why = at_start([&] { update_density(run.p, model, pairs, steps); })) {   // no smoothing length, particles out of order
+        run.stop(*why);
         run.v = run.p.v;
         return run;
     }
@@ -163,7 +147,7 @@ Run run_leapfrog(const Particles& start, const Model& model, const std::vector<d
         run.h_work = clock.h_work;
         run.v = velocity_at_time(run.p, clock);
         if (why) {
-            run.stopped = *why;
+            run.stop(*why);
             return run;
         }
         if (at_output) at_output(run);

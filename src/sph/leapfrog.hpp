@@ -59,18 +59,18 @@ double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double
 // the trapezoid energy update (Model::energy_update) corrects that step's eps.
 // h_work, if given, adds up lesson 06's solve for h.
 // steps: whose sums and updates (sph/steps.hpp).
-std::optional<std::string> leapfrog_step(Particles& p, const Model& model, Pairs& pairs, double dt,
-                                         double dt_before = 0.0, SmoothingStats* h_work = nullptr,
-                                         const Steps& steps = fast_steps());
+std::optional<Breakdown> leapfrog_step(Particles& p, const Model& model, Pairs& pairs, double dt,
+                                       double dt_before = 0.0, SmoothingStats* h_work = nullptr,
+                                       const Steps& steps = fast_steps());
 
 // Steps until clock.t == t_out exactly, each step's length from the model
 // (eq. (4) or the signal step). p must have rho, P, c_s up to date. On
 // breakdown p and clock.t go back to the last good state kept (at most 32
 // steps earlier), and the diagnosis says when and why. after_step, if given,
 // sees every step (progress, recording).
-std::optional<std::string> advance_to(Particles& p, const Model& model, Pairs& pairs, LeapFrog& clock, double t_out,
-                                      const std::function<void(const Particles&, const LeapFrog&)>& after_step = {},
-                                      const Steps& steps = fast_steps());
+std::optional<Breakdown> advance_to(Particles& p, const Model& model, Pairs& pairs, LeapFrog& clock, double t_out,
+                                    const std::function<void(const Particles&, const LeapFrog&)>& after_step = {},
+                                    const Steps& steps = fast_steps());
 
 // The velocity at the current time, v^n ~ v^{n-1/2} + dt/2 a^{n-1}: the one to plot.
 Array velocity_at_time(const Particles& p, const LeapFrog& clock);

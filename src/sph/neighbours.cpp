@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sph/breakdown.hpp"
 #include "sph/parallel.hpp"
 
 namespace sph {
@@ -75,9 +76,8 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs, int threads) {
     if (disorder > 0)
         for (Index i = 1; i < n; ++i)
             if (!(x[i] >= x[i - 1]))
-                throw std::runtime_error("particles out of order: x[" + std::to_string(i) + "] = " +
-                                         std::to_string(x[i]) + " < x[" + std::to_string(i - 1) +
-                                         "] = " + std::to_string(x[i - 1]));
+                throw BrokeDown({.kind = Breakdown::Kind::out_of_order, .particle = long(i), .x = x[i],
+                                 .x_before = x[i - 1]});
 }
 
 void list_pairs(const Pairs& pairs, const Array& x, const Array& h, std::vector<Pair>& list) {

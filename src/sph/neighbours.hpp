@@ -104,8 +104,9 @@ void list_pairs(const Pairs& pairs, const Array& x, const Array& h, std::vector<
 // filled `pairs` (the density sum and the forces of a step share it).
 const std::vector<Pair>& pair_list(Pairs& pairs, const Array& x, const Array& h);
 
-// Throws std::runtime_error naming the first out-of-order particle when x is
-// not sorted (particles that overtook each other: the flow broke down).
+// Throws BrokeDown (a std::runtime_error, sph/breakdown.hpp) naming the
+// first out-of-order particle when x is not sorted (particles that
+// overtook each other: the flow broke down).
 // threads: as for the step (sph/parallel.hpp); the pairs do not depend on them.
 Pairs find_pairs(const Array& x, const Array& h, int threads = 1);
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sph/breakdown.hpp"
 #include "sph/kernels.hpp"
 
 namespace sph {
@@ -49,8 +50,7 @@ void solve_one(Particles& p, Index i, double eta, SmoothingStats& stats, const D
     double lo = 0.0, hi = std::numeric_limits<double>::infinity();   // f(lo) > 0 > f(hi)
     for (int it = 1;; ++it) {
         if (it > max_iterations)
-            throw std::runtime_error("particle " + std::to_string(i - p.first) +
-                                     ": no smoothing length satisfies h = eta m / rho");
+            throw BrokeDown({.kind = Breakdown::Kind::no_smoothing_length, .particle = long(i - p.first), .x = p.x[i]});
         const DensityAt d = it == 1 && first ? *first : density_at<K>(p, i, h);
         ++stats.sums;
         const double rho_h = eta * p.m[i] / h;

@@ -44,8 +44,8 @@ struct SmoothingStats {
 
 // Solves h, rho and Omega of every real particle (eta = model.h_over_dx,
 // with model.kernel), starting from their current h; boundary particles and
-// ghosts keep theirs. Throws std::runtime_error naming the particle if no
-// root is found. The fast way: the first sum of every particle, at its
+// ghosts keep theirs. Throws BrokeDown (sph/breakdown.hpp) naming the
+// particle if no root is found. The fast way: the first sum of every particle, at its
 // current h, in the pair loops of `pairs` (found with those h, so every
 // neighbour within 2h is among them); Newton goes on from there particle by
 // particle only where that sum is not yet within tolerance. The lesson's own
