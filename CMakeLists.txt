@@ -134,6 +134,7 @@ set(SPH_SOLVER_SOURCES
   src/sph/riemann_solvers.cpp
   src/sph/smoothing_length.cpp
   src/sph/steps.cpp
+  src/sph/stepping.cpp
   src/sph/viscosity_switch.cpp
 )
 # The solver library (a function, so that tests/ can build a deliberately

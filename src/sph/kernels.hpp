@@ -24,6 +24,8 @@ namespace sph {
 
 // Like M4 (sph/kernel.hpp): r = x_i - x_j, given 1/h.
 struct WendlandC2 {
+    static constexpr double reach = 2.0;   // in h: W and dW are zero from |r| = 2h on
+
     static double W(double r, double inv_h) {
         const double q = std::abs(r) * inv_h;
         const double a = std::max(0.0, 1.0 - 0.5 * q);
@@ -39,6 +41,11 @@ struct WendlandC2 {
     }
 };
 
+// The same reach as M4's, so that h means the same for both and the
+// neighbour search, the ghosts and the boundary particles, which take
+// kernel_support, serve both.
+static_assert(WendlandC2::reach == M4::reach && kernel_support == M4::reach);
+
 // Calls f(M4{}) or f(WendlandC2{}): the pair loops are compiled once for
 // each kernel, which is chosen outside the loop, not per pair.
 template <class F>
@@ -52,7 +59,7 @@ decltype(auto) with_kernel(Kernel kernel, F&& f) {
 template <class K>
 double lattice_sum(double h_over_dx) {
     double sum = 0.0;
-    const int reach = int(std::ceil(kernel_support * h_over_dx));
+    const int reach = int(std::ceil(K::reach * h_over_dx));
     for (int j = -reach; j <= reach; ++j) sum += K::W(double(j), 1.0 / h_over_dx);
     return sum;
 }

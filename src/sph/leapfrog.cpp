@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
-#include <stdexcept>
 
-#include "sph/integrate.hpp"
 #include "sph/parallel.hpp"
+#include "sph/stepping.hpp"
 #include "sph/viscosity_switch.hpp"
 
 namespace sph {
@@ -30,7 +28,7 @@ double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double
         for (Index i = begin; i < end; ++i) {
             const Index j = i + k;
             const double w_ij = u[i] - u[j];   // j is right of i: positive when i gains on j
-            const bool reach = std::abs(x[i] - x[j]) < kernel_support * std::max(h[i], h[j]);   // interacting()
+            const bool reach = interacting(x, h, i, j);
             s_k[i] = reach ? 0.5 * (c[i] + c[j]) + 2.0 * std::max(0.0, w_ij) : 0.0;
             v_sig[i] = std::max(v_sig[i], s_k[i]);
         }

@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "sph/integrate.hpp"
 #include "sph/model.hpp"
 #include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
+#include "sph/stepping.hpp"
 #include "sph/steps.hpp"
 
 namespace sph {

@@ -92,9 +92,11 @@ struct Pairs {
     }
 };
 
-inline bool interacting(const Array& x, const Array& h, Index i, Index j) {
+// Do particles i and j interact? Either reaches the other.
+inline bool interacting(const double* x, const double* h, Index i, Index j) {
     return std::abs(x[i] - x[j]) < kernel_support * std::max(h[i], h[j]);
 }
+inline bool interacting(const Array& x, const Array& h, Index i, Index j) { return interacting(x.data(), h.data(), i, j); }
 
 // The interacting pairs of the band `pairs` (found with these x and h), one
 // by one, in the band's order, into `list` (no allocation once sized).

@@ -1,7 +1,5 @@
 #include "sph/riemann.hpp"
 
-#include "sph/riemann_solvers.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>

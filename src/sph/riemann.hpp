@@ -19,6 +19,17 @@ struct ExactSample {
     double rho, u, p, eps;
 };
 
+// The star region alone: p* and u*, what lesson 10's pairs need.
+struct Star {
+    double p;   // p*, the pressure on both sides of the contact
+    double u;   // u*, the contact's velocity
+};
+
+// Newton's method to a relative change of 1e-12, from the two-rarefaction
+// guess; iterations, if given, receives how many it took. ExactRiemann
+// starts from it; lesson 10 calls it for every pair (sph/riemann_solvers.hpp).
+Star exact_star(double gamma, const Primitive& L, const Primitive& R, int* iterations = nullptr);
+
 class ExactRiemann {
 public:
     // Throws std::invalid_argument for states that are not physical, and

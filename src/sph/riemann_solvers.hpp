@@ -22,14 +22,7 @@
 
 namespace sph {
 
-struct Star {
-    double p;   // p*, the pressure on both sides of the contact
-    double u;   // u*, the contact's velocity
-};
-
-// Newton's method to a relative change of 1e-12, from the two-rarefaction
-// guess; iterations, if given, receives how many it took.
-Star exact_star(double gamma, const Primitive& L, const Primitive& R, int* iterations = nullptr);
+// exact_star, lesson 03's (sph/riemann.hpp), and two cheaper ones.
 Star hllc_star(double gamma, const Primitive& L, const Primitive& R);
 Star two_rarefaction_star(double gamma, const Primitive& L, const Primitive& R);
 

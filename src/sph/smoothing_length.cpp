@@ -23,7 +23,7 @@ struct DensityAt {
 // along the sorted positions in both directions (1D: no search structure).
 template <class K>
 DensityAt density_at(const Particles& p, Index i, double h) {
-    const double inv_h = 1.0 / h, reach = kernel_support * h;
+    const double inv_h = 1.0 / h, reach = K::reach * h;
     const double* x = p.x.data();
     const double* m = p.m.data();
     DensityAt d;
