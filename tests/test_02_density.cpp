@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -14,6 +15,7 @@
 #include "figure_check.hpp"
 #include "lessons/01_kernel/kernel.hpp"
 #include "sph/density.hpp"
+#include "sph/ghosts.hpp"
 #include "sph/kernel.hpp"
 #include "sph/kernels.hpp"
 #include "sph/model.hpp"
@@ -179,6 +181,51 @@ TEST_CASE("summation density: the fast sum equals the lesson's, for each kernel,
                     sph::plain_summation_density(plain, m, pairs);
                     for (sph::Index i = 0; i < fast.size(); ++i) REQUIRE_RELATIVE(fast.rho[i], plain.rho[i], 1e-13);
                 }
+}
+
+TEST_CASE("walls of ghosts: rebuilt in place when their sources stay, the same to the last bit as a new copy") {
+    // A project check of a fast path: rebuild_ghosts writes the ghosts where
+    // they are when each has the same source as before, and makes a new copy
+    // of every particle otherwise. A copy told it has no ghosts yet (its
+    // ghost_source emptied) takes the second way; both must give the same
+    // particles, every array to the last bit. Then once more with a particle
+    // moved into a wall's reach, where the sources change.
+    for (const auto boundary : {sph::Boundary::reflecting, sph::Boundary::periodic}) {
+        CAPTURE(int(boundary));
+        sph::Model model;
+        model.boundary = boundary;
+        sph::Particles p = sph::make_particles(sph::worksheet_tube, 200, model);
+        for (sph::Index i = p.first; i < p.last; ++i) {   // moving and unevenly heated, so that every array differs along the tube
+            p.v[i] = 0.3 * std::sin(40.0 * p.x[i]);
+            p.a[i] = std::cos(17.0 * p.x[i]);
+            p.rho[i] *= 1.0 + 0.1 * std::sin(23.0 * p.x[i]);
+            p.h[i] *= 1.0 + 0.05 * std::sin(29.0 * p.x[i]);
+        }
+        sph::rebuild_ghosts(p, boundary);
+        for (const double shift : {1e-4, 0.02}) {   // the sources stay; a particle comes within reach
+            auto real = [&](sph::Array& q) { return q.segment(p.first, p.real_count()); };
+            real(p.x) += shift * (real(p.x) - 0.5 * (p.x_lo + p.x_hi));
+            real(p.v) += 0.01;   // and what the ghosts copy from their sources changes too
+            real(p.rho) *= 1.001;
+            real(p.h) *= 1.0001;
+            sph::Particles fresh = p;
+            fresh.ghost_source.clear();
+            const std::vector<sph::Index> sources_before = p.ghost_source;
+            sph::rebuild_ghosts(p, boundary);
+            sph::rebuild_ghosts(fresh, boundary);
+            CAPTURE(shift);
+            CHECK((p.ghost_source == sources_before) == (shift < 1e-3));   // both ways were taken
+            REQUIRE(p.first == fresh.first);
+            REQUIRE(p.last == fresh.last);
+            REQUIRE(p.ghost_source == fresh.ghost_source);
+            const auto a = p.arrays(), b = fresh.arrays();
+            for (std::size_t k = 0; k < a.size(); ++k) {
+                CAPTURE(k);
+                REQUIRE(a[k]->size() == b[k]->size());
+                CHECK(std::memcmp(a[k]->data(), b[k]->data(), sizeof(double) * std::size_t(a[k]->size())) == 0);
+            }
+        }
+    }
 }
 
 TEST_CASE("figures match the committed expected figures") {

@@ -42,26 +42,39 @@ void rebuild_ghosts(Particles& p, Boundary boundary) {
     else std::sort(left.begin(), left.end());
     if (mirror) std::reverse(right.begin(), right.end());
     const Index nl = Index(left.size()), nr = Index(right.size()), total = nl + n + nr;
+    // Each ghost's source, in the new numbering (the real particles after the nl left ghosts).
+    std::vector<Index> sources;
+    sources.reserve(std::size_t(nl + nr));
+    for (const Index k : left) sources.push_back(nl + k);
+    for (const Index k : right) sources.push_back(nl + k);
 
-    Particles q;
-    q.x_lo = p.x_lo;
-    q.x_hi = p.x_hi;
-    q.first = nl;
-    q.last = nl + n;
+    // Usually the ghosts have the same sources as before (they change only
+    // when a particle comes within reach of a wall or leaves it): then the
+    // ghosts are written where they are, with the values a new copy would
+    // hold, and nothing is allocated or moved. Otherwise a new copy, with
+    // the ghosts in their new places.
+    const bool same_places = p.first == nl && p.last == nl + n && p.size() == total && p.ghost_source == sources;
+    Particles fresh;
+    Particles& q = same_places ? p : fresh;
     const auto from_arrays = p.arrays(), to_arrays = q.arrays();
-    for (Array* a : to_arrays) a->setZero(total);
     auto copy_real = [&](Index to, Index from) {
         for (std::size_t k = 0; k < to_arrays.size(); ++k) (*to_arrays[k])[to] = (*from_arrays[k])[from];
     };
-    for (Index k = 0; k < n; ++k) copy_real(nl + k, p.first + k);
-    q.ghost_source.clear();
+    if (!same_places) {
+        q.x_lo = p.x_lo;
+        q.x_hi = p.x_hi;
+        q.first = nl;
+        q.last = nl + n;
+        for (Array* a : to_arrays) a->setZero(total);
+        for (Index k = 0; k < n; ++k) copy_real(nl + k, p.first + k);
+        q.ghost_source = sources;
+    }
     auto add_ghost = [&](Index to, Index k, double x) {
         copy_real(to, p.first + k);   // from the real particle k (in p's numbering)
         q.x[to] = x;
         if (mirror) q.v[to] = -q.v[to];
         if (mirror) q.a[to] = -q.a[to];
         q.deps[to] = 0.0;
-        q.ghost_source.push_back(q.first + k);
     };
     for (Index g = 0; g < nl; ++g) {
         const Index k = left[g];
@@ -73,7 +86,7 @@ void rebuild_ghosts(Particles& p, Boundary boundary) {
         const double x = p.x[p.first + k];
         add_ghost(nl + n + g, k, mirror ? 2.0 * p.x_hi - x : x + L);
     }
-    p = std::move(q);
+    if (!same_places) p = std::move(fresh);
 }
 
 namespace {

@@ -23,7 +23,9 @@ inline bool has_ghosts(Boundary b) { return b == Boundary::reflecting || b == Bo
 
 // Positions, velocities, masses and smoothing lengths of the ghosts from the
 // real particles (and, for periodic ends, wraps particles that left). Does
-// nothing for a boundary without ghosts.
+// nothing for a boundary without ghosts. Where every ghost has the source it
+// had, they are written in place (no allocation: the usual case, a step or
+// one of lesson 06's passes for h); else all the particles are copied anew.
 void rebuild_ghosts(Particles& p, Boundary boundary);
 
 // Density, energy, pressure and sound speed of the ghosts from their sources.
