@@ -88,7 +88,7 @@ namespace {
 // solver, 297-307 with HLLC. Rounded up: the estimate should not promise
 // a shorter run than it will be.
 double ns_per_particle_step(const Model& m) {
-    if (m.scheme == Scheme::gsph) return m.godunov.solver == RiemannSolver::exact ? 800.0 : 300.0;
+    if (m.godunov_sph()) return m.godunov.solver == RiemannSolver::exact ? 800.0 : 300.0;
     return 150.0 * std::max(1.0, m.h_over_dx / 1.5);
 }
 
@@ -114,7 +114,7 @@ RunEstimate estimate_run(const Scene& sc) {
     // velocity jump (0 where there is no shock).
     const auto step = [&](const Gas& gas, double rho, double c, double jump) {
         const double h = model.h_over_dx * (model.smoothing == Smoothing::fixed ? gas.dx : gas.m / rho);
-        const double v_sig = model.time_step == TimeStep::signal ? c + 2.0 * jump : c;
+        const double v_sig = model.signal_step() ? c + 2.0 * jump : c;
         if (v_sig > 0.0) dt = std::min(dt, model.cfl * h / v_sig);
     };
     for (const auto& gas : gases) step(gas, gas.state.rho, std::sqrt(g * pressure(gas.state) / gas.state.rho), 0.0);
