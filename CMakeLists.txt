@@ -121,6 +121,7 @@ set(SPH_OUTPUT_DIR ${CMAKE_BINARY_DIR}/figures)
 set(SPH_BENCH_DIR ${CMAKE_BINARY_DIR}/bench)
 
 set(SPH_SOLVER_SOURCES
+  src/sph/breakdown.cpp
   src/sph/density.cpp
   src/sph/forces.cpp
   src/sph/godunov.cpp
@@ -133,6 +134,7 @@ set(SPH_SOLVER_SOURCES
   src/sph/riemann_solvers.cpp
   src/sph/smoothing_length.cpp
   src/sph/steps.cpp
+  src/sph/stepping.cpp
   src/sph/viscosity_switch.cpp
 )
 # The solver library (a function, so that tests/ can build a deliberately

@@ -11,17 +11,24 @@ namespace sph {
 namespace {
 
 // A likely remedy for each kind of breakdown, for the diagnosis.
-std::string remedy(const std::string& why, const Model& model) {
-    if (why.find("step limit") != std::string::npos) return " (too many steps: try fewer particles with --n)";   // before "eps": "steps" holds it
-    if (why.find("crossed") != std::string::npos && model.scheme == Scheme::gsph)   // no viscosity to raise
-        return " (particles interpenetrated: try --set physics.riemann=exact, --set physics.order=1, or a smaller "
-               "--set physics.cfl)";
-    if (why.find("crossed") != std::string::npos)
-        return " (particles interpenetrated: try more viscosity, e.g. --set physics.beta=3, or a smaller --set physics.cfl)";
-    if (why.find("eps") != std::string::npos)
-        return " (try a smaller --set physics.cfl)";
-    if (why.find("time step") != std::string::npos)
-        return " (the flow became too violent to follow: try more particles or a smaller --set physics.cfl)";
+std::string remedy(const Breakdown& why, const Model& model) {
+    switch (why.kind) {
+        case Breakdown::Kind::step_limit: return " (too many steps: try fewer particles with --n)";
+        case Breakdown::Kind::crossed:
+            if (model.godunov_sph())   // no viscosity to raise
+                return " (particles interpenetrated: try --set physics.riemann=exact, --set physics.order=1, or a smaller "
+                       "--set physics.cfl)";
+            return " (particles interpenetrated: try more viscosity, e.g. --set physics.beta=3, or a smaller --set "
+                   "physics.cfl)";
+        case Breakdown::Kind::step_collapsed:
+            return " (the flow became too violent to follow: try more particles or a smaller --set physics.cfl)";
+        case Breakdown::Kind::not_finite:           // a step too long for the flow: values run away,
+        case Breakdown::Kind::density_not_positive: // or more heat is taken than there was
+        case Breakdown::Kind::energy_negative:
+        case Breakdown::Kind::out_of_order:
+        case Breakdown::Kind::no_smoothing_length:
+        case Breakdown::Kind::failed: break;
+    }
     return " (try a smaller --set physics.cfl)";
 }
 
@@ -81,7 +88,7 @@ namespace {
 // solver, 297-307 with HLLC. Rounded up: the estimate should not promise
 // a shorter run than it will be.
 double ns_per_particle_step(const Model& m) {
-    if (m.scheme == Scheme::gsph) return m.godunov.solver == RiemannSolver::exact ? 800.0 : 300.0;
+    if (m.godunov_sph()) return m.godunov.solver == RiemannSolver::exact ? 800.0 : 300.0;
     return 150.0 * std::max(1.0, m.h_over_dx / 1.5);
 }
 
@@ -107,7 +114,7 @@ RunEstimate estimate_run(const Scene& sc) {
     // velocity jump (0 where there is no shock).
     const auto step = [&](const Gas& gas, double rho, double c, double jump) {
         const double h = model.h_over_dx * (model.smoothing == Smoothing::fixed ? gas.dx : gas.m / rho);
-        const double v_sig = model.time_step == TimeStep::signal ? c + 2.0 * jump : c;
+        const double v_sig = model.signal_step() ? c + 2.0 * jump : c;
         if (v_sig > 0.0) dt = std::min(dt, model.cfl * h / v_sig);
     };
     for (const auto& gas : gases) step(gas, gas.state.rho, std::sqrt(g * pressure(gas.state) / gas.state.rho), 0.0);
@@ -142,7 +149,7 @@ std::pair<double, double> error_window(const Scene& sc, double t) {
 Run run_scene(const Scene& sc, const std::function<void(const Run&)>& at_output,
               const std::function<void(const Particles&, double)>& after_step) {
     Run run = run_leapfrog(make_particles(sc), sc.model, sc.outputs, at_output, after_step);
-    if (run.stopped) *run.stopped += remedy(*run.stopped, sc.model);
+    if (run.why_stopped) *run.stopped += remedy(*run.why_stopped, sc.model);
     return run;
 }
 

@@ -92,9 +92,11 @@ struct Pairs {
     }
 };
 
-inline bool interacting(const Array& x, const Array& h, Index i, Index j) {
+// Do particles i and j interact? Either reaches the other.
+inline bool interacting(const double* x, const double* h, Index i, Index j) {
     return std::abs(x[i] - x[j]) < kernel_support * std::max(h[i], h[j]);
 }
+inline bool interacting(const Array& x, const Array& h, Index i, Index j) { return interacting(x.data(), h.data(), i, j); }
 
 // The interacting pairs of the band `pairs` (found with these x and h), one
 // by one, in the band's order, into `list` (no allocation once sized).
@@ -104,8 +106,9 @@ void list_pairs(const Pairs& pairs, const Array& x, const Array& h, std::vector<
 // filled `pairs` (the density sum and the forces of a step share it).
 const std::vector<Pair>& pair_list(Pairs& pairs, const Array& x, const Array& h);
 
-// Throws std::runtime_error naming the first out-of-order particle when x is
-// not sorted (particles that overtook each other: the flow broke down).
+// Throws BrokeDown (a std::runtime_error, sph/breakdown.hpp) naming the
+// first out-of-order particle when x is not sorted (particles that
+// overtook each other: the flow broke down).
 // threads: as for the step (sph/parallel.hpp); the pairs do not depend on them.
 Pairs find_pairs(const Array& x, const Array& h, int threads = 1);
 
