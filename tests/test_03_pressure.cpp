@@ -26,6 +26,7 @@
 #include "sph/integrate.hpp"
 #include "sph/leapfrog.hpp"
 #include "sph/model.hpp"
+#include "sph/model_names.hpp"
 #include "sph/particles.hpp"
 #include "sph/riemann.hpp"
 #include "sph/viscosity.hpp"
@@ -589,6 +590,28 @@ TEST_CASE("every field of Model, switched on one at a time from the worksheet's 
         if (enums.count(name)) CHECK(values == enums.at(name));
     }
     MESSAGE("largest difference, as a fraction of its tolerance: forces " << worst_forces << ", runs " << worst_run);
+}
+
+TEST_CASE("every enumerator of Model has a name of its own (sph/model_names.hpp)") {
+    // Guards the project: the names a scene file chooses by and messages
+    // print. The switches above name every enumerator (an added one stops
+    // this file compiling until it is named there); one without a name in
+    // model_names.hpp, or two with the same, fail here.
+    for_each_field(sph::Model{}, [&](const char* field, const auto& value) {
+        using T = std::decay_t<decltype(value)>;
+        if constexpr (std::is_enum_v<T>) {
+            CAPTURE(field);
+            std::set<std::string> seen;
+            for (int k = 0; k < 64; ++k)
+                if (named(T(k))) {
+                    CAPTURE(k);
+                    const std::string n = sph::name(T(k));
+                    CHECK(n != "?");
+                    CHECK(seen.insert(n).second);
+                }
+            CHECK(seen.size() == sph::names(T{}).size());
+        }
+    });
 }
 
 TEST_CASE("figures match the committed expected figures") {
