@@ -181,9 +181,9 @@ void read_physics_key(const Source& s, const PhysicsKey& k, Model& m) {
     switch (k.type) {
         case PhysicsKey::Type::number: {
             // h_over_dx: its range depends on the smoothing, read before it.
-            const std::string note = k.key != "h_over_dx"                ? ""
-                                     : m.smoothing == Smoothing::fixed ? "with smoothing = \"fixed\""
-                                                                       : "where h follows rho (every other smoothing)";
+            const std::string note = k.key != "h_over_dx" ? ""
+                                     : m.h_follows_rho()   ? "where h follows rho (every other smoothing)"
+                                                           : "with smoothing = \"fixed\"";
             k.set(m, ranged(s, key, number(s, key, k.get(m)), note));
             return;
         }

@@ -113,7 +113,7 @@ RunEstimate estimate_run(const Scene& sc) {
     // The step one gas allows at density rho and sound speed c, behind a
     // velocity jump (0 where there is no shock).
     const auto step = [&](const Gas& gas, double rho, double c, double jump) {
-        const double h = model.h_over_dx * (model.smoothing == Smoothing::fixed ? gas.dx : gas.m / rho);
+        const double h = model.h_over_dx * (model.h_follows_rho() ? gas.m / rho : gas.dx);
         const double v_sig = model.signal_step() ? c + 2.0 * jump : c;
         if (v_sig > 0.0) dt = std::min(dt, model.cfl * h / v_sig);
     };

@@ -136,6 +136,7 @@ struct Model {
     bool godunov_sph() const { return scheme == Scheme::gsph; }            // lesson 10
     bool signal_step() const { return time_step == TimeStep::signal; }     // the hard cases' step, not eq. (4)
     bool trapezoid() const { return energy_update == EnergyUpdate::trapezoid; }
+    bool h_follows_rho() const { return smoothing != Smoothing::fixed; }   // h = h_over_dx m/rho, not h_over_dx dx
 
     // Does lesson 03-05's pair loop (sph/forces.cpp's fast worksheet loop)
     // compute this model's forces? It knows one h or two, the viscosity and
