@@ -13,7 +13,6 @@ namespace {
 
 using Type = PhysicsKey::Type;
 
-// A choice's get and set: the enum as its integer value.
 // A choice's names and values (sph/model_names.hpp).
 template <class E>
 std::vector<std::pair<std::string, int>> choices_of() {
@@ -22,6 +21,7 @@ std::vector<std::pair<std::string, int>> choices_of() {
     return out;
 }
 
+// A choice's get and set: the enum as its integer value.
 template <class E, E Model::*field>
 double get_enum(const Model& m) { return double(int(m.*field)); }
 template <class E, E Model::*field>
@@ -156,18 +156,31 @@ std::string toml_value(const PhysicsKey& k, const Model& m) {
     return "";
 }
 
+// "KEY = VALUE" for every key of m's scheme, in the table's order.
+std::vector<std::string> key_lines(const Model& m) {
+    std::vector<std::string> lines;
+    for (const auto& k : table())
+        if (of_scheme(k, m.scheme)) lines.push_back(k.key + " = " + toml_value(k, m));
+    return lines;
+}
+
 std::string model_toml(const Model& m) {
     std::string s = "gamma = " + toml_float(m.gamma) + "\nboundary = " + quoted(name(m.boundary)) + "\n\n[physics]\n";
-    for (const auto& k : table())
-        if (of_scheme(k, m.scheme)) s += k.key + " = " + toml_value(k, m) + "\n";
+    for (const auto& line : key_lines(m)) s += line + "\n";
     return s;
 }
 
 std::string model_line(const Model& m) {
     std::string s = "gamma = " + toml_float(m.gamma) + ", boundary = " + quoted(name(m.boundary));
-    for (const auto& k : table())
-        if (of_scheme(k, m.scheme)) s += ", " + k.key + " = " + toml_value(k, m);
+    for (const auto& line : key_lines(m)) s += ", " + line;
     return s;
+}
+
+std::string integer_choices_text(const PhysicsKey& k) {
+    std::string text;
+    for (std::size_t i = 0; i < k.choices.size(); ++i)
+        text += (i == 0 ? "" : i + 1 == k.choices.size() ? " or " : ", ") + k.choices[i].first;
+    return text;
 }
 
 std::string physics_keys_markdown() {
@@ -178,8 +191,7 @@ std::string physics_keys_markdown() {
         switch (k.type) {
             case Type::number: takes = "a number in " + ranges(k.key); break;
             case Type::integer:
-                if (k.choices.empty()) takes = "an integer in " + ranges(k.key);
-                for (const auto& [name, v] : k.choices) takes += (takes.empty() ? "" : " or ") + name;
+                takes = k.choices.empty() ? "an integer in " + ranges(k.key) : integer_choices_text(k);
                 break;
             case Type::boolean: takes = "true or false"; break;
             case Type::choice:

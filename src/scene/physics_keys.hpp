@@ -43,6 +43,9 @@ const std::vector<PhysicsKey>& physics_keys();
 std::vector<std::string> physics_key_names();
 std::vector<std::string> physics_key_names(KeyScheme only);
 
+// An integer key's values where it takes only some: "1 or 2".
+std::string integer_choices_text(const PhysicsKey& k);
+
 // A key's value in m as TOML: 1.0, 3, true, "grad_h".
 std::string toml_value(const PhysicsKey& k, const Model& m);
 

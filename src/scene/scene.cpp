@@ -191,15 +191,10 @@ void read_physics_key(const Source& s, const PhysicsKey& k, Model& m) {
             const toml::node* n = s.get(key);
             if (!n) return;
             if (!k.choices.empty()) {   // one of a few values
-                std::vector<std::string> names;
-                for (const auto& [name, v] : k.choices) names.push_back(name);
-                std::string listed;
-                for (std::size_t i = 0; i < names.size(); ++i)
-                    listed += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
                 if (n->is_integer())
                     for (const auto& [name, v] : k.choices)
                         if (n->value<std::int64_t>().value() == v) return k.set(m, v);
-                s.fail(key, "expected " + listed);
+                s.fail(key, "expected " + integer_choices_text(k));
             }
             if (!n->is_integer()) s.fail(key, "expected an integer, got " + type_name(*n));
             const std::int64_t v = n->value<std::int64_t>().value();
@@ -217,8 +212,7 @@ void read_physics_key(const Source& s, const PhysicsKey& k, Model& m) {
             return;
         }
         case PhysicsKey::Type::choice: {
-            std::vector<std::pair<std::string, int>> options(k.choices.begin(), k.choices.end());
-            k.set(m, choice<int>(s, key, options, int(k.get(m))));
+            k.set(m, choice<int>(s, key, k.choices, int(k.get(m))));
             return;
         }
     }
