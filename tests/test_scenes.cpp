@@ -400,6 +400,15 @@ TEST_CASE("every named model, printed as TOML by model_toml, loads back as itsel
         sph::Model expected = model;
         expected.dt_min = sc.model.dt_min;
         check_same_model(sc.model, expected);
+        // Every key of the model's scheme is printed, a default one too (a
+        // key left out would load back as its default, which these models
+        // mostly hold), and none of the other scheme's.
+        for (const auto& k : sph::physics_keys()) {
+            CAPTURE(k.key);
+            const bool of_scheme = k.scheme == sph::KeyScheme::both ||
+                                   (k.scheme == sph::KeyScheme::gsph) == (model.scheme == sph::Scheme::gsph);
+            CHECK((lines.find("\n" + k.key + " = " + sph::toml_value(k, model) + "\n") != std::string::npos) == of_scheme);
+        }
     }
 }
 
