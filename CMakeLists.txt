@@ -120,6 +120,64 @@ set(SPH_FIGURES_DIR ${CMAKE_SOURCE_DIR}/figures)
 set(SPH_OUTPUT_DIR ${CMAKE_BINARY_DIR}/figures)
 set(SPH_BENCH_DIR ${CMAKE_BINARY_DIR}/bench)
 
+# Floating-point operations never trap in the solver, and saying so lets the
+# compiler vectorise the pair loops' max(0, 2 - q) (it changes no result:
+# rounding and NaN and infinity handling stay IEEE).
+set(SPH_SOLVER_FLAGS -fno-trapping-math)
+# Precompiled headers: Eigen's, which every file that links the solver reads
+# through src/sph/particles.hpp, take about 2 s of a typical file's 3 to 4 s
+# to compile, in each of the build's 200-odd files. They are compiled once
+# per set of flags that they depend on, by a target of their own, into a
+# precompiled header that every target linking the solver reuses
+# (sph_precompiled(target) below). GCC checks that the flags agree
+# (-Winvalid-pch, which CMake turns on) but not all of them: a header
+# compiled without the solver's -fno-trapping-math made GCC 12 crash on a file
+# compiled with it, so the solver's libraries have a header of their own
+# (sph_precompiled(target solver)); -O1 and -O3 share one, as GCC allows.
+# The header holds system headers only, so the layers' rule (which of our
+# headers a file may include) is unchanged.
+# (GCC 12.0 to 12.2 does not carry a #pragma GCC diagnostic into a
+# precompiled header, so particles.hpp cannot silence the false warning of
+# GCC bug 105593 in its AVX-512 intrinsics there; with AVX-512 on, the
+# targets that use it are built with -Wno-maybe-uninitialized. Configure with
+# -DSPH_PRECOMPILED_HEADERS=OFF to keep that warning, at the old build time.)
+option(SPH_PRECOMPILED_HEADERS "Compile Eigen's headers once and reuse them in every target that links the solver" ON)
+if(SPH_PRECOMPILED_HEADERS)
+  set(SPH_PRECOMPILED_FLAGS "")
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+     AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 12.3)
+    include(CheckCXXSourceCompiles)
+    get_directory_property(options COMPILE_OPTIONS)
+    string(REPLACE ";" " " CMAKE_REQUIRED_FLAGS "${options}")
+    check_cxx_source_compiles("#ifndef __AVX512F__\n#error no AVX-512\n#endif\nint main() {}" SPH_HAS_AVX512)
+    if(SPH_HAS_AVX512)
+      set(SPH_PRECOMPILED_FLAGS -Wno-maybe-uninitialized)
+    endif()
+  endif()
+  set(source ${CMAKE_BINARY_DIR}/precompiled/precompiled.cpp)
+  file(WRITE ${source}.new "// The target that owns a precompiled header (CMakeLists.txt).\n")
+  file(COPY_FILE ${source}.new ${source} ONLY_IF_DIFFERENT)
+  foreach(host sph_precompiled sph_precompiled_solver)
+    add_library(${host} OBJECT ${source})
+    target_link_libraries(${host} PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX)
+    target_precompile_headers(${host} PRIVATE ${CMAKE_SOURCE_DIR}/src/sph/precompiled.hpp)
+    target_compile_options(${host} PRIVATE ${SPH_PRECOMPILED_FLAGS})
+  endforeach()
+  target_compile_options(sph_precompiled_solver PRIVATE ${SPH_SOLVER_FLAGS})
+endif()
+# sph_precompiled(target [solver]): the target reuses the precompiled header
+# (the solver's, for a copy of the solver library).
+function(sph_precompiled target)
+  if(SPH_PRECOMPILED_HEADERS)
+    set(host sph_precompiled)
+    if(ARGN STREQUAL "solver")
+      set(host sph_precompiled_solver)
+    endif()
+    target_precompile_headers(${target} REUSE_FROM ${host})
+    target_compile_options(${target} PRIVATE ${SPH_PRECOMPILED_FLAGS})
+  endif()
+endfunction()
+
 set(SPH_SOLVER_SOURCES
   src/sph/breakdown.cpp
   src/sph/density.cpp
@@ -143,10 +201,8 @@ function(sph_solver_library target)
   list(TRANSFORM SPH_SOLVER_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/ OUTPUT_VARIABLE sources)
   add_library(${target} ${sources})
   sph_layer(${target} sph)
-  # Floating-point operations never trap here, and saying so lets the compiler
-  # vectorise the pair loops' max(0, 2 - q) (it changes no result: rounding and
-  # NaN and infinity handling stay IEEE).
-  target_compile_options(${target} PRIVATE -fno-trapping-math)
+  sph_precompiled(${target} solver)
+  target_compile_options(${target} PRIVATE ${SPH_SOLVER_FLAGS})
   target_link_libraries(${target} PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 endfunction()
 sph_solver_library(sph_solver)
@@ -156,6 +212,7 @@ sph_layer(sph_io io)
 
 add_library(sph_scene src/scene/scene.cpp src/scene/scene_source.cpp src/scene/nesting.cpp src/scene/limits.cpp src/scene/physics_keys.cpp src/scene/scene_run.cpp src/scene/measures.cpp)
 sph_layer(sph_scene scene)
+sph_precompiled(sph_scene)
 target_compile_definitions(sph_scene PRIVATE SPH_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
 target_link_libraries(sph_scene PUBLIC sph_solver sph_io PRIVATE tomlplusplus::tomlplusplus)
 
@@ -193,6 +250,7 @@ target_compile_definitions(sph_lesson_main PRIVATE SPH_OUTPUT_DIR="${SPH_OUTPUT_
 function(sph_course_library target solver)
   add_library(${target} ${CMAKE_SOURCE_DIR}/src/course/figures.cpp)
   sph_layer(${target} course)
+  sph_precompiled(${target})
   target_link_libraries(${target} PUBLIC ${solver} sph_plot sph_io)
 endfunction()
 sph_course_library(sph_course sph_solver)
@@ -202,6 +260,7 @@ sph_course_library(sph_course sph_solver)
 add_library(sph_cli src/cli/sph_main.cpp src/cli/run.cpp src/cli/paths.cpp src/cli/reference.cpp src/cli/panels.cpp
   src/cli/compare.cpp src/cli/bench.cpp src/cli/report.cpp)
 target_include_directories(sph_cli PUBLIC src/cli)
+sph_precompiled(sph_cli)
 target_link_libraries(sph_cli PUBLIC sph_scene sph_course PRIVATE CLI11::CLI11)
 target_compile_definitions(sph_cli PRIVATE SPH_BENCH_DIR="${SPH_BENCH_DIR}")
 add_executable(sph_command src/cli/main.cpp)
@@ -281,6 +340,7 @@ endforeach()
 # compiled against a solver (the real one, or a perturbed copy).
 function(sph_functions target number solver)
   add_library(${target} OBJECT ${ARGN})
+  sph_precompiled(${target})
   target_link_libraries(${target} PUBLIC sph_lesson${number}_headers ${solver})
 endfunction()
 set(SPH_FUNCTIONS "")   # the lessons' own, one object library each, in lesson order
@@ -293,6 +353,7 @@ endforeach()
 # they link; it calls only those whose option the lesson's model switches on.
 function(sph_plain_steps target solver)
   add_library(${target} OBJECT ${CMAKE_SOURCE_DIR}/src/course/plain_steps.cpp)
+  sph_precompiled(${target})
   target_include_directories(${target} PUBLIC ${SPH_INCLUDE_ROOTS}/course)
   list(GET SPH_LESSON_NUMBERS -1 last)
   target_link_libraries(${target} PUBLIC sph_lesson${last}_headers ${solver})
@@ -313,6 +374,7 @@ sph_plain_steps(sph_plain_steps sph_solver)
 function(sph_lesson target dir solver course plain)
   set(functions ${ARGN})
   add_library(${target}_main OBJECT ${CMAKE_SOURCE_DIR}/lessons/${dir}/main.cpp)
+  sph_precompiled(${target}_main)
   if(dir MATCHES "^01_")
     target_link_libraries(${target}_main PUBLIC sph_lesson_main ${solver} sph_plot PRIVATE sph_lesson01_headers)
   elseif(dir MATCHES "^02_")
