@@ -84,7 +84,9 @@ foreach(source IN LISTS other_sources)
   target_link_libraries(test_${topic} PRIVATE test_${topic}_objects)
   if(topic STREQUAL "fuzz")
     # It runs the command in forked children of one process; with every
-    # symbol bound at start-up, they need not each look up the same ones.
+    # symbol bound at start-up, they need not each look up the same ones:
+    # the program's (-z now) and, through LD_BIND_NOW in its ctest
+    # environment below, every library's (a tenth of the test's time).
     target_link_libraries(test_${topic}_objects PUBLIC sph_cli)
     target_link_options(test_${topic} PRIVATE -Wl,-z,now)
     target_compile_definitions(test_${topic}_objects PRIVATE SPH_FUZZ_DEFAULT_CASES=${SPH_FUZZ_CASES}
@@ -99,9 +101,16 @@ foreach(source IN LISTS other_sources)
   add_dependencies(test_${topic} sph_command)
   target_compile_definitions(test_${topic}_objects PRIVATE SPH_COMMAND="$<TARGET_FILE:sph_command>"
     SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  set(fuzz_properties "")
+  if(topic STREQUAL "fuzz")
+    # The longest test by far, on one core while the rest share the other:
+    # started first (ctest starts the costliest first), it ends with them
+    # instead of running alone at the end.
+    set(fuzz_properties ENVIRONMENT_MODIFICATION LD_BIND_NOW=set:1 COST 1000)
+  endif()
   doctest_discover_tests(test_${topic}
     TEST_PREFIX "${topic}: "
-    PROPERTIES LABELS ${topic} ENVIRONMENT "SPH_EXPECT_BACKEND=${SPH_RENDERER}"
+    PROPERTIES LABELS ${topic} ENVIRONMENT "SPH_EXPECT_BACKEND=${SPH_RENDERER}" ${fuzz_properties}
       FAIL_REGULAR_EXPRESSION "${no_case_ran}" TIMEOUT 1200)
 endforeach()
 
