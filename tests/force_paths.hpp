@@ -24,7 +24,8 @@ inline std::string describe(const Model& m, Layout layout) {
       << ", alpha = " << m.viscosity.alpha << ", beta = " << m.viscosity.beta
       << ", viscosity_switch = " << (m.viscosity_switch.on ? "on" : "off") << ", conductivity = " << m.conductivity.alpha_u;
     if (m.scheme == Scheme::gsph)
-        s << ", scheme = gsph, riemann = " << name(m.godunov.solver) << ", order = " << m.godunov.order;
+        s << ", scheme = gsph, riemann = " << name(m.godunov.solver) << ", order = " << m.godunov.order
+          << ", sph_in_rarefactions = " << (m.godunov.sph_in_rarefactions ? "true" : "false");
     return s.str();
 }
 

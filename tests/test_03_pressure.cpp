@@ -447,14 +447,15 @@ void for_each_field(const sph::Model& m, F f) {
     const auto& [alpha, beta, eta2_over_h2] = viscosity;
     const auto& [alpha_u] = conductivity;
     const auto& [on, alpha_min, sigma] = viscosity_switch;
-    const auto& [solver, order] = godunov;
+    const auto& [solver, order, sph_in_rarefactions] = godunov;
     SPH_FIELD_("", h_over_dx), SPH_FIELD_("", boundary), SPH_FIELD_("", gamma), SPH_FIELD_("viscosity.", alpha),
         SPH_FIELD_("viscosity.", beta), SPH_FIELD_("viscosity.", eta2_over_h2), SPH_FIELD_("", time_step),
         SPH_FIELD_("", cfl), SPH_FIELD_("", energy_update), SPH_FIELD_("", energy), SPH_FIELD_("", smoothing),
         SPH_FIELD_("conductivity.", alpha_u), SPH_FIELD_("viscosity_switch.", on),
         SPH_FIELD_("viscosity_switch.", alpha_min), SPH_FIELD_("viscosity_switch.", sigma), SPH_FIELD_("", kernel),
         SPH_FIELD_("", scheme), SPH_FIELD_("godunov.", solver), SPH_FIELD_("godunov.", order),
-        SPH_FIELD_("", max_steps), SPH_FIELD_("", dt_min), SPH_FIELD_("", threads);
+        SPH_FIELD_("godunov.", sph_in_rarefactions), SPH_FIELD_("", max_steps), SPH_FIELD_("", dt_min),
+        SPH_FIELD_("", threads);
 }
 #undef SPH_FIELD_
 
@@ -522,6 +523,8 @@ std::vector<Option> every_option() {
         {"Godunov SPH, HLLC", [](Model& m) { m.godunov.solver = RiemannSolver::hllc; }, gsph},
         {"Godunov SPH, two rarefactions", [](Model& m) { m.godunov.solver = RiemannSolver::two_rarefaction; }, gsph},
         {"Godunov SPH, first order", [](Model& m) { m.godunov.order = 1; }, gsph},
+        {"Godunov SPH, lesson 06's pair in two rarefactions",
+         [](Model& m) { m.godunov.sph_in_rarefactions = true; }, gsph},
         {"a step limit of 3", [](Model& m) { m.max_steps = 3; }},
         {"a floor under the time step above it", [](Model& m) { m.dt_min = 0.01; }},
         {"two threads", [](Model& m) { m.threads = 2; }},

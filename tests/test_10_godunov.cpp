@@ -37,21 +37,23 @@ const sph::RiemannSolver solvers[3] = {sph::RiemannSolver::exact, sph::RiemannSo
                                         sph::RiemannSolver::two_rarefaction};
 
 // Every Godunov model the tests compare: each solver, each order, each way of
-// finding h, both kernels.
+// finding h, both kernels, with and without lesson 06's pair in two
+// rarefactions.
 std::vector<sph::Model> every_godunov_model(sph::Boundary boundary) {
     std::vector<sph::Model> models;
     for (const auto smoothing : {sph::Smoothing::fixed, sph::Smoothing::adaptive, sph::Smoothing::grad_h})
         for (const auto kernel : {sph::Kernel::m4, sph::Kernel::wendland_c2})
             for (const auto solver : solvers)
-                for (const int order : {1, 2}) {
-                    sph::Model m = sph::godunov_model();
-                    m.boundary = boundary;
-                    m.smoothing = smoothing;
-                    m.kernel = kernel;
-                    m.h_over_dx = kernel == sph::Kernel::m4 ? 1.5 : 3.0;
-                    m.godunov = {.solver = solver, .order = order};
-                    models.push_back(m);
-                }
+                for (const int order : {1, 2})
+                    for (const bool sph_in_rarefactions : {false, true}) {
+                        sph::Model m = sph::godunov_model();
+                        m.boundary = boundary;
+                        m.smoothing = smoothing;
+                        m.kernel = kernel;
+                        m.h_over_dx = kernel == sph::Kernel::m4 ? 1.5 : 3.0;
+                        m.godunov = {.solver = solver, .order = order, .sph_in_rarefactions = sph_in_rarefactions};
+                        models.push_back(m);
+                    }
     return models;
 }
 
@@ -141,8 +143,11 @@ TEST_CASE("(8), (12) Godunov form: the fast path equals the lesson's plain sums,
     // together by sph::plain_forces), summed in another order: 1e-12 of the
     // largest value (a pair's P* moves by round-off when its slopes do, and
     // the exact solver's Newton iteration may then stop one step apart,
-    // both far below 1e-12 once it has converged).
-    double worst = 0.0;
+    // both far below 1e-12 once it has converged). With sph_in_rarefactions
+    // the disturbed state has pairs of both kinds: the option must move a,
+    // by 1e-2 of its largest value or more (it moves it by 3.7e-2 to 8.3e-2
+    // here), or this would not test its branch.
+    double worst = 0.0, least_moved = 1e300, most_moved = 0.0;
     for (const sph::Model& model : every_godunov_model(sph::Boundary::fixed)) {
         CAPTURE(describe(model));
         const auto paths = sph::test::run_both_force_paths(disturbed(model), model);
@@ -150,7 +155,17 @@ TEST_CASE("(8), (12) Godunov form: the fast path equals the lesson's plain sums,
         REQUIRE(paths.da <= 1e-12);
         REQUIRE(paths.de <= 1e-12);
         worst = std::max({worst, paths.da, paths.de});
+        if (model.godunov.sph_in_rarefactions) {
+            sph::Model without = model;
+            without.godunov.sph_in_rarefactions = false;
+            const auto other = sph::test::run_both_force_paths(disturbed(without), without);
+            const double moved = largest(paths.plain.a - other.plain.a) / largest(other.plain.a);
+            CHECK(moved >= 1e-2);
+            least_moved = std::min(least_moved, moved);
+            most_moved = std::max(most_moved, moved);
+        }
     }
+    MESSAGE("sph_in_rarefactions moves a by " << least_moved << " to " << most_moved << " of its largest value");
     MESSAGE("largest difference between the fast path and the lesson's sums: " << worst << " of the largest value");
 }
 

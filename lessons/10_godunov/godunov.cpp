@@ -12,6 +12,7 @@
 // at a shock the limiter keeps the jump, and the dissipation that makes it.
 #include "lessons/10_godunov/godunov.hpp"
 
+#include <algorithm>
 #include <array>
 
 #include "lessons/01_kernel/not_written.hpp"
@@ -63,6 +64,16 @@ void add_godunov_pair_forces(Particles& p, const Array& v_n, Index i, Index j, d
     p.a[j] += p.m[i] * F_ij;                          // (8), G_ji = -G_ij
     p.deps[i] += p.m[j] * F_ij * (v_n[i] - star.u);   // (12), Godunov form
     p.deps[j] += p.m[i] * F_ij * (star.u - v_n[j]);   // (12), from j's side
+    // END SOLUTION
+}
+
+void add_godunov_pair_forces_sph_in_rarefactions(Particles& p, const Array& v_n, Index i, Index j, double dW_i,
+                                                 double dW_j, const Star& star) {
+    // BEGIN SOLUTION: add_godunov_pair_forces_sph_in_rarefactions, lesson 06's pair where P* is below both P
+    const bool two_rarefactions = star.p < std::min(p.P[i], p.P[j]);   // P* below both particles' own P
+    if (!two_rarefactions) return add_godunov_pair_forces(p, v_n, i, j, dW_i, dW_j, star);   // (8), (12), Godunov form
+    const double v_ij = v_n[i] - v_n[j];
+    add_grad_h_pair_forces(p, i, j, v_ij, dW_i, dW_j, 0.0, EnergyEquation::pdv);   // (8), (12), each its own P
     // END SOLUTION
 }
 

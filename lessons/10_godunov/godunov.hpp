@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lessons/01_kernel/kernel.hpp"
+#include "lessons/06_adaptive_h/smoothing_length.hpp"
 #include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
 #include "sph/riemann_solvers.hpp"
@@ -34,5 +35,15 @@ void limited_slopes(const Particles& p, const std::vector<Pair>& pairs, const Ar
 // with the velocities v_n.
 void add_godunov_pair_forces(Particles& p, const Array& v_n, Index i, Index j, double dW_i, double dW_j,
                              const Star& star);
+
+// The same pair with the model's godunov.sph_in_rarefactions: where its
+// Riemann problem is two rarefactions that leave P* below both particles'
+// pressures, P* < min(P_i, P_j), lesson 06's pair with no viscosity and the
+// P dV energy (add_grad_h_pair_forces: each particle its own P, and its own
+// P dV work) in place of P*; elsewhere add_godunov_pair_forces. Doing an
+// expanding pair's work at P* < P is a free expansion, which heats the gas
+// where the flow should stay isentropic (lesson 10's section "Near vacuum").
+void add_godunov_pair_forces_sph_in_rarefactions(Particles& p, const Array& v_n, Index i, Index j, double dW_i,
+                                                 double dW_j, const Star& star);
 
 }  // namespace sph::plain

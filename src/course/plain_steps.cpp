@@ -33,7 +33,9 @@ KernelFunctions kernel_of(const Model& model) {
 }
 
 // Lesson 10: each pair's Riemann problem in place of its pressures and
-// viscosity, with the divergence of lesson 08 (for a figure or a switch).
+// viscosity (or, with sph_in_rarefactions, lesson 06's pair where it is two
+// rarefactions below both pressures), with the divergence of lesson 08 (for
+// a figure or a switch).
 void godunov_forces(Particles& p, const Model& model, const std::vector<Pair>& pairs, const Array& v_n) {
     const plain::KernelFunction dW = kernel_of(model).dW;
     const bool own_h = model.grad_h(), second = model.godunov.order == 2;
@@ -45,7 +47,10 @@ void godunov_forces(Particles& p, const Model& model, const std::vector<Pair>& p
         const Side left{p.x[i], p.rho[i], v_n[i], p.P[i], second ? s.rho[i] : 0.0, second ? s.v[i] : 0.0, second ? s.P[i] : 0.0};
         const Side right{p.x[j], p.rho[j], v_n[j], p.P[j], second ? s.rho[j] : 0.0, second ? s.v[j] : 0.0, second ? s.P[j] : 0.0};
         const Star star = pair_star(model.godunov, model.gamma, left, right);   // P*_ij, v*_ij
-        plain::add_godunov_pair_forces(p, v_n, i, j, dW_i, dW_j, star);
+        if (model.godunov.sph_in_rarefactions)
+            plain::add_godunov_pair_forces_sph_in_rarefactions(p, v_n, i, j, dW_i, dW_j, star);
+        else
+            plain::add_godunov_pair_forces(p, v_n, i, j, dW_i, dW_j, star);
         plain::add_pair_divergence(p, i, j, v_n[i] - v_n[j], dW_i, dW_j);
     }
     plain::finish_divergence(p);

@@ -1,5 +1,6 @@
 #include "sph/godunov.hpp"
 
+#include <algorithm>
 #include <array>
 
 #include "sph/kernels.hpp"
@@ -77,7 +78,8 @@ void finish_slopes(const SlopeSums& s) {
 }
 
 // What the pair (i, j), i left of j, does to both: (8) and (12) in their
-// Godunov form (sph/godunov.hpp).
+// Godunov form (sph/godunov.hpp), or with godunov.sph_in_rarefactions, where
+// the pair's Riemann problem leaves P* below both pressures, in lesson 06's.
 template <class K>
 void add_pair_forces(Particles& p, const Model& model, const Array& v, const SlopeSums& s, bool grad_h, Index i,
                      Index j) {
@@ -87,13 +89,25 @@ void add_pair_forces(Particles& p, const Model& model, const Array& v, const Slo
     const Side left{p.x[i], p.rho[i], v[i], p.P[i], slope[0][i], slope[1][i], slope[2][i]};
     const Side right{p.x[j], p.rho[j], v[j], p.P[j], slope[0][j], slope[1][j], slope[2][j]};
     const Star star = pair_star(model.godunov, model.gamma, left, right);   // P*_ij, v*_ij
-    const double G_ij = dW_i / (p.Omega[i] * p.rho[i] * p.rho[i]) + dW_j / (p.Omega[j] * p.rho[j] * p.rho[j]);
-    const double F_ij = star.p * G_ij;
-    p.a[i] -= p.m[j] * F_ij;                          // (8), Godunov form
-    p.a[j] += p.m[i] * F_ij;                          // (8), G_ji = -G_ij
-    p.deps[i] += p.m[j] * F_ij * (v[i] - star.u);     // (12), Godunov form
-    p.deps[j] += p.m[i] * F_ij * (star.u - v[j]);     // (12), from j's side
-    const double v_ij = v[i] - v[j];                  // lesson 08's divergence, for a figure or a switch
+    const double g_i = dW_i / (p.Omega[i] * p.rho[i] * p.rho[i]), g_j = dW_j / (p.Omega[j] * p.rho[j] * p.rho[j]);
+    const double v_ij = v[i] - v[j];
+    if (model.godunov.sph_in_rarefactions && star.p < std::min(p.P[i], p.P[j])) {
+        // Two rarefactions with P* below both pressures: lesson 06's pair
+        // with no viscosity, each particle its own P and its own P dV work
+        // (lessons/10_godunov/godunov.hpp says why).
+        const double G_i = p.P[i] * g_i, G_j = p.P[j] * g_j;
+        p.a[i] -= p.m[j] * (G_i + G_j);               // (8), grad-h form
+        p.a[j] += p.m[i] * (G_i + G_j);
+        p.deps[i] += p.m[j] * G_i * v_ij;             // (12), P dV form
+        p.deps[j] += p.m[i] * G_j * v_ij;
+    } else {
+        const double F_ij = star.p * (g_i + g_j);     // P*_ij G_ij
+        p.a[i] -= p.m[j] * F_ij;                      // (8), Godunov form
+        p.a[j] += p.m[i] * F_ij;                      // (8), G_ji = -G_ij
+        p.deps[i] += p.m[j] * F_ij * (v[i] - star.u); // (12), Godunov form
+        p.deps[j] += p.m[i] * F_ij * (star.u - v[j]); // (12), from j's side
+    }
+    // lesson 08's divergence, for a figure or a switch
     p.div_v[i] += p.m[j] * v_ij * dW_i;
     p.div_v[j] += p.m[i] * v_ij * dW_j;
 }

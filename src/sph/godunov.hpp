@@ -39,6 +39,15 @@
 // so that the value carried to the midpoint, q_i + s_i (x_j - x_i)/2, lies
 // between q_i and the mean of q_i and q_j: no new extrema, and no density or
 // pressure of the wrong sign.
+//
+// Near vacuum (Model::godunov.sph_in_rarefactions, off unless asked for).
+// Where a pair's Riemann problem is two rarefactions and leaves P* below
+// both particles' pressures, the pair's work done at P* is that of gas
+// expanding into a lower pressure than its own, a free expansion: it heats
+// the gas where the exact flow is isentropic (Toro's test 2: the centre's
+// eps 148 % high at N = 800). With the option such a pair takes lesson 06's
+// force and heat, each particle's own P and its own P dV work; it conserves
+// momentum and energy as the Godunov pair does.
 #pragma once
 
 #include <cmath>

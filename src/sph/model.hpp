@@ -91,6 +91,13 @@ struct Godunov {
     // 1: each particle's own state enters the pair's Riemann problem; 2: the
     // states reconstructed to the pair's midpoint with limited slopes.
     int order = 2;
+    // In a pair whose Riemann problem is two rarefactions, P* below both
+    // particles' pressures: true takes the pair's force and heat from each
+    // particle's own P (lesson 06's pair with no viscosity, each its own
+    // P dV work) in place of P*. At P* the work the pair does as it expands
+    // is a free expansion's, and near vacuum it heats the gas (lesson 10's
+    // section "Near vacuum"); both ways conserve momentum and energy.
+    bool sph_in_rarefactions = false;
     bool operator==(const Godunov&) const = default;
 };
 
