@@ -41,6 +41,11 @@ const std::vector<PhysicsKey>& table() {
     {"order", "godunov.order", Type::integer, KeyScheme::gsph, {{"1", 1}, {"2", 2}},
      "2: the states carried to the pair's midpoint with limited slopes; 1: each particle's own",
      [](const Model& m) { return double(m.godunov.order); }, [](Model& m, double v) { m.godunov.order = int(v); }},
+    {"sph_in_rarefactions", "godunov.sph_in_rarefactions", Type::boolean, KeyScheme::gsph, {},
+     "true: a pair whose Riemann problem is two rarefactions with P* below both particles' P takes lesson 06's "
+     "force and heat (each its own P) in place of P*, which heats gas expanding towards vacuum",
+     [](const Model& m) { return m.godunov.sph_in_rarefactions ? 1.0 : 0.0; },
+     [](Model& m, double v) { m.godunov.sph_in_rarefactions = v != 0.0; }},
     {"alpha", "viscosity.alpha", Type::number, KeyScheme::sph, {}, "Monaghan's viscosity, its linear term (lesson 04)",
      [](const Model& m) { return m.viscosity.alpha; }, [](Model& m, double v) { m.viscosity.alpha = v; }},
     {"beta", "viscosity.beta", Type::number, KeyScheme::sph, {}, "... and its quadratic term",
