@@ -166,6 +166,40 @@ TEST_CASE("leblanc with physics.scheme = \"gsph\" and nothing else") {   // 2.65
     check_contract(o);
     check_bounds(o, {.L1 = 0.0332, .shock = 0.0582});
 }
+// Guards the project, not a learner's code: Godunov SPH's option
+// godunov.sph_in_rarefactions (lesson 10's section "Near vacuum") on the tube
+// it is for. Without it each pair of the emptying centre does its work at
+// the Riemann pressure P*, below both its particles' pressures, and the
+// centre's eps comes out far above the exact value; with it those pairs take
+// lesson 06's force and heat and the centre stays near the exact value.
+sph::Measures near_vacuum_gsph(bool sph_in_rarefactions) {
+    sph::SceneOverrides over;
+    over.n = small_n;
+    over.set = {"physics={scheme=\"gsph\"}", std::string("physics.sph_in_rarefactions=") +
+                                                 (sph_in_rarefactions ? "true" : "false")};
+    Outcome o{sph::load_scene("near_vacuum", over), {}, NAN};
+    o.run = sph::run_scene(o.scene);
+    check_contract(o);
+    const auto exact = sph::exact_solution(o.scene);
+    REQUIRE(exact.has_value());
+    return sph::measure(o.scene, o.run, *exact);
+}
+// Measured at n = 200 (the suite's N, where it already shows): eps at the
+// centre +218.7 % without the option and +4.44 % with it; L1 7.38e-3 and
+// 6.83e-3. Bounds as the presets' above, the measured value and 25 % of it:
+// with the option |eps - eps*| / eps* under 5.55 % and L1 under 8.54e-3;
+// without it eps above the exact value by more than 164 %, so that the run
+// still shows what the option is for (were the scheme to stop heating here
+// by itself, this case would have to say why).
+TEST_CASE("near_vacuum with physics.scheme = \"gsph\": sph_in_rarefactions keeps the centre's eps near the exact value") {
+    const sph::Measures off = near_vacuum_gsph(false), on = near_vacuum_gsph(true);
+    MESSAGE("near_vacuum, gsph, n = 200: eps at the centre " << 100 * off.eps_overshoot << " % without, "
+            << 100 * on.eps_overshoot << " % with sph_in_rarefactions; L1 " << off.L1_window << " and "
+            << on.L1_window);
+    CHECK(std::abs(on.eps_overshoot) < 0.0555);
+    CHECK(on.L1_window < 8.54e-3);
+    CHECK(off.eps_overshoot > 1.64);
+}
 TEST_CASE("stationary_contact") {   // 1.41e-2, 7.78 %
     const auto o = run_preset("stationary_contact");
     check_contract(o);
