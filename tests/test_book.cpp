@@ -9,8 +9,9 @@
 // count, none). A command runs once for all of its quotes.
 //
 // Left out, for their cost (minutes each): the runs at N = 8000 and above
-// (lesson 09's and 10's convergence tables, the README's report), and the
-// numbers the book reads off a CSV (lesson 07's contact dip).
+// (lesson 09's and 10's convergence tables, the README's report, and the
+// report with sph_in_rarefactions that lesson 10's section "Near vacuum"
+// quotes), and the numbers the book reads off a CSV (lesson 07's contact dip).
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -333,6 +335,104 @@ TEST_CASE("hard cases: the book's table is the committed report's (sph report --
     CHECK(book.find("(68 s of runs on the machine that made the committed report)") != std::string::npos);
     CHECK(slurp(fs::path(SPH_SOURCE_DIR) / "figures" / "hard_cases.md").find("(68 s of runs on the machine") !=
           std::string::npos);
+}
+
+TEST_CASE("lesson 10: near vacuum without and with sph_in_rarefactions, from the runs, their CSVs and the report") {
+    // The book's commands for the option: sph run's L1(rho) on near_vacuum
+    // and Sod and on worksheet_godunov, and from near_vacuum's CSVs the eps
+    // of the particle nearest x = 0 against its exact eps (the report's
+    // measure of the centre). Of its table, the column without the option
+    // is the committed report's gsph rows (checked here against it, no
+    // run); the column with it comes from a report run, left out for its
+    // cost, as the README's report is.
+    const std::string book = slurp(fs::path(SPH_SOURCE_DIR) / "worksheet" / "10_godunov.md");
+    const auto squeeze = [](std::string t) { return std::regex_replace(t, std::regex(R"(\s+)"), " "); };
+    const std::string L1 = R"(L1\(rho\) = ([0-9.e-]+))";
+    const char* vacuum_context = "print L1(ρ) 5.354e-4 without it and 3.297e-4 with it";
+    const char* centre_context = "has ε +148.2 %\nand −1.7 % from its exact value";
+    const char* others_context = "first command below, the centre's ε is +149.6 %, +148.6 % and +163.7 %.";
+    const struct {
+        std::string physics, csv, L1, centre;   // no L1: the book quotes the centre alone
+        const char* context;
+    } runs[] = {{"physics={scheme=\"gsph\"}", "off.csv", "5.354e-4", "+148.2", centre_context},
+                {"physics={scheme=\"gsph\", sph_in_rarefactions=true}", "on.csv", "3.297e-4", "-1.7", centre_context},
+                {"physics={scheme=\"gsph\", cfl=0.1}", "cfl.csv", "", "+149.6", others_context},
+                {"physics={scheme=\"gsph\", energy_update=\"trapezoid\"}", "trapezoid.csv", "", "+148.6", others_context},
+                {"physics={scheme=\"gsph\", order=1}", "first.csv", "", "+163.7", others_context}};
+    for (const auto& r : runs) {
+        const std::string command = "sph run near_vacuum --set '" + r.physics + "' --csv " + r.csv;
+        if (r.L1.empty()) {
+            run(command + " --quiet");
+        } else {
+            CHECK_MESSAGE(book.find("build/bin/" + command + "\n") != std::string::npos,
+                          "the book no longer gives " << command);
+            check_quotes(command + " --quiet", {{"10_godunov.md", vacuum_context, r.L1, L1}});
+        }
+        std::istringstream csv(slurp(sph::test::work_dir() / r.csv));
+        std::string line;
+        std::getline(csv, line);
+        REQUIRE(line.rfind("x,rho,v,eps,P,h,m,rho_exact,v_exact,P_exact,eps_exact", 0) == 0);
+        double nearest = 1e300, centre = NAN;
+        while (std::getline(csv, line)) {
+            double x, rho, v, eps, P, h, m, rho_e, v_e, P_e, eps_e;
+            REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &x, &rho, &v, &eps, &P, &h,
+                                &m, &rho_e, &v_e, &P_e, &eps_e) == 11);
+            if (std::abs(x) < nearest) { nearest = std::abs(x); centre = 100 * (eps / eps_e - 1); }
+        }
+        INFO("the centre's eps: quoted " << r.centre << " %, the CSV gives " << centre << " %");
+        CHECK(squeeze(book).find(squeeze(r.context)) != std::string::npos);
+        CHECK(std::abs(centre - std::stod(r.centre)) <= half_unit(r.centre) * (1 + 1e-9));
+    }
+    const char* sod_context = "give L1(ρ) 9.739e-4 and 1.102e-3.";
+    for (const auto& [physics, number] : {std::pair<std::string, std::string>{"physics={scheme=\"gsph\"}", "9.739e-4"},
+                                          {"physics={scheme=\"gsph\", sph_in_rarefactions=true}", "1.102e-3"}}) {
+        const std::string command = "sph run sod --set '" + physics + "'";
+        CHECK_MESSAGE(book.find("build/bin/" + command + "\n") != std::string::npos, "the book no longer gives " << command);
+        check_quotes(command + " --quiet", {{"10_godunov.md", sod_context, number, L1}});
+    }
+    check_quotes("sph run worksheet_godunov --quiet --set physics.sph_in_rarefactions=true", {
+        {"10_godunov.md", "--set physics.sph_in_rarefactions=true`) gives 9.068e-4", "9.068e-4", L1},
+    });
+    CHECK(squeeze(book).find("`build/bin/sph run worksheet_godunov --set physics.sph_in_rarefactions=true`) gives "
+                             "9.068e-4") != std::string::npos);
+
+    // The table's column without the option: the committed report's gsph rows.
+    const auto report = table_rows(slurp(fs::path(SPH_SOURCE_DIR) / "figures" / "hard_cases.md"));
+    REQUIRE(!report.empty());
+    const auto& header = report.front();
+    const auto cell = [&](const std::string& preset, const std::string& column) {
+        const auto c = std::find(header.begin(), header.end(), column);
+        REQUIRE_MESSAGE(c != header.end(), "the report has no column " << column);
+        const auto row = std::find_if(report.begin(), report.end(), [&](const auto& r) {
+            return r.size() == header.size() && r[0] == preset && r[1] == "gsph";
+        });
+        REQUIRE_MESSAGE(row != report.end(), "the report has no gsph row of " << preset);
+        return (*row)[std::size_t(c - header.begin())];
+    };
+    const struct {
+        const char* row;        // the book's row, up to its first column of numbers
+        const char* preset;
+        std::vector<const char*> columns;
+    } rows[] = {
+        {"| near_vacuum (800): L1 / ε at centre | ", "near_vacuum", {"L1, middle 80 %", "eps at centre"}},
+        {"| leblanc (500): L1 / shock / ε behind it | ", "leblanc", {"L1, middle 80 %", "shock position", "eps behind shock"}},
+        {"| sod (800): L1 | ", "sod", {"L1, middle 80 %"}},
+        {"| worksheet_accurate's and worksheet_godunov's tube (1000): L1 | ", "worksheet_godunov", {"L1, middle 80 %"}},
+    };
+    for (const auto& r : rows) {
+        INFO("the book's row: " << r.row);
+        const auto at = book.find(r.row);
+        REQUIRE(at != std::string::npos);
+        const std::string rest = book.substr(at + std::strlen(r.row));
+        const auto quoted = numbers_in(rest.substr(0, rest.find(" | ")));
+        REQUIRE(quoted.size() == r.columns.size());
+        for (std::size_t k = 0; k < quoted.size(); ++k) {
+            const auto reported = numbers_in(cell(r.preset, r.columns[k]));
+            INFO("book: " << quoted[k] << ", report: " << (reported.empty() ? "" : reported.front()));
+            REQUIRE(reported.size() == 1);
+            CHECK(std::abs(std::stod(reported[0]) - std::stod(quoted[k])) <= half_unit(quoted[k]) * (1 + 1e-9));
+        }
+    }
 }
 
 TEST_CASE("README: the speed section quotes the committed report (sph bench --out figures)") {
