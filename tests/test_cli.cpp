@@ -240,8 +240,8 @@ TEST_CASE("sph physics: the whole model a scene runs with, as the keys that give
     // key of the other scheme is printed.
     const Result g = run_sph("physics sod --set 'physics={scheme=\"gsph\"}'");
     CHECK(g.status == 0);
-    for (const char* line : {"scheme = \"gsph\"\n", "riemann = \"exact\"\n", "order = 2\n", "smoothing = \"grad_h\"\n",
-                             "cfl = 0.25\n", "boundary = \"fixed\"\n"})
+    for (const char* line : {"scheme = \"gsph\"\n", "riemann = \"exact\"\n", "order = 2\n", "sph_in_rarefactions = false\n",
+                             "smoothing = \"grad_h\"\n", "cfl = 0.25\n", "boundary = \"fixed\"\n"})
         CHECK_MESSAGE(g.out.find(line) != std::string::npos, line);
     CHECK(g.out.find("alpha") == std::string::npos);
     const Result w = run_sph("physics worksheet_godunov");
