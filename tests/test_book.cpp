@@ -25,6 +25,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "commands.hpp"
@@ -395,6 +396,31 @@ TEST_CASE("lesson 10: near vacuum without and with sph_in_rarefactions, from the
     });
     CHECK(squeeze(book).find("`build/bin/sph run worksheet_godunov --set physics.sph_in_rarefactions=true`) gives "
                              "9.068e-4") != std::string::npos);
+
+    // LeBlanc at N = 800: L1 and steps as printed, and the least h of each CSV.
+    const char* leblanc_context = "give L1(ρ) 6.181e-4 in 11480 steps and 7.161e-4 in 18752: with the option";
+    const char* h_context = "h down to 1.45e-4 where without it no particle's\nh is below 1.69e-3";
+    CHECK(book.find(h_context) != std::string::npos);
+    for (const auto& [physics, csv_name, number, steps, least_h] :
+         {std::tuple<std::string, std::string, std::string, std::string, std::string>{
+              "physics={scheme=\"gsph\"}", "lb_off.csv", "6.181e-4", "11480", "1.69e-3"},
+          {"physics={scheme=\"gsph\", sph_in_rarefactions=true}", "lb_on.csv", "7.161e-4", "18752", "1.45e-4"}}) {
+        const std::string command = "sph run leblanc --n 800 --set '" + physics + "' --csv " + csv_name;
+        CHECK_MESSAGE(book.find("build/bin/" + command + "\n") != std::string::npos, "the book no longer gives " << command);
+        check_quotes(command + " --quiet", {{"10_godunov.md", leblanc_context, number, L1},
+                                            {"10_godunov.md", leblanc_context, steps, R"(, ([0-9]+) steps)"}});
+        std::istringstream csv(slurp(sph::test::work_dir() / csv_name));
+        std::string line;
+        std::getline(csv, line);
+        double h_min = 1e300;
+        while (std::getline(csv, line)) {
+            double x, rho, v, eps, P, h;
+            REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &x, &rho, &v, &eps, &P, &h) == 6);
+            h_min = std::min(h_min, h);
+        }
+        INFO("the least h: quoted " << least_h << ", the CSV gives " << h_min);
+        CHECK(std::abs(h_min - std::stod(least_h)) <= half_unit(least_h) * (1 + 1e-9));
+    }
 
     // The table's column without the option: the committed report's gsph rows.
     const auto report = table_rows(slurp(fs::path(SPH_SOURCE_DIR) / "figures" / "hard_cases.md"));
