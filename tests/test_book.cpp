@@ -18,7 +18,6 @@
 #include <cctype>
 #include <filesystem>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
@@ -239,15 +238,13 @@ TEST_CASE("lesson 10: the strong shock's density spike, from the run's CSV") {
     CHECK_MESSAGE(squeeze(book).find(squeeze("`build/bin/" + command + "`")) != std::string::npos,
                   "the book no longer gives the command");
     run(command);
-    std::istringstream csv(slurp(sph::test::work_dir() / "strong.csv"));
-    std::string line;
-    std::getline(csv, line);
-    REQUIRE(line.rfind("x,rho,v,eps,P,", 0) == 0);
+    const auto csv = sph::test::read_csv(sph::test::work_dir() / "strong.csv");
+    REQUIRE(csv.header.rfind("x,rho,v,eps,P,", 0) == 0);
     double peak_x = 0, peak_rho = 0, peak_P = 0, coldest = 1e300, sum_rho = 0, sum_eps = 0, sum_P = 0;
     int plateau = 0;
-    while (std::getline(csv, line)) {
-        double x, rho, v, eps, P;
-        REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf", &x, &rho, &v, &eps, &P) == 5);
+    for (const auto& row : csv.values) {
+        REQUIRE(row.size() >= 5);
+        const double x = row[0], rho = row[1], eps = row[3], P = row[4];
         if (rho > peak_rho) { peak_rho = rho; peak_x = x; peak_P = P; }
         if (std::abs(x - 0.2355) <= 0.003) coldest = std::min(coldest, eps);
         if (x >= 0.240 && x <= 0.245) { sum_rho += rho; sum_eps += eps; sum_P += P; ++plateau; }
@@ -369,16 +366,12 @@ TEST_CASE("lesson 10: near vacuum without and with sph_in_rarefactions, from the
                           "the book no longer gives " << command);
             check_quotes(command + " --quiet", {{"10_godunov.md", vacuum_context, r.L1, L1}});
         }
-        std::istringstream csv(slurp(sph::test::work_dir() / r.csv));
-        std::string line;
-        std::getline(csv, line);
-        REQUIRE(line.rfind("x,rho,v,eps,P,h,m,rho_exact,v_exact,P_exact,eps_exact", 0) == 0);
+        const auto csv = sph::test::read_csv(sph::test::work_dir() / r.csv);
+        REQUIRE(csv.header.rfind("x,rho,v,eps,P,h,m,rho_exact,v_exact,P_exact,eps_exact", 0) == 0);
         double nearest = 1e300, centre = NAN;
-        while (std::getline(csv, line)) {
-            double x, rho, v, eps, P, h, m, rho_e, v_e, P_e, eps_e;
-            REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &x, &rho, &v, &eps, &P, &h,
-                                &m, &rho_e, &v_e, &P_e, &eps_e) == 11);
-            if (std::abs(x) < nearest) { nearest = std::abs(x); centre = 100 * (eps / eps_e - 1); }
+        for (const auto& row : csv.values) {   // x, ..., eps (3), ..., eps_exact (10)
+            REQUIRE(row.size() >= 11);
+            if (std::abs(row[0]) < nearest) { nearest = std::abs(row[0]); centre = 100 * (row[3] / row[10] - 1); }
         }
         INFO("the centre's eps: quoted " << r.centre << " %, the CSV gives " << centre << " %");
         CHECK(squeeze(book).find(squeeze(r.context)) != std::string::npos);
@@ -409,14 +402,11 @@ TEST_CASE("lesson 10: near vacuum without and with sph_in_rarefactions, from the
         CHECK_MESSAGE(book.find("build/bin/" + command + "\n") != std::string::npos, "the book no longer gives " << command);
         check_quotes(command + " --quiet", {{"10_godunov.md", leblanc_context, number, L1},
                                             {"10_godunov.md", leblanc_context, steps, R"(, ([0-9]+) steps)"}});
-        std::istringstream csv(slurp(sph::test::work_dir() / csv_name));
-        std::string line;
-        std::getline(csv, line);
+        const auto csv = sph::test::read_csv(sph::test::work_dir() / csv_name);
         double h_min = 1e300;
-        while (std::getline(csv, line)) {
-            double x, rho, v, eps, P, h;
-            REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &x, &rho, &v, &eps, &P, &h) == 6);
-            h_min = std::min(h_min, h);
+        for (const auto& row : csv.values) {   // x, rho, v, eps, P, h, ...
+            REQUIRE(row.size() >= 6);
+            h_min = std::min(h_min, row[5]);
         }
         INFO("the least h: quoted " << least_h << ", the CSV gives " << h_min);
         CHECK(std::abs(h_min - std::stod(least_h)) <= half_unit(least_h) * (1 + 1e-9));

@@ -34,9 +34,11 @@ struct Outcome {
     double L1 = NAN;
 };
 
-Outcome run_preset(const std::string& name) {
+// A preset at n = 200, with the --set overrides given.
+Outcome run_preset(const std::string& name, const std::vector<std::string>& set = {}) {
     sph::SceneOverrides o;
     o.n = small_n;
+    o.set = set;
     Outcome out{sph::load_scene(name, o), {}, NAN};
     out.run = sph::run_scene(out.scene);
     if (const auto exact = sph::exact_solution(out.scene)) {
@@ -92,10 +94,15 @@ struct Bounds {
     bool gap_checked = true;
 };
 
-void check_bounds(const Outcome& o, const Bounds& b) {
+// The hard-case report's measures of a run against its exact solution.
+sph::Measures measures_of(const Outcome& o) {
     const auto exact = sph::exact_solution(o.scene);
     REQUIRE(exact.has_value());
-    const sph::Measures m = sph::measure(o.scene, o.run, *exact);
+    return sph::measure(o.scene, o.run, *exact);
+}
+
+void check_bounds(const Outcome& o, const Bounds& b) {
+    const sph::Measures m = measures_of(o);
     INFO(o.scene.name << ": L1 " << m.L1_window << ", blip " << m.blip << ", shock " << m.shock_error
                       << ", eps centre " << m.eps_overshoot << ", gap " << m.min_gap);
     CHECK(m.L1_window < b.L1);
@@ -158,11 +165,7 @@ TEST_CASE("worksheet_godunov") {   // 6.74e-3, 1.20 %, +0.64 %
 // Godunov SPH with its defaults on the hardest tube (the default SPH above:
 // 6.17e-2, shock -14.6 %).
 TEST_CASE("leblanc with physics.scheme = \"gsph\" and nothing else") {   // 2.65e-2, shock -4.65 %
-    sph::SceneOverrides over;
-    over.n = small_n;
-    over.set = {"physics={}", "physics.scheme=\"gsph\""};
-    Outcome o{sph::load_scene("leblanc", over), {}, NAN};
-    o.run = sph::run_scene(o.scene);
+    const auto o = run_preset("leblanc", {"physics={}", "physics.scheme=\"gsph\""});
     check_contract(o);
     check_bounds(o, {.L1 = 0.0332, .shock = 0.0582});
 }
@@ -173,16 +176,10 @@ TEST_CASE("leblanc with physics.scheme = \"gsph\" and nothing else") {   // 2.65
 // centre's eps comes out far above the exact value; with it those pairs take
 // lesson 06's force and heat and the centre stays near the exact value.
 sph::Measures near_vacuum_gsph(bool sph_in_rarefactions) {
-    sph::SceneOverrides over;
-    over.n = small_n;
-    over.set = {"physics={scheme=\"gsph\"}", std::string("physics.sph_in_rarefactions=") +
-                                                 (sph_in_rarefactions ? "true" : "false")};
-    Outcome o{sph::load_scene("near_vacuum", over), {}, NAN};
-    o.run = sph::run_scene(o.scene);
+    const auto o = run_preset("near_vacuum", {"physics={scheme=\"gsph\"}", std::string("physics.sph_in_rarefactions=") +
+                                                                              (sph_in_rarefactions ? "true" : "false")});
     check_contract(o);
-    const auto exact = sph::exact_solution(o.scene);
-    REQUIRE(exact.has_value());
-    return sph::measure(o.scene, o.run, *exact);
+    return measures_of(o);
 }
 // Measured at n = 200 (the suite's N, where it already shows): eps at the
 // centre +218.7 % without the option and +4.44 % with it; L1 7.38e-3 and
