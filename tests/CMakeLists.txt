@@ -82,6 +82,7 @@ foreach(source IN LISTS other_sources)
   target_compile_definitions(test_${topic}_objects PRIVATE SPH_APNGDIS="${SPH_APNGDIS}")
   add_executable(test_${topic})
   target_link_libraries(test_${topic} PRIVATE test_${topic}_objects)
+  set(fuzz_properties "")
   if(topic STREQUAL "fuzz")
     # It runs the command in forked children of one process; with every
     # symbol bound at start-up, they need not each look up the same ones:
@@ -91,6 +92,10 @@ foreach(source IN LISTS other_sources)
     target_link_options(test_${topic} PRIVATE -Wl,-z,now)
     target_compile_definitions(test_${topic}_objects PRIVATE SPH_FUZZ_DEFAULT_CASES=${SPH_FUZZ_CASES}
                                                      SPH_FUZZ_DEFAULT_MAX_STEPS=${SPH_FUZZ_MAX_STEPS})
+    # The longest test by far, on one core while the rest share the other:
+    # started first (ctest starts the costliest first), it ends with them
+    # instead of running alone at the end.
+    set(fuzz_properties ENVIRONMENT_MODIFICATION LD_BIND_NOW=set:1 COST 1000)
   endif()
   if(topic STREQUAL "book")
     # It runs the commands the book gives: sph and the lessons it quotes.
@@ -101,13 +106,6 @@ foreach(source IN LISTS other_sources)
   add_dependencies(test_${topic} sph_command)
   target_compile_definitions(test_${topic}_objects PRIVATE SPH_COMMAND="$<TARGET_FILE:sph_command>"
     SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  set(fuzz_properties "")
-  if(topic STREQUAL "fuzz")
-    # The longest test by far, on one core while the rest share the other:
-    # started first (ctest starts the costliest first), it ends with them
-    # instead of running alone at the end.
-    set(fuzz_properties ENVIRONMENT_MODIFICATION LD_BIND_NOW=set:1 COST 1000)
-  endif()
   doctest_discover_tests(test_${topic}
     TEST_PREFIX "${topic}: "
     PROPERTIES LABELS ${topic} ENVIRONMENT "SPH_EXPECT_BACKEND=${SPH_RENDERER}" ${fuzz_properties}
