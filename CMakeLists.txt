@@ -32,6 +32,19 @@ if(SPH_NATIVE)
   add_compile_options(-march=native)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The build links about 80 programs (the lessons, their perturbed copies, the
+# tests). GNU gold, which comes with binutils beside GCC's default ld.bfd,
+# links them in about half the CPU time: relinking all 79 took 69 CPU-s with
+# ld.bfd, 37 with gold (and 42 with LLVM's lld, a package more). The programs
+# compute the same; SPH_GOLD=OFF links with the default.
+option(SPH_GOLD "Link with GNU gold where the toolchain has it" ON)
+if(SPH_GOLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX -fuse-ld=gold SPH_HAS_GOLD)
+  if(SPH_HAS_GOLD)
+    add_link_options(-fuse-ld=gold)
+  endif()
+endif()
 
 # Every dependency is a Debian 12 package (see README.md).
 find_package(PkgConfig REQUIRED)

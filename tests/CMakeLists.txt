@@ -82,7 +82,7 @@ foreach(source IN LISTS other_sources)
   target_compile_definitions(test_${topic}_objects PRIVATE SPH_APNGDIS="${SPH_APNGDIS}")
   add_executable(test_${topic})
   target_link_libraries(test_${topic} PRIVATE test_${topic}_objects)
-  set(fuzz_properties "")
+  set(topic_properties "")
   if(topic STREQUAL "fuzz")
     # It runs the command in forked children of one process; with every
     # symbol bound at start-up, they need not each look up the same ones:
@@ -95,7 +95,14 @@ foreach(source IN LISTS other_sources)
     # The longest test by far, on one core while the rest share the other:
     # started first (ctest starts the costliest first), it ends with them
     # instead of running alone at the end.
-    set(fuzz_properties ENVIRONMENT_MODIFICATION LD_BIND_NOW=set:1 COST 1000)
+    set(topic_properties ENVIRONMENT_MODIFICATION LD_BIND_NOW=set:1 COST 1000)
+  endif()
+  if(topic STREQUAL "scenes")
+    # Its OpenMP case runs two threads while another test has the second
+    # core: libgomp's default lets a thread spin at each barrier, waiting for
+    # one that is not running. Told to sleep instead (OMP_WAIT_POLICY), the
+    # case takes 1.5 s of CPU rather than 23 s, the same results to the bit.
+    set(topic_properties ENVIRONMENT_MODIFICATION OMP_WAIT_POLICY=set:passive)
   endif()
   if(topic STREQUAL "book")
     # It runs the commands the book gives: sph and the lessons it quotes.
@@ -108,7 +115,7 @@ foreach(source IN LISTS other_sources)
     SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   doctest_discover_tests(test_${topic}
     TEST_PREFIX "${topic}: "
-    PROPERTIES LABELS ${topic} ENVIRONMENT "SPH_EXPECT_BACKEND=${SPH_RENDERER}" ${fuzz_properties}
+    PROPERTIES LABELS ${topic} ENVIRONMENT "SPH_EXPECT_BACKEND=${SPH_RENDERER}" ${topic_properties}
       FAIL_REGULAR_EXPRESSION "${no_case_ran}" TIMEOUT 1200)
 endforeach()
 
