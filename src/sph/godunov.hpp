@@ -64,6 +64,11 @@ inline double minmod(double a, double b) {
     if (!(a * b > 0.0)) return 0.0;
     return std::abs(a) < std::abs(b) ? a : b;
 }
+// The same, as selections that a vector loop can make (sph/godunov.cpp).
+inline double minmod_select(double a, double b) {
+    const double smaller = std::abs(a) < std::abs(b) ? a : b;
+    return a * b > 0.0 ? smaller : 0.0;
+}
 
 // One side of a pair: its position, state and slopes.
 struct Side {

@@ -5,22 +5,6 @@
 
 namespace sph {
 
-Star hllc_star(double gamma, const Primitive& L, const Primitive& R) {
-    const double c_L = std::sqrt(gamma * L.p / L.rho), c_R = std::sqrt(gamma * R.p / R.rho);
-    if (2.0 / (gamma - 1.0) * (c_L + c_R) <= R.u - L.u) return {0.0, 0.5 * (L.u + R.u)};   // vacuum
-    // A first p*, the linearised one (Toro 10.67 with mean rho and c), tells
-    // each wave whether it is a shock, and so how fast it runs (Toro 10.59-10.61).
-    const double p_guess =
-        std::max(0.0, 0.5 * (L.p + R.p) - 0.125 * (R.u - L.u) * (L.rho + R.rho) * (c_L + c_R));
-    auto q = [&](double p_K) {
-        return p_guess <= p_K || !(p_K > 0.0) ? 1.0 : std::sqrt(1.0 + 0.5 * (gamma + 1.0) / gamma * (p_guess / p_K - 1.0));
-    };
-    const double S_L = L.u - c_L * q(L.p), S_R = R.u + c_R * q(R.p);
-    const double mL = L.rho * (S_L - L.u), mR = R.rho * (S_R - R.u);   // the mass fluxes through each wave
-    const double S_star = (R.p - L.p + mL * L.u - mR * R.u) / (mL - mR);   // Toro 10.37
-    return {std::max(0.0, L.p + mL * (S_star - L.u)), S_star};             // Toro 10.36
-}
-
 Star two_rarefaction_star(double gamma, const Primitive& L, const Primitive& R) {
     const double c_L = std::sqrt(gamma * L.p / L.rho), c_R = std::sqrt(gamma * R.p / R.rho);
     const double z = 0.5 * (gamma - 1.0) / gamma;

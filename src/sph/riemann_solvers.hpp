@@ -17,13 +17,36 @@
 // (2(c_L + c_R)/(gamma - 1) <= u_R - u_L), every solver gives p* = 0.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "sph/model.hpp"
 #include "sph/riemann.hpp"
 
 namespace sph {
 
 // exact_star, lesson 03's (sph/riemann.hpp), and two cheaper ones.
-Star hllc_star(double gamma, const Primitive& L, const Primitive& R);
+//
+// HLLC is one fixed sequence of operations, written here with selections
+// where it has a choice, so that a loop over pairs can solve a vector of
+// them at a time (sph/godunov.cpp): each choice is computed both ways and
+// the one that applies kept.
+inline Star hllc_star(double gamma, const Primitive& L, const Primitive& R) {
+    const double c_L = std::sqrt(gamma * L.p / L.rho), c_R = std::sqrt(gamma * R.p / R.rho);
+    const bool vacuum = 2.0 / (gamma - 1.0) * (c_L + c_R) <= R.u - L.u;
+    // A first p*, the linearised one (Toro 10.67 with mean rho and c), tells
+    // each wave whether it is a shock, and so how fast it runs (Toro 10.59-10.61).
+    const double p_guess =
+        std::max(0.0, 0.5 * (L.p + R.p) - 0.125 * (R.u - L.u) * (L.rho + R.rho) * (c_L + c_R));
+    const double shock = 0.5 * (gamma + 1.0) / gamma;
+    const double q_L = p_guess <= L.p || !(L.p > 0.0) ? 1.0 : std::sqrt(1.0 + shock * (p_guess / L.p - 1.0));
+    const double q_R = p_guess <= R.p || !(R.p > 0.0) ? 1.0 : std::sqrt(1.0 + shock * (p_guess / R.p - 1.0));
+    const double S_L = L.u - c_L * q_L, S_R = R.u + c_R * q_R;
+    const double mL = L.rho * (S_L - L.u), mR = R.rho * (S_R - R.u);       // the mass fluxes through each wave
+    const double S_star = (R.p - L.p + mL * L.u - mR * R.u) / (mL - mR);   // Toro 10.37
+    const double p_star = std::max(0.0, L.p + mL * (S_star - L.u));        // Toro 10.36
+    return {vacuum ? 0.0 : p_star, vacuum ? 0.5 * (L.u + R.u) : S_star};  // vacuum: p* = 0
+}
 Star two_rarefaction_star(double gamma, const Primitive& L, const Primitive& R);
 
 // The model's choice.
