@@ -15,6 +15,25 @@ double worksheet_time_step(const Particles& p, double cfl, double dt_old, int th
     return std::min(dt_old, cfl_time_step(p, cfl, threads));   // (4)
 }
 
+namespace {
+// One range's pairs (i, j = i + k): each pair's signal speed into s_k[i],
+// and each particle's largest so far into v_sig. The arrays are distinct
+// (__restrict), which the loops need to vectorise; a maximum is exact, so
+// the order does not matter.
+void range_signal_speeds(const double* __restrict x, const double* __restrict h, const double* __restrict c,
+                         const double* __restrict u, double* __restrict v_sig, double* __restrict s_k, Index k, Index begin,
+                         Index end) {
+    for (Index i = begin; i < end; ++i) {
+        const Index j = i + k;
+        const double w_ij = u[i] - u[j];   // j is right of i: positive when i gains on j
+        const bool reach = interacting(x, h, i, j);
+        s_k[i] = reach ? 0.5 * (c[i] + c[j]) + 2.0 * std::max(0.0, w_ij) : 0.0;
+        v_sig[i] = std::max(v_sig[i], s_k[i]);
+    }
+    for (Index i = begin; i < end; ++i) v_sig[i + k] = std::max(v_sig[i + k], s_k[i]);
+}
+}  // namespace
+
 double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double cfl) {
     // Branch-free loops over the runs of pairs (they vectorise), as for the
     // forces: each pair's signal speed s, or 0 for a pair out of reach.
@@ -24,16 +43,7 @@ double signal_time_step(const Particles& p, Pairs& pairs, const Array& v, double
     s.pair_v_sig.resize(n);
     double *v_sig = s.v_sig.data(), *s_k = s.pair_v_sig.data();
     const double *x = p.x.data(), *h = p.h.data(), *c = p.c_s.data(), *u = v.data();
-    for (const auto [k, begin, end] : pairs.ranges) {
-        for (Index i = begin; i < end; ++i) {
-            const Index j = i + k;
-            const double w_ij = u[i] - u[j];   // j is right of i: positive when i gains on j
-            const bool reach = interacting(x, h, i, j);
-            s_k[i] = reach ? 0.5 * (c[i] + c[j]) + 2.0 * std::max(0.0, w_ij) : 0.0;
-            v_sig[i] = std::max(v_sig[i], s_k[i]);
-        }
-        for (Index i = begin; i < end; ++i) v_sig[i + k] = std::max(v_sig[i + k], s_k[i]);
-    }
+    for (const auto [k, begin, end] : pairs.ranges) range_signal_speeds(x, h, c, u, v_sig, s_k, k, begin, end);
     // The three limits of each particle (infinity where one does not apply),
     // then the smallest.
     s.dt_limit.resize(n);
