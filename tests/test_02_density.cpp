@@ -120,15 +120,22 @@ TEST_CASE("the sorted sweep's band holds exactly the brute-force pairs") {
     // The loops visit the pairs (i, i+k) of each run and count those that
     // interact: every brute-force pair must be visited, each once, the band no
     // wider than the farthest pair needs, and the count exact.
+    // The last trials have many blocks of 64 and h jumping tenfold at
+    // x = 0.5, with now and then one particle whose h is a hundred times the
+    // rest: each block's search stops at its own reach, which must still
+    // take in a large h that reaches back from the blocks on its right.
     std::mt19937 rng(15);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (int trial = 0; trial < 20; ++trial) {
-        const int n = 50 + trial * 17;
+    for (int trial = 0; trial < 24; ++trial) {
+        const bool stepped = trial >= 20;
+        const int n = stepped ? 1500 + 250 * (trial - 20) : 50 + trial * 17;
         sph::Array x(n), h(n);
         // Odd trials: one h for all (the sweep's two-pointer path); even: each its own.
         const double h_all = 0.002 + 0.02 * u(rng);
         for (int i = 0; i < n; ++i) { x[i] = u(rng); h[i] = trial % 2 ? h_all : 0.002 + 0.02 * u(rng); }
         std::sort(x.data(), x.data() + n);
+        if (stepped)
+            for (int i = 0; i < n; ++i) h[i] = (x[i] < 0.5 ? 0.0003 : 0.003) * (i % 97 == 3 ? 100.0 : 1.0) * (1.0 + 0.1 * u(rng));
         if (trial == 0) x[5] = x[4];   // a tie is ordered too
         std::set<std::pair<sph::Index, sph::Index>> brute, band;
         sph::Index widest = 0;

@@ -1,5 +1,7 @@
 #include "sph/neighbours.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -13,6 +15,48 @@ Pairs find_pairs(const Array& x, const Array& h, int threads) {
     find_pairs(x, h, pairs, threads);
     return pairs;
 }
+
+namespace {
+// How far each block's search must look. A pair (i, j), i < j, interacts
+// when x_j - x_i < kernel_support max(h_i, h_j), so never farther apart
+// than kernel_support h_max; kernel_support times the largest h of block b's
+// own particles and of every particle within that distance on its right is
+// then as far as any pair of block b reaches. Where h varies (the
+// dense gas of a shock tube next to the rarefied), that is much nearer than
+// the tube's largest h. The largest h over a window of blocks that slides to
+// the right: a queue of blocks whose h decreases (the sliding maximum).
+// The band each block ends up with is the same; only the search stops
+// sooner.
+void find_block_reach(const Array& x, const Array& h, Pairs& pairs, Index blocks, bool one_h, double reach_max) {
+    auto& reach = pairs.block_reach;
+    reach.assign(std::size_t(blocks), reach_max);
+    if (one_h || !std::isfinite(reach_max)) return;
+    const Index n = x.size();
+    auto& block_h = pairs.block_h;
+    block_h.resize(std::size_t(blocks));
+    for (Index b = 0; b < blocks; ++b) {
+        const Index begin = b * Pairs::block, end = std::min(n, begin + Pairs::block);
+        block_h[std::size_t(b)] = h.segment(begin, end - begin).maxCoeff();
+    }
+    auto& window = pairs.window;
+    window.clear();
+    std::size_t head = 0;
+    Index next = 0, j = 0;   // the next block to enter the window; the first particle out of reach
+    for (Index b = 0; b < blocks; ++b) {
+        const Index end = std::min(n, (b + 1) * Pairs::block);
+        const double limit = x[end - 1] + reach_max;
+        while (j < n && x[j] < limit) ++j;
+        const Index last = std::max(b, (j - 1) / Pairs::block);   // the block of the last particle in reach
+        for (; next <= last; ++next) {
+            while (window.size() > head && block_h[std::size_t(window.back())] <= block_h[std::size_t(next)]) window.pop_back();
+            window.push_back(next);
+            head = std::min(head, window.size() - 1);
+        }
+        while (window[head] < b) ++head;
+        reach[std::size_t(b)] = kernel_support * block_h[std::size_t(window[head])];
+    }
+}
+}  // namespace
 
 void find_pairs(const Array& x, const Array& h, Pairs& pairs, int threads) {
     const Index n = x.size();
@@ -28,11 +72,13 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs, int threads) {
     // are then listed in order.
     const Index blocks = (n + Pairs::block - 1) / Pairs::block;
     pairs.block_k.resize(std::size_t(blocks));   // the farthest neighbour of any particle in the block
+    find_block_reach(x, h, pairs, blocks, one_h, reach_max);
     Index disorder = 0, count = 0;              // how many x[i + 1] < x[i] (must be none); pairs
     for_each_piece(0, blocks, threads, [&](Index first_block, Index last_block) {
         Index my_disorder = 0, my_count = 0;
         for (Index b = first_block; b < last_block; ++b) {
             const Index begin = b * Pairs::block, end = std::min(n, begin + Pairs::block);
+            const double reach = pairs.block_reach[std::size_t(b)];
             Index k_block = 0;
             for (Index k = 1; begin < std::min(end, n - k); ++k) {
                 const Index stop = std::min(end, n - k);
@@ -40,11 +86,11 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs, int threads) {
                 if (k == 1) {   // and the order, on the way
                     for (Index i = begin; i < stop; ++i) {
                         const double dx = x[i + 1] - x[i];
-                        in_reach += dx < reach_max;
+                        in_reach += dx < reach;
                         my_disorder += !(dx >= 0.0);
                     }
                 } else {
-                    for (Index i = begin; i < stop; ++i) in_reach += x[i + k] - x[i] < reach_max;
+                    for (Index i = begin; i < stop; ++i) in_reach += x[i + k] - x[i] < reach;
                 }
                 if (in_reach == 0) break;
                 if (one_h) {

@@ -38,6 +38,9 @@ struct Pairs {
     std::vector<Range> ranges;
     std::vector<std::size_t> block_ranges;   // block b's ranges: ranges[block_ranges[b]] ... ranges[block_ranges[b + 1] - 1]
     std::vector<Index> block_k;              // block b's farthest offset
+    std::vector<double> block_reach;         // how far block b's search looks: no pair of it interacts farther apart
+    std::vector<double> block_h;             // (find_pairs' own: block b's largest h,
+    std::vector<Index> window;               // and the blocks of a sliding maximum over them)
     Index k_max = 0;    // the widest band
     Index count = 0;    // how many pairs interact
     bool one_h = false; // every particle has the same h (the loops then share one kernel value)
