@@ -22,7 +22,8 @@ inline std::string describe(const Model& m, Layout layout) {
     s << (layout == Layout::equal_mass ? "equal_mass" : "equal_spacing") << " particles, smoothing = "
       << name(m.smoothing) << ", kernel = " << name(m.kernel) << ", energy = " << name(m.energy)
       << ", alpha = " << m.viscosity.alpha << ", beta = " << m.viscosity.beta
-      << ", viscosity_switch = " << (m.viscosity_switch.on ? "on" : "off") << ", conductivity = " << m.conductivity.alpha_u;
+      << ", viscosity_switch = " << (m.viscosity_switch.on ? "on" : "off") << ", conductivity = " << m.conductivity.alpha_u
+      << " (" << name(m.conductivity.form) << "), formulation = " << name(m.formulation);
     if (m.scheme == Scheme::gsph)
         s << ", scheme = gsph, riemann = " << name(m.godunov.solver) << ", order = " << m.godunov.order
           << ", sph_in_rarefactions = " << (m.godunov.sph_in_rarefactions ? "true" : "false");

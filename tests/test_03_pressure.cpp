@@ -417,6 +417,14 @@ bool named(sph::Scheme e) {
     switch (e) { case sph::Scheme::sph: case sph::Scheme::gsph: return true; }
     return false;
 }
+bool named(sph::Formulation e) {
+    switch (e) { case sph::Formulation::density_energy: case sph::Formulation::pressure_energy: return true; }
+    return false;
+}
+bool named(sph::ConductivityForm e) {
+    switch (e) { case sph::ConductivityForm::price: case sph::ConductivityForm::pressure_levelling: return true; }
+    return false;
+}
 bool named(sph::RiemannSolver e) {
     switch (e) {
         case sph::RiemannSolver::exact: case sph::RiemannSolver::hllc: case sph::RiemannSolver::two_rarefaction: return true;
@@ -443,18 +451,18 @@ std::set<std::string> every_value() {
 template <class F>
 void for_each_field(const sph::Model& m, F f) {
     const auto& [h_over_dx, boundary, gamma, viscosity, time_step, cfl, energy_update, energy, smoothing, conductivity,
-                 viscosity_switch, kernel, scheme, godunov, max_steps, dt_min, threads] = m;
+                 viscosity_switch, kernel, scheme, godunov, formulation, max_steps, dt_min, threads] = m;
     const auto& [alpha, beta, eta2_over_h2] = viscosity;
-    const auto& [alpha_u] = conductivity;
+    const auto& [alpha_u, form] = conductivity;
     const auto& [on, alpha_min, sigma] = viscosity_switch;
     const auto& [solver, order, sph_in_rarefactions] = godunov;
     SPH_FIELD_("", h_over_dx), SPH_FIELD_("", boundary), SPH_FIELD_("", gamma), SPH_FIELD_("viscosity.", alpha),
         SPH_FIELD_("viscosity.", beta), SPH_FIELD_("viscosity.", eta2_over_h2), SPH_FIELD_("", time_step),
         SPH_FIELD_("", cfl), SPH_FIELD_("", energy_update), SPH_FIELD_("", energy), SPH_FIELD_("", smoothing),
-        SPH_FIELD_("conductivity.", alpha_u), SPH_FIELD_("viscosity_switch.", on),
+        SPH_FIELD_("conductivity.", alpha_u), SPH_FIELD_("conductivity.", form), SPH_FIELD_("viscosity_switch.", on),
         SPH_FIELD_("viscosity_switch.", alpha_min), SPH_FIELD_("viscosity_switch.", sigma), SPH_FIELD_("", kernel),
         SPH_FIELD_("", scheme), SPH_FIELD_("godunov.", solver), SPH_FIELD_("godunov.", order),
-        SPH_FIELD_("godunov.", sph_in_rarefactions), SPH_FIELD_("", max_steps), SPH_FIELD_("", dt_min),
+        SPH_FIELD_("godunov.", sph_in_rarefactions), SPH_FIELD_("", formulation), SPH_FIELD_("", max_steps), SPH_FIELD_("", dt_min),
         SPH_FIELD_("", threads);
 }
 #undef SPH_FIELD_
@@ -525,6 +533,11 @@ std::vector<Option> every_option() {
         {"Godunov SPH, first order", [](Model& m) { m.godunov.order = 1; }, gsph},
         {"Godunov SPH, lesson 06's pair in two rarefactions",
          [](Model& m) { m.godunov.sph_in_rarefactions = true; }, gsph},
+        {"pressure-energy (lesson 11)", [](Model& m) { m.formulation = Formulation::pressure_energy; }},
+        {"pressure-energy with h from the pressure", [](Model& m) { m.formulation = Formulation::pressure_energy; },
+         [](Model& m) { m.smoothing = Smoothing::grad_h; m.energy = EnergyEquation::pdv; }},
+        {"the pressure-levelling conductivity", [](Model& m) { m.conductivity.form = ConductivityForm::pressure_levelling; },
+         [](Model& m) { m.conductivity.alpha_u = 1.0; }},
         {"a step limit of 3", [](Model& m) { m.max_steps = 3; }},
         {"a floor under the time step above it", [](Model& m) { m.dt_min = 0.01; }},
         {"two threads", [](Model& m) { m.threads = 2; }},
@@ -570,6 +583,14 @@ TEST_CASE("every field of Model, switched on one at a time from the worksheet's 
         // above, and lesson 06's solve to 1e-12 (tests/test_06_adaptive_h.cpp);
         // the dozen steps add dt times those differences: 1e-12 of each
         // quantity's largest value (the runs measured agree to 2e-15).
+        // Lesson 11's pressure-levelling conductivity switches: its eps
+        // term only where eps_i - eps_j and P_i - P_j agree in sign, with
+        // the signal speed sqrt(|P_i - P_j| / rho_ij), and all of it off
+        // between approaching particles. Where P is level a round-off
+        // difference d in P_i - P_j flips the first and moves the pair's
+        // heat by ~sqrt(d), not ~d: its runs agree to 2.0e-12 (measured;
+        // its forces at one state to 1e-13, as above); allowed 1e-11.
+        const double run_tolerance = model.conducts() && model.levels_pressure() ? 1e-11 : 1e-12;
         const sph::Particles start = sph::make_particles(sph::worksheet_tube, 300, model);
         const sph::Run fast = sph::run_leapfrog(start, model, {0.01}, {}, {}, sph::fast_steps());
         const sph::Run plain = sph::run_leapfrog(start, model, {0.01}, {}, {}, sph::plain_steps());
@@ -580,8 +601,8 @@ TEST_CASE("every field of Model, switched on one at a time from the worksheet's 
                                  &sph::Particles::h}) {
             const double scale = largest(plain.p.*field);   // 0 for v where a run stops before its first step
             const double d = largest(fast.p.*field - plain.p.*field) / (scale > 0.0 ? scale : 1.0);
-            REQUIRE(d <= 1e-12);
-            worst_run = std::max(worst_run, d / 1e-12);
+            REQUIRE(d <= run_tolerance);
+            worst_run = std::max(worst_run, d / run_tolerance);
         }
     }
     // The options cover the model: every field changed by one of them, and

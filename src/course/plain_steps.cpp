@@ -12,6 +12,7 @@
 #include "lessons/08_viscosity_switch/viscosity_switch.hpp"
 #include "lessons/09_wendland/wendland.hpp"
 #include "lessons/10_godunov/godunov.hpp"
+#include "lessons/11_pressure_energy/pressure_energy.hpp"
 #include "sph/forces.hpp"
 #include "sph/godunov.hpp"
 #include "sph/leapfrog.hpp"
@@ -59,7 +60,9 @@ void godunov_forces(Particles& p, const Model& model, const std::vector<Pair>& p
 }  // namespace
 
 void plain_summation_density(Particles& p, const Model& model, Pairs& pairs) {
-    plain::summation_density(p, pair_list(pairs, p.x, p.h), kernel_of(model).W);   // lesson 02 (with lesson 09's kernel)
+    const std::vector<Pair>& list = pair_list(pairs, p.x, p.h);
+    plain::summation_density(p, list, kernel_of(model).W);   // lesson 02 (with lesson 09's kernel)
+    if (model.pressure_energy()) plain::summation_pressure(p, list, model.gamma, kernel_of(model).W);   // lesson 11
 }
 
 void plain_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v_n) {
@@ -81,6 +84,8 @@ void plain_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v
     const double alpha_u = model.conductivity.alpha_u;                               // lesson 07
     const bool conducts = model.conducts();
     const bool switched = model.switched();                                          // lesson 08
+    const bool pressure_energy = model.pressure_energy();                            // lesson 11
+    const bool levelling = model.levels_pressure();
     for (const auto [i, j] : list) {
         const double x_ij = p.x[i] - p.x[j], v_ij = v_n[i] - v_n[j];
         const double h_ij = 0.5 * (p.h[i] + p.h[j]);
@@ -91,9 +96,12 @@ void plain_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v
                                  0.5 * (p.c_s[i] + p.c_s[j]), 0.5 * (p.rho[i] + p.rho[j]));
         // Each side's kernel gradient: its own h in the grad-h form, else h_ij.
         const double dW_i = dW(x_ij, own_h ? p.h[i] : h_ij), dW_j = own_h ? dW(x_ij, p.h[j]) : dW_i;
-        if (worksheet_form) plain::add_pair_forces(p, v_n, i, j, Pi_ij, dW);           // (8), (12): lesson 03
+        if (pressure_energy) plain::add_pressure_energy_pair_forces(p, i, j, v_ij, dW_i, dW_j, Pi_ij, model.gamma, model.energy);   // lesson 11
+        else if (worksheet_form) plain::add_pair_forces(p, v_n, i, j, Pi_ij, dW);     // (8), (12): lesson 03
         else plain::add_grad_h_pair_forces(p, i, j, v_ij, dW_i, dW_j, Pi_ij, model.energy);   // lesson 06
-        if (conducts) plain::add_pair_conduction(p, i, j, 0.5 * (dW_i + dW_j), alpha_u);   // lesson 07
+        if (conducts && levelling)
+            plain::add_pair_levelling_conduction(p, i, j, v_ij, 0.5 * (dW_i + dW_j), alpha_u, model.gamma);   // lesson 11
+        else if (conducts) plain::add_pair_conduction(p, i, j, 0.5 * (dW_i + dW_j), alpha_u);   // lesson 07
         if (switched) plain::add_pair_divergence(p, i, j, v_ij, dW_i, dW_j);            // lesson 08
     }
     if (switched) plain::finish_divergence(p);
@@ -108,10 +116,13 @@ struct PlainSteps final : Steps {
     }
     SmoothingStats solve_smoothing_lengths(Particles& p, const Model& model, Pairs&) const override {
         const KernelFunctions k = kernel_of(model);
+        if (model.pressure_energy())
+            return plain::solve_pressure_smoothing_lengths(p, model.h_over_dx, model.gamma, k.W, k.dW);   // lesson 11
         return plain::solve_smoothing_lengths(p, model.h_over_dx, k.W, k.dW);   // lesson 06
     }
     void equation_of_state(Particles& p, const Model& model) const override {
-        plain::equation_of_state(p, model.gamma);   // (6), (5): lesson 03
+        if (model.pressure_energy()) plain::pressure_energy_state(p, model.gamma);   // lesson 11: P summed already
+        else plain::equation_of_state(p, model.gamma);   // (6), (5): lesson 03
     }
     void forces(Particles& p, const Model& model, Pairs& pairs, const Array& v_n) const override {
         plain_forces(p, model, pairs, v_n);

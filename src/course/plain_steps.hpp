@@ -6,8 +6,9 @@
 // function of each lesson whose option the model switches on: lesson 01's
 // kernel or lesson 09's, lesson 02's density sum or lesson 06's solve for h,
 // lesson 03's pair force or lesson 06's grad-h one, lesson 04's Pi_ij (with
-// lesson 08's alpha_ij), lesson 07's conduction, lesson 08's divergence, or
-// lesson 10's Godunov pair. The updates are lesson 03's symplectic Euler and
+// lesson 08's alpha_ij), lesson 07's conduction, lesson 08's divergence,
+// lesson 10's Godunov pair, or lesson 11's summed pressure, its h and its
+// pair force and conduction. The updates are lesson 03's symplectic Euler and
 // lesson 05's leap-frog and eq. (4). What no lesson writes comes from the
 // solver: the neighbour search, the ghosts, the signal time step and each
 // pair's Riemann problem.

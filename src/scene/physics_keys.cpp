@@ -76,6 +76,11 @@ const std::vector<PhysicsKey>& table() {
     {"conductivity", "conductivity.alpha_u", Type::number, KeyScheme::sph, {},
      "alpha_u of Price's artificial conductivity, 0 is none, 1 Price's value (lesson 07)",
      [](const Model& m) { return m.conductivity.alpha_u; }, [](Model& m, double v) { m.conductivity.alpha_u = v; }},
+    {"conductivity_form", "conductivity.form", Type::choice, KeyScheme::sph, choices_of<ConductivityForm>(),
+     "\"price\": on eps_i - eps_j (lesson 07); \"pressure_levelling\": on the pressure difference, and none between "
+     "approaching particles (lesson 11)",
+     [](const Model& m) { return double(int(m.conductivity.form)); },
+     [](Model& m, double v) { m.conductivity.form = ConductivityForm(int(v)); }},
     {"viscosity_switch", "viscosity_switch.on", Type::boolean, KeyScheme::sph, {},
      "true: each particle's alpha between alpha_min and alpha (lesson 08)",
      [](const Model& m) { return m.viscosity_switch.on ? 1.0 : 0.0; },
@@ -90,6 +95,10 @@ const std::vector<PhysicsKey>& table() {
      choices_of<Kernel>(),
      "\"m4\": eq. (10); \"wendland_c2\": lesson 09, wants h_over_dx 3 or more",
      get_enum<Kernel, &Model::kernel>, set_enum<Kernel, &Model::kernel>},
+    {"formulation", "formulation", Type::choice, KeyScheme::sph, choices_of<Formulation>(),
+     "\"density_energy\": P = (gamma - 1) rho eps (lessons 03-10); \"pressure_energy\": P summed over the "
+     "neighbours, and h from it with smoothing = \"grad_h\" (lesson 11)",
+     get_enum<Formulation, &Model::formulation>, set_enum<Formulation, &Model::formulation>},
     };
     return keys;
 }

@@ -30,4 +30,16 @@ inline double conductivity_signal_speed(double P_i, double P_j, double rho_ij) {
     return std::sqrt(std::abs(P_i - P_j) / rho_ij);
 }
 
+// Lesson 11: what the pressure-levelling form conducts in place of
+// eps_i - eps_j: the pressure difference as an energy difference,
+// (P_i - P_j) / ((gamma - 1) rho_ij), which is zero where P is level
+// whatever eps does, plus eps_i - eps_j where that heat flow levels the
+// pressure too (eps and P differ in the same direction). The form conducts
+// nothing between approaching particles (the caller's v_ij x_ij < 0), so
+// that a shock is left to the viscosity.
+inline double levelling_energy_difference(double eps_ij, double P_ij, double gamma, double rho_ij) {
+    const double dP = P_ij / ((gamma - 1.0) * rho_ij);
+    return (eps_ij * dP > 0.0 ? eps_ij : 0.0) + dP;
+}
+
 }  // namespace sph

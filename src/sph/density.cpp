@@ -72,6 +72,29 @@ void summation_density(Particles& p, const Model& model, Pairs& pairs) {
     });
     p.rho.head(left) = held.head(left);
     p.rho.tail(right) = held.tail(right);
+    if (model.pressure_energy()) summation_pressure(p, model, pairs);
+}
+
+void summation_pressure(Particles& p, const Model& model, Pairs& pairs) {
+    // The same sums as the density's, weighted by x_j = (gamma - 1) m_j eps_j
+    // (lesson 11), at each particle's own h; the boundary particles' P is
+    // the equation of state's (sph/steps.cpp).
+    const Index n = p.size();
+    auto& s = pairs.scratch;
+    s.pressure_weight = (model.gamma - 1.0) * p.m * p.eps;
+    s.inv_h = 1.0 / p.h;
+    p.P.resize(n);
+    const double* x = p.x.data();
+    const double* w = s.pressure_weight.data();
+    const double* inv_h = s.inv_h.data();
+    double* P = p.P.data();
+    with_kernel(model.kernel, [&](auto kernel) {
+        using K = decltype(kernel);
+        for (Index i = 0; i < n; ++i) P[i] = w[i] * K::W(0.0, inv_h[i]);   // self
+        pairs.for_each_range(model.threads, [=](const Pairs::Range& r) {
+            add_pair_densities<K>(x, w, inv_h, P, r.k, r.begin, r.end);
+        });
+    });
 }
 
 }  // namespace sph

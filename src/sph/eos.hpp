@@ -34,6 +34,21 @@ inline void apply_equation_of_state(Particles& p, double gamma, Index begin, Ind
     }
 }
 
+// Lesson 11, the pressure-energy formulation: the real particles' P is the
+// summed one (sph/smoothing_length.hpp, sph/density.hpp), and only c_s comes
+// from it; the boundary particles and ghosts, which no sum reaches, keep
+// P = (gamma - 1) rho eps (ghosts then take their sources').
+inline void apply_pressure_energy_state(Particles& p, double gamma, Index begin, Index end) {
+    const double* __restrict rho = p.rho.data();
+    const double* __restrict eps = p.eps.data();
+    double* __restrict P = p.P.data();
+    double* __restrict c_s = p.c_s.data();
+    for (Index i = begin; i < end; ++i) {
+        if (!p.is_real(i)) P[i] = pressure_from_density_energy(gamma, rho[i], eps[i]);   // (6)
+        c_s[i] = sound_speed(gamma, rho[i], P[i]);                                         // (5)
+    }
+}
+
 // The same for every particle.
 inline void apply_equation_of_state(Particles& p, double gamma) {
     p.P.resize(p.size());

@@ -82,6 +82,16 @@ void with_flag(bool b, F f) {
     else f(std::false_type{});
 }
 
+// Calls f(conducting, levelling) as compile-time flags: no conduction,
+// Price's (lesson 07) or the pressure-levelling form (lesson 11); the form
+// counts only where the model conducts.
+template <class F>
+void with_conduction(const Model& model, F f) {
+    if (!model.conducts()) f(std::false_type{}, std::false_type{});
+    else if (model.levels_pressure()) f(std::true_type{}, std::true_type{});
+    else f(std::true_type{}, std::false_type{});
+}
+
 void compute_worksheet_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v_n) {
     const Index n = p.size();
     auto& s = pairs.scratch;
@@ -120,9 +130,15 @@ void compute_worksheet_forces(Particles& p, const Model& model, Pairs& pairs, co
 // h_ij, when h does not follow the density), its own A = P/(Omega rho^2),
 // and the pair may conduct heat. It also keeps j's part of the divergence.
 // The five switches are template parameters, as in add_pair_forces.
-template <class K, bool grad_h, bool pdv, bool viscous, bool switched, bool conducting>
-[[gnu::flatten]] void general_pair_forces(const Particles& p, In v, In A, In inv_h, Out F_k, Out heat_j, Out div_v_j, Out a, Out deps,
-                         Out div_v_sum, Index k, Index begin, Index end, const Viscosity& visc, double alpha_u) {
+//
+// Lesson 11 adds two: pe, the pressure-energy formulation, where each side's
+// factor is A_i = (gamma - 1) eps_i / (Omega_i P_i) times the other's
+// (gamma - 1) eps_j (q below), and levelling, the pressure-levelling form of
+// the conductivity (only with conducting).
+template <class K, bool grad_h, bool pdv, bool viscous, bool switched, bool conducting, bool pe, bool levelling>
+[[gnu::flatten]] void general_pair_forces(const Particles& p, In v, In A, In q, In inv_h, Out F_k, Out heat_j, Out div_v_j, Out a,
+                         Out deps, Out div_v_sum, Index k, Index begin, Index end, const Viscosity& visc, double alpha_u,
+                         double gamma) {
     In x = p.x.data(), h = p.h.data(), c = p.c_s.data(), rho = p.rho.data(), m = p.m.data();
     In eps = p.eps.data(), P = p.P.data(), alpha = p.alpha.data();
     for (Index i = begin; i < end; ++i) {   // the pair's terms, and what j = i + k does to i
@@ -143,12 +159,25 @@ template <class K, bool grad_h, bool pdv, bool viscous, bool switched, bool cond
         else if constexpr (viscous)
             Pi = Pi_ij_one_division(visc, r, v_ij, h_ij, c_ij, rho_ij);
         double C = 0.0;
-        if constexpr (conducting) {
+        if constexpr (conducting && levelling) {
+            const double rhat_dW = std::copysign(1.0, r) * 0.5 * (dWi + dWj);   // <= 0
+            const double du = levelling_energy_difference(eps[i] - eps[j], P[i] - P[j], gamma, rho_ij);
+            const double alpha_ij = v_ij * r < 0.0 ? 0.0 : alpha_u;   // none between approaching particles
+            C = alpha_ij * conductivity_signal_speed(P[i], P[j], rho_ij) * du / rho_ij * rhat_dW;
+        } else if constexpr (conducting) {
             const double rhat_dW = std::copysign(1.0, r) * 0.5 * (dWi + dWj);   // <= 0
             C = alpha_u * conductivity_signal_speed(P[i], P[j], rho_ij) * (eps[i] - eps[j]) / rho_ij * rhat_dW;
         }
         const double dW = 0.5 * (dWi + dWj);
-        const double Gi = A[i] * dWi, Gj = A[j] * dWj, GPi = Pi * dW;
+        double Gi, Gj;
+        if constexpr (pe) {
+            Gi = A[i] * q[j] * dWi;
+            Gj = A[j] * q[i] * dWj;
+        } else {
+            Gi = A[i] * dWi;
+            Gj = A[j] * dWj;
+        }
+        const double GPi = Pi * dW;
         F_k[i] = Gi + Gj + GPi;
         a[i] -= m[j] * F_k[i];                                                              // (8), grad-h form
         deps[i] += m[j] * ((pdv ? Gi + 0.5 * GPi : 0.5 * (Gi + Gj + GPi)) * v_ij + C);      // (12), grad-h form
@@ -166,13 +195,19 @@ template <class K, bool grad_h, bool pdv, bool viscous, bool switched, bool cond
 void compute_general_forces(Particles& p, const Model& model, Pairs& pairs, const Array& v_n) {
     const Index n = p.size();
     auto& s = pairs.scratch;
-    s.P_over_rho2 = p.P / (p.Omega * p.rho * p.rho);   // A_i = P_i / (Omega_i rho_i^2)
+    if (model.pressure_energy()) {   // lesson 11: A_i = (gamma - 1) eps_i / (Omega_i P_i), and q_i = (gamma - 1) eps_i
+        s.gamma1_eps = (model.gamma - 1.0) * p.eps;
+        s.P_over_rho2 = s.gamma1_eps / (p.Omega * p.P);
+    } else {
+        s.P_over_rho2 = p.P / (p.Omega * p.rho * p.rho);   // A_i = P_i / (Omega_i rho_i^2)
+    }
     s.inv_h = 1.0 / p.h;
     for (Array* w : {&s.pair_force, &s.pair_heat_j, &s.pair_div_v_j}) w->resize(n);
     p.a.setZero();
     p.deps.setZero();
     p.div_v.setZero(n);   // sum_j m_j v_ij dW_ij(h_i) first; the divergence below
     const double *v = v_n.data(), *A = s.P_over_rho2.data(), *inv_h = s.inv_h.data();
+    const double* q = model.pressure_energy() ? s.gamma1_eps.data() : nullptr;
     double *F_k = s.pair_force.data(), *heat_j = s.pair_heat_j.data(), *div_v_j = s.pair_div_v_j.data();
     double *a = p.a.data(), *deps = p.deps.data(), *div_v_sum = p.div_v.data();
     const Viscosity& visc = model.viscosity;
@@ -182,10 +217,13 @@ void compute_general_forces(Particles& p, const Model& model, Pairs& pairs, cons
         with_flag(model.pdv(), [&](auto pdv) {
           with_flag(model.viscous(), [&](auto viscous) {
             with_flag(model.switched(), [&](auto switched) {
-              with_flag(model.conducts(), [&](auto conducting) {
-                pairs.for_each_range(model.threads, [&](const Pairs::Range& r) {
-                    general_pair_forces<decltype(kernel), grad_h, pdv, viscous, switched, conducting>(
-                        p, v, A, inv_h, F_k, heat_j, div_v_j, a, deps, div_v_sum, r.k, r.begin, r.end, visc, alpha_u);
+              with_conduction(model, [&](auto conducting, auto levelling) {
+                with_flag(model.pressure_energy(), [&](auto pe) {
+                  pairs.for_each_range(model.threads, [&](const Pairs::Range& r) {
+                      general_pair_forces<decltype(kernel), grad_h, pdv, viscous, switched, conducting, pe, levelling>(
+                          p, v, A, q, inv_h, F_k, heat_j, div_v_j, a, deps, div_v_sum, r.k, r.begin, r.end, visc, alpha_u,
+                          model.gamma);
+                  });
                 });
               });
             });

@@ -57,9 +57,19 @@ struct Viscosity {
     bool operator==(const Viscosity&) const = default;
 };
 
+// What the conductivity's heat flow acts on (sph/conductivity.hpp).
+//   price:              lesson 07, Price 2008: on eps_i - eps_j, in every pair;
+//   pressure_levelling: lesson 11: on (P_i - P_j) / ((gamma - 1) rho_ij), plus
+//                       Price's term where it levels the pressure too
+//                       ((eps_i - eps_j)(P_i - P_j) > 0), and none between
+//                       approaching particles (v_ij x_ij < 0): it levels a
+//                       contact's pressure and leaves a shock alone.
+enum class ConductivityForm { price, pressure_levelling };
+
 // Lesson 07: Price's artificial conductivity (sph/conductivity.hpp). 0 is none, 1 Price's value.
 struct Conductivity {
     double alpha_u = 0.0;
+    ConductivityForm form = ConductivityForm::price;   // lesson 11 adds the other
     bool operator==(const Conductivity&) const = default;
 };
 
@@ -101,6 +111,20 @@ struct Godunov {
     bool operator==(const Godunov&) const = default;
 };
 
+// Lesson 11: which pressure the forces take.
+//   density_energy:  P_i = (gamma - 1) rho_i eps_i from the summed density
+//                    (lessons 03-10);
+//   pressure_energy: P_i = sum_j (gamma - 1) m_j eps_j W(x_ij, h_i), summed
+//                    like the density (Saitoh & Makino 2013, ApJ 768, 44;
+//                    Hopkins 2013, MNRAS 428, 2840, section 2.2.2), with that
+//                    formulation's pair force and energy equation. With
+//                    smoothing = grad_h, h follows the summed pressure,
+//                    h_i P_i = h_over_dx (gamma - 1) m_i eps_i, and Omega_i is
+//                    1 + (h_i / P_i) dP_i/dh_i; with the other smoothings h
+//                    is theirs and Omega_i = 1. rho is summed still (the
+//                    viscosity, the time step and the output use it).
+enum class Formulation { density_energy, pressure_energy };
+
 struct Model {
     // Lesson 02: h = h_over_dx times the particle spacing, and the ends.
     double h_over_dx = 2.0;
@@ -124,6 +148,8 @@ struct Model {
     // Lesson 10.
     Scheme scheme = Scheme::sph;
     Godunov godunov{};
+    // Lesson 11.
+    Formulation formulation = Formulation::density_energy;
     // Guards: a run stops with a diagnosis rather than crawl or run for ever.
     long max_steps = 10'000'000;
     double dt_min = 0.0;   // a step at or below this counts as collapsed
@@ -139,10 +165,12 @@ struct Model {
     bool grad_h() const { return smoothing == Smoothing::grad_h; }          // lesson 06: own h each side, and Omega
     bool pdv() const { return energy == EnergyEquation::pdv; }              // each its own P dV work
     bool conducts() const { return conductivity.alpha_u > 0.0; }           // lesson 07: alpha_u = 0 is none
+    bool levels_pressure() const { return conductivity.form == ConductivityForm::pressure_levelling; }   // lesson 11
     bool switched() const { return viscosity_switch.on; }                  // lesson 08: alpha_i per particle
     bool godunov_sph() const { return scheme == Scheme::gsph; }            // lesson 10
     bool signal_step() const { return time_step == TimeStep::signal; }     // the hard cases' step, not eq. (4)
     bool trapezoid() const { return energy_update == EnergyUpdate::trapezoid; }
+    bool pressure_energy() const { return formulation == Formulation::pressure_energy; }   // lesson 11
     bool h_follows_rho() const { return smoothing != Smoothing::fixed; }   // h = h_over_dx m/rho, not h_over_dx dx
 
     // Does lesson 03-05's pair loop (sph/forces.cpp's fast worksheet loop)
@@ -153,7 +181,8 @@ struct Model {
     // switched on one at a time" until the test switches it on, and then
     // until this loop does it or this answer hands it over.
     bool worksheet_forces_suffice() const {
-        return scheme == Scheme::sph && kernel == Kernel::m4 && !grad_h() && !conducts() && !switched();
+        return scheme == Scheme::sph && kernel == Kernel::m4 && !grad_h() && !conducts() && !switched() &&
+               !pressure_energy();
     }
 };
 

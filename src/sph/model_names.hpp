@@ -26,6 +26,10 @@ inline constexpr Named<EnergyEquation> energy_names[] = {{"pdv", EnergyEquation:
                                                          {"symmetric", EnergyEquation::symmetric}};
 inline constexpr Named<Smoothing> smoothing_names[] = {
     {"adaptive", Smoothing::adaptive}, {"lagged", Smoothing::lagged}, {"fixed", Smoothing::fixed}, {"grad_h", Smoothing::grad_h}};
+inline constexpr Named<Formulation> formulation_names[] = {{"density_energy", Formulation::density_energy},
+                                                           {"pressure_energy", Formulation::pressure_energy}};
+inline constexpr Named<ConductivityForm> conductivity_form_names[] = {
+    {"price", ConductivityForm::price}, {"pressure_levelling", ConductivityForm::pressure_levelling}};
 inline constexpr Named<Kernel> kernel_names[] = {{"m4", Kernel::m4}, {"wendland_c2", Kernel::wendland_c2}};
 // "none" is lessons 01-02's only: a scene's ends are one of the other three.
 inline constexpr Named<Boundary> boundary_names[] = {
@@ -39,6 +43,8 @@ constexpr std::span<const Named<EnergyUpdate>> names(EnergyUpdate) { return ener
 constexpr std::span<const Named<EnergyEquation>> names(EnergyEquation) { return energy_names; }
 constexpr std::span<const Named<Smoothing>> names(Smoothing) { return smoothing_names; }
 constexpr std::span<const Named<Kernel>> names(Kernel) { return kernel_names; }
+constexpr std::span<const Named<Formulation>> names(Formulation) { return formulation_names; }
+constexpr std::span<const Named<ConductivityForm>> names(ConductivityForm) { return conductivity_form_names; }
 constexpr std::span<const Named<Boundary>> names(Boundary) { return boundary_names; }
 
 // The name of one value: name(Kernel::m4) is "m4".

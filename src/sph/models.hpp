@@ -10,6 +10,7 @@
 //   godunov_model()           lesson 10's Godunov SPH on the worksheet's tube
 //   scene_default_model()     what a scene runs where its [physics] table is silent
 //   godunov_default_model(m)  what physics.scheme = "gsph" runs where the table says no more
+//   pressure_energy_model()   lesson 11's pressure-energy SPH on the scenes' defaults
 #pragma once
 
 #include "sph/model.hpp"
@@ -94,6 +95,19 @@ constexpr Model godunov_model() {
     Model m = godunov_default_model(grad_h_model());
     m.smoothing = Smoothing::adaptive;
     m.cfl = 0.15;
+    return m;
+}
+
+// Lesson 11's: the scene default (lesson 06's h, step and P dV energy, the
+// viscosity at alpha 1, beta 2) in the pressure-energy formulation, h from
+// the summed pressure, and the pressure-levelling conductivity at 0.2. The
+// spike of issue 25 found one window for alpha_u, 0.15-0.20, where the
+// worksheet's blip (<= 5 %, L1 <= 2.7e-3), the strong shock's blip and Sod's
+// L1 all meet their targets; 0.2 is its upper end (worksheet/11_pressure_energy.md).
+constexpr Model pressure_energy_model() {
+    Model m = scene_default_model();
+    m.formulation = Formulation::pressure_energy;
+    m.conductivity = {.alpha_u = 0.2, .form = ConductivityForm::pressure_levelling};
     return m;
 }
 

@@ -29,6 +29,14 @@ namespace sph {
 // errors measured (1e-4 and up) and far above round-off.
 constexpr double h_tolerance = 1e-6;
 
+// Lesson 11's tolerance for h from the summed pressure (|h P - eta x| below
+// it times eta x): tighter, because there the run is not converged at 1e-6.
+// Measured on Sod's tube (N = 800, pressure_energy_model()): L1 2.178e-3 and
+// a blip of 1.3 % at 1e-6, 2.112e-3 and 2.1-2.2 % at 1e-7, 1e-8, 1e-9 and
+// 1e-12 alike; the worksheet's run is the same at all five. Issue 25's
+// spike solved to 1e-9, and so does the lesson.
+constexpr double pressure_h_tolerance = 1e-9;
+
 struct SmoothingStats {
     long sums = 0;         // density sums made, over all particles
     int most_iterations = 0;
@@ -52,6 +60,12 @@ struct SmoothingStats {
 // solve, particle by particle (lessons/06_adaptive_h/smoothing_length.cpp),
 // is the definition it is tested against (round-off apart, the sums being
 // made in another order).
+//
+// Lesson 11 (model.pressure_energy()): h follows the summed pressure instead,
+// h_i P_i = eta (gamma - 1) m_i eps_i with P_i = sum_j (gamma - 1) m_j eps_j
+// W(x_ij, h_i), by the same Newton iteration; it sets h, P, rho (summed at
+// that h) and Omega_i = 1 + (h_i / P_i) dP_i/dh_i
+// (lessons/11_pressure_energy/pressure_energy.cpp is its definition).
 SmoothingStats solve_smoothing_lengths(Particles& p, const Model& model, Pairs& pairs);
 
 }  // namespace sph

@@ -25,7 +25,10 @@ struct FastSteps final : Steps {
     void equation_of_state(Particles& p, const Model& model) const override {
         p.P.resize(p.size());   // no allocation once sized
         p.c_s.resize(p.size());
-        for_each_piece(0, p.size(), model.threads, [&](Index b, Index e) { apply_equation_of_state(p, model.gamma, b, e); });
+        if (model.pressure_energy())   // lesson 11: P summed already
+            for_each_piece(0, p.size(), model.threads, [&](Index b, Index e) { apply_pressure_energy_state(p, model.gamma, b, e); });
+        else
+            for_each_piece(0, p.size(), model.threads, [&](Index b, Index e) { apply_equation_of_state(p, model.gamma, b, e); });
     }
     void forces(Particles& p, const Model& model, Pairs& pairs, const Array& v_n) const override {
         compute_forces(p, model, pairs, v_n);
