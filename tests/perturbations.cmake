@@ -208,10 +208,12 @@ sph_wrong_function(wendland 09 lessons/09_wendland/wendland.cpp
 sph_wrong_function(godunov_pair 10 lessons/10_godunov/godunov.cpp
   "const double F_ij = star.p * G_ij" "const double F_ij = 1.01 * star.p * G_ij" 1 "lesson 10's figure matches the expected one")
 
-# Lesson 11: its pair force with one side's factor 1 % high is no longer
-# antisymmetric, and the check of conservation (which any correct pair force
-# passes) must catch it.
-sph_perturbation(pressure_energy_force "11"
-  lessons/11_pressure_energy/pressure_energy.cpp "const double A_i = q_i /" "const double A_i = 1.01 * q_i /" 1)
-sph_must_fail(pressure_energy_force 11 number
-  "(Hopkins 2013, section 2.2.2) the pair force is antisymmetric: momentum and energy are conserved to round-off")
+# Lesson 11: its summed pressure 1 % high (each neighbour's share of it),
+# and the check that any correct pressure-energy SPH passes, a contact in
+# pressure balance kept level, must catch it: h from the pressure then
+# settles where P = 1.01 times the true sum, and P is no longer the
+# balance's.
+sph_perturbation(pressure_sum "11"
+  lessons/11_pressure_energy/pressure_energy.cpp "s.P += x_j * w;" "s.P += 1.01 * x_j * w;" 1)
+sph_must_fail(pressure_sum 11 number
+  "a contact in pressure balance on the 4:1 lattice stays level with the summed pressure, not with rho eps")
