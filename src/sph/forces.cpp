@@ -41,7 +41,7 @@ using Out = double* __restrict;
 
 // The loops vectorise only when the kernel and Pi_ij are inlined into them.
 // GCC stops inlining once a file has grown by a set fraction, and this one
-// holds 136 versions of the fast loops, so each fast loop says "flatten":
+// holds 264 versions of the fast loops, so each fast loop says "flatten":
 // inline everything it calls.
 
 // Lessons 03-05, the worksheet's form: one dW_ij per pair. One range of pairs

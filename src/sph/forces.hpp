@@ -20,7 +20,10 @@
 //       deps_i =   sum_j m_j [P_i/(Omega_i rho_i^2) dW_ij(h_i) + Pi_ij dW_ij / 2] v_ij        (P dV form)
 //     (dW_ij without an h: the mean of the two);
 //   the conductivity (lesson 07), each particle's alpha_i and the divergence
-//   p.div_v that drives it (lesson 08), the kernel (lesson 09).
+//   p.div_v that drives it (lesson 08), the kernel (lesson 09);
+//   the pressure-energy form (lesson 11, Model::formulation): P_i summed, and
+//   with q_i = (gamma - 1) eps_i each side's factor q_i q_j / (Omega_i P_i) in
+//   place of P_i / (Omega_i rho_i^2), and the pressure-levelling conductivity.
 #pragma once
 
 #include "sph/model.hpp"
