@@ -100,7 +100,8 @@ foreach(source IN LISTS other_sources)
   if(topic STREQUAL "book")
     # It runs the commands the book gives: sph and the lessons it quotes.
     add_dependencies(test_${topic} lesson02_density lesson03_pressure lesson04_viscosity lesson05_leapfrog lesson06_adaptive_h
-                                    lesson07_conductivity lesson08_viscosity_switch lesson10_godunov)
+                                    lesson07_conductivity lesson08_viscosity_switch lesson10_godunov
+                                    lesson11_pressure_energy)
     target_compile_definitions(test_${topic}_objects PRIVATE SPH_BIN_DIR="$<TARGET_FILE_DIR:sph_command>")
   endif()
   add_dependencies(test_${topic} sph_command)

@@ -330,9 +330,65 @@ TEST_CASE("hard cases: the book's table is the committed report's (sph report --
         }
     }
     CHECK(checked == 18);   // six rows, three columns each
-    CHECK(book.find("(68 s of runs on the machine that made the committed report)") != std::string::npos);
-    CHECK(slurp(fs::path(SPH_SOURCE_DIR) / "figures" / "hard_cases.md").find("(68 s of runs on the machine") !=
+    CHECK(book.find("(63 s of runs on the machine that made the committed report)") != std::string::npos);
+    CHECK(slurp(fs::path(SPH_SOURCE_DIR) / "figures" / "hard_cases.md").find("(63 s of runs on the machine") !=
           std::string::npos);
+}
+
+TEST_CASE("lesson 11: the blip and the error, and the hard cases in pressure-energy SPH (the committed report)") {
+    check_quotes("lesson11_pressure_energy", {
+        {"11_pressure_energy.md", "| default physics | 23.33 % | 1.296e-3 |", "23.33", R"(contact ([0-9.]+) % with the default)"},
+        {"11_pressure_energy.md", "| default physics | 23.33 % | 1.296e-3 |", "1.296e-3", R"(L1\(rho\) ([0-9.e-]+) and)"},
+        {"11_pressure_energy.md", "| pressure-energy, levelling conductivity 0.2 | 4.73 % | 1.618e-3 |", "4.73",
+         R"(physics, ([0-9.]+) % pressure-energy)"},
+        {"11_pressure_energy.md", "| pressure-energy, levelling conductivity 0.2 | 4.73 % | 1.618e-3 |", "1.618e-3",
+         R"(L1\(rho\) [0-9.e-]+ and ([0-9.e-]+))"},
+    });
+    // The table of the hard cases: its default and pressure-energy columns,
+    // the committed report's `default` and `pe` rows (figures/hard_cases.md,
+    // which `sph report --out figures` wrote; no run: it takes minutes).
+    const std::string book = slurp(fs::path(SPH_SOURCE_DIR) / "worksheet" / "11_pressure_energy.md");
+    CHECK(book.find("build/bin/sph report --out figures") != std::string::npos);
+    const auto committed = table_rows(slurp(fs::path(SPH_SOURCE_DIR) / "figures" / "hard_cases.md"));
+    REQUIRE(!committed.empty());
+    const auto& header = committed.front();
+    const auto column = [&](const std::string& name) {
+        const auto it = std::find(header.begin(), header.end(), name);
+        REQUIRE_MESSAGE(it != header.end(), "the report has no column " << name);
+        return std::size_t(it - header.begin());
+    };
+    // The book's row, the preset, and the report's columns its cells quote.
+    const std::tuple<std::string, std::string, std::vector<std::string>> rows[] = {
+        {"worksheet (1000): L1 / blip", "worksheet", {"L1, middle 80 %", "contact blip"}},
+        {"Sod (800): L1 / blip", "sod", {"L1, middle 80 %", "contact blip"}},
+        {"strong shock (800): L1 / blip", "strong_shock", {"L1, middle 80 %", "contact blip"}},
+        {"stationary contact (1000): blip", "stationary_contact", {"contact blip"}},
+        {"LeBlanc (500): shock / eps behind it", "leblanc", {"shock position", "eps behind shock"}},
+    };
+    int checked = 0;
+    for (const auto& [label, preset, columns] : rows) {
+        INFO("the book's row: " << label);
+        const auto book_rows = table_rows(book);
+        const auto it = std::find_if(book_rows.begin(), book_rows.end(), [&](const auto& r) { return r[0] == label; });
+        REQUIRE(it != book_rows.end());
+        REQUIRE(it->size() >= 4);
+        for (const auto& [cell, scheme] : {std::pair{(*it)[2], "default"}, std::pair{(*it)[3], "pe"}}) {
+            const auto r = std::find_if(committed.begin(), committed.end(), [&](const auto& x) {
+                return x.size() > 1 && x[0] == preset && x[1] == scheme;
+            });
+            REQUIRE_MESSAGE(r != committed.end(), "the report has no " << scheme << " row of " << preset);
+            const auto quoted = numbers_in(cell);
+            REQUIRE(quoted.size() == columns.size());
+            for (std::size_t k = 0; k < columns.size(); ++k) {
+                const auto reported = numbers_in((*r)[column(columns[k])]);
+                INFO("book: " << cell << ", report's " << columns[k] << ": " << (*r)[column(columns[k])]);
+                REQUIRE(reported.size() == 1);
+                CHECK(std::abs(std::stod(reported[0]) - std::stod(quoted[k])) <= half_unit(quoted[k]) * (1 + 1e-9));
+                ++checked;
+            }
+        }
+    }
+    CHECK(checked == 18);   // five rows, both columns: 2 + 2 + 2 + 1 + 2 cells each
 }
 
 TEST_CASE("lesson 10: near vacuum without and with sph_in_rarefactions, from the runs, their CSVs and the report") {

@@ -124,7 +124,7 @@ TEST_CASE("eps at the centre of a near vacuum, and the gap of a paired lattice")
     CHECK_RELATIVE(sph::smallest_gap(start), 0.5, 1e-12);
 }
 
-TEST_CASE("sph report --n 100: every preset with the three schemes, the default and Godunov SPH completing every one") {
+TEST_CASE("sph report --n 100: every preset with the four schemes, the default and Godunov SPH completing every one") {
     // At n = 100 (the committed report, at each preset's own N, takes 12 s
     // here and ten times that in the sanitizer build).
     const auto dir = std::filesystem::temp_directory_path() / "sph_test_report";
@@ -135,7 +135,7 @@ TEST_CASE("sph report --n 100: every preset with the three schemes, the default 
     std::string line;
     std::getline(csv, line);
     CHECK(line.rfind("preset,scheme,N,steps,wall_s,completed,", 0) == 0);
-    std::vector<std::string> defaults, worksheets, godunovs;
+    std::vector<std::string> defaults, worksheets, godunovs, pressure_energies;
     while (std::getline(csv, line)) {
         std::istringstream fields(line);
         std::string preset, scheme, N, steps, wall, completed;
@@ -152,6 +152,8 @@ TEST_CASE("sph report --n 100: every preset with the three schemes, the default 
         } else if (scheme == "gsph") {
             godunovs.push_back(preset);
             CHECK(completed == "yes");   // lesson 10's scheme with its defaults runs every preset too
+        } else if (scheme == "pe") {
+            pressure_energies.push_back(preset);   // lesson 11's: a row for every preset, whether it completes or not
         } else {
             CHECK(scheme == "worksheet");
             worksheets.push_back(preset);
@@ -161,6 +163,7 @@ TEST_CASE("sph report --n 100: every preset with the three schemes, the default 
     REQUIRE(defaults.size() == presets.size());
     CHECK(worksheets.size() == presets.size());
     CHECK(godunovs.size() == presets.size());
+    CHECK(pressure_energies.size() == presets.size());
     for (std::size_t k = 0; k < presets.size(); ++k) CHECK(defaults[k] == presets[k].first);
     // ndspmhd's figures were measured at the presets' own N: not quoted for
     // another (the committed report, at those N, quotes them).

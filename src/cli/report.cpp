@@ -2,7 +2,8 @@
 // gets when its [physics] table is empty (sph::scene_default_model), once
 // with the worksheet's scheme (the worksheet preset's [physics]: fixed
 // h = 2 dx, eq. (4)'s step, eq. (12)'s energy, no conductivity) and once with
-// lesson 10's Godunov SPH and its defaults (physics = {scheme = "gsph"}). Each run's
+// lesson 10's Godunov SPH and its defaults (physics = {scheme = "gsph"}), and once
+// with lesson 11's pressure-energy SPH (sph::pressure_energy_model()). Each run's
 // measures (scene/measures.hpp) go into a table, with ndspmhd's where we
 // measured them, and the final densities into one figure.
 #include "report.hpp"
@@ -24,6 +25,7 @@
 #include "scene/scene.hpp"
 #include "scene/scene_run.hpp"
 #include "sph/conserved.hpp"
+#include "sph/models.hpp"
 
 namespace sph_cli {
 namespace {
@@ -58,7 +60,18 @@ struct Row {
 const char* const default_scheme = "default";
 const char* const worksheet_scheme = "worksheet";
 const char* const godunov_scheme = "gsph";
-const std::vector<const char*> schemes = {default_scheme, worksheet_scheme, godunov_scheme};
+const char* const pressure_energy_scheme = "pe";
+const std::vector<const char*> schemes = {default_scheme, worksheet_scheme, godunov_scheme, pressure_energy_scheme};
+
+// Lesson 11's physics as --set lines on top of the default: each [physics]
+// key whose value in sph::pressure_energy_model() is not the default's.
+std::vector<std::string> pressure_energy_sets() {
+    const sph::Model base = sph::scene_default_model(), pe = sph::pressure_energy_model();
+    std::vector<std::string> sets;
+    for (const auto& k : sph::physics_keys())
+        if (sph::toml_value(k, pe) != sph::toml_value(k, base)) sets.push_back("physics." + k.key + "=" + sph::toml_value(k, pe));
+    return sets;
+}
 
 // Whether a --set KEY=VALUE sets one of these [physics] keys.
 bool sets_one_of(const std::string& set, const std::vector<std::string>& physics_keys) {
@@ -67,13 +80,16 @@ bool sets_one_of(const std::string& set, const std::vector<std::string>& physics
 }
 
 // The default physics' scene: the preset with an empty [physics] table,
-// then the sets; or the same with physics.scheme = "gsph" (lesson 10). A
-// key of one scheme only (physics.alpha, physics.riemann, ...) goes to that
-// scheme's rows; the rest (physics.cfl, a state, ...) to both.
+// then the sets; or the same with physics.scheme = "gsph" (lesson 10), or
+// with lesson 11's pressure-energy keys (before the sets, which may change
+// them). A key of one scheme only (physics.alpha, physics.riemann, ...) goes
+// to that scheme's rows; the rest (physics.cfl, a state, ...) to both.
 sph::Scene default_scene(const std::string& preset, const std::vector<std::string>& sets, std::optional<int> n,
-                         bool godunov = false) {
+                         bool godunov = false, bool pressure_energy = false) {
     std::vector<std::string> set = {"physics={}"};
     if (godunov) set.push_back("physics.scheme=\"gsph\"");
+    if (pressure_energy)
+        for (const auto& s : pressure_energy_sets()) set.push_back(s);
     for (const auto& s : sets)
         if (!sets_one_of(s, sph::physics_key_names(godunov ? sph::KeyScheme::sph : sph::KeyScheme::gsph))) set.push_back(s);
     return sph::load_scene(preset, {.n = n, .set = set});
@@ -81,7 +97,7 @@ sph::Scene default_scene(const std::string& preset, const std::vector<std::strin
 
 Row run_row(const std::string& preset, const char* scheme, const sph::Model& worksheet_model,
             const std::vector<std::string>& sets, std::optional<int> n) {
-    sph::Scene sc = default_scene(preset, sets, n, scheme == godunov_scheme);
+    sph::Scene sc = default_scene(preset, sets, n, scheme == godunov_scheme, scheme == pressure_energy_scheme);
     if (scheme == worksheet_scheme) {
         sph::Model m = worksheet_model;
         m.gamma = sc.model.gamma;
@@ -124,6 +140,7 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
     for (const auto& [preset, description] : sph::list_presets()) {
         default_scene(preset, sets, n);
         default_scene(preset, sets, n, true);
+        default_scene(preset, sets, n, false, true);
     }
     std::filesystem::create_directories(out_dir);
     std::vector<Row> rows;
@@ -194,8 +211,10 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
         out << "\nMade by `" << command << "` (" << sph::printf_string("%.0f", total)
             << " s of runs on the machine that made it). Each preset at its own N, with the physics of a scene\n"
                "whose [physics] table is empty (`default`), with the worksheet's scheme (`worksheet`: fixed\n"
-               "h = 2 dx, eq. (4)'s step, eq. (12)'s energy) and with Godunov SPH (`gsph`: physics = {scheme =\n"
-               "\"gsph\"}, lesson 10). L1: mean |rho - rho_exact| over the mean exact\n"
+               "h = 2 dx, eq. (4)'s step, eq. (12)'s energy), with Godunov SPH (`gsph`: physics = {scheme =\n"
+               "\"gsph\"}, lesson 10) and with pressure-energy SPH (`pe`: lesson 11's, the default with\n"
+               "formulation = \"pressure_energy\" and the pressure-levelling conductivity at 0.2).\n"
+               "L1: mean |rho - rho_exact| over the mean exact\n"
                "density. Shock position: the worst shock's error as a share of the distance it ran. Blip: the\n"
                "worst |P/p* - 1| within 6 spacings of the contact, where there is one; eps at centre: the\n"
                "particle nearest the contact against the star value, where eps is level across it (near vacuum,\n"
@@ -206,30 +225,33 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
                "end time); it is quoted, not rerun.\n";
     });
 
-    // The figure: each preset's final density, the three schemes and the exact
+    // The figure: each preset's final density, the four schemes and the exact
     // solution; a log axis where the density spans more than 100 times.
     const int panel_rows = int(rows.size() / schemes.size() + 1) / 2;
     plot::Figure fig(1800, 100 + 440 * panel_rows, 2);
-    fig.title = "The hard cases: final density, default physics, the worksheet's scheme and Godunov SPH";
+    fig.title = "The hard cases: final density, default physics, the worksheet's scheme, Godunov SPH, pressure-energy SPH";
     fig.metadata = {{"Report", "sph report"}};
-    for (std::size_t k = 0; k + 2 < rows.size(); k += 3) {
+    for (std::size_t k = 0; k + 3 < rows.size(); k += 4) {
         const Row& dflt = rows[k];
         const Row& ws = rows[k + 1];
         const Row& gsph = rows[k + 2];
+        const Row& pe = rows[k + 3];
         const sph::Scene sc = default_scene(dflt.preset, sets, n);
         // A scheme that broke down is named in the title (the table says when),
         // not drawn: its last good state belongs to another time.
         std::string title = dflt.preset + " at t = " + sph::printf_string("%.4g", sc.t_end);
-        for (const Row* r : {&dflt, &ws, &gsph})
-            if (r->stopped)
-                title += r == &dflt ? " (default physics broke down)"
-                         : r == &ws ? " (worksheet's scheme broke down)" : " (Godunov SPH broke down)";
+        const auto name_of = [&](const Row* r) {
+            return r == &dflt ? "default physics" : r == &ws ? "worksheet's scheme" : r == &gsph ? "Godunov SPH"
+                                                                                                  : "pressure-energy SPH";
+        };
+        for (const Row* r : {&dflt, &ws, &gsph, &pe})
+            if (r->stopped) title += std::string(" (") + name_of(r) + " broke down)";
         auto& panel = fig.add_panel(title, "x", "ρ");
-        for (const Row* r : {&ws, &dflt, &gsph}) {
+        for (const Row* r : {&ws, &dflt, &gsph, &pe}) {
             if (r->stopped) continue;
-            const char* label = r == &dflt ? "default physics" : r == &ws ? "worksheet's scheme" : "Godunov SPH";
-            const plot::Rgb color = r == &dflt ? plot::blue : r == &ws ? plot::vermilion : plot::purple;
-            panel.add(plot::markers(label, r->x, r->rho, color, r == &ws ? 5.0f : r == &dflt ? 4.0f : 3.0f));
+            const plot::Rgb color = r == &dflt ? plot::blue : r == &ws ? plot::vermilion : r == &gsph ? plot::purple : plot::green;
+            const float size = r == &ws ? 5.0f : r == &dflt ? 4.0f : 3.0f;
+            panel.add(plot::markers(name_of(r), r->x, r->rho, color, size));
             panel.series.back().opacity = 0.6f;
         }
         if (const auto exact = sph::exact_solution(sc)) {

@@ -119,7 +119,7 @@ int dispatch(int argc, char** argv) {
     bool replot = false;
     bench->add_flag("--replot", replot, "only redraw speed_vs_error.png from the CSV in --out (no measuring)");
 
-    auto* hard = app.add_subcommand("report", "the hard cases: every preset with the default physics, the worksheet's scheme and Godunov SPH (writes hard_cases.*)");
+    auto* hard = app.add_subcommand("report", "the hard cases: every preset with the default physics, the worksheet's scheme, Godunov SPH and pressure-energy SPH (writes hard_cases.*)");
     std::string report_out = SPH_BENCH_DIR;
     hard->add_option("--out", report_out,
                      "folder for hard_cases.{md,csv,png} (default: build/bench; the committed report: --out figures)");
