@@ -17,6 +17,7 @@
 #include "sph/errors.hpp"
 #include "sph/integrate.hpp"
 #include "sph/leapfrog.hpp"
+#include "sph/models.hpp"
 #include "sph/parallel.hpp"
 #include "scene/measures.hpp"
 #include "io/text.hpp"
@@ -201,6 +202,47 @@ TEST_CASE("stationary_contact") {   // 1.41e-2, 7.78 %
     const auto o = run_preset("stationary_contact");
     check_contract(o);
     check_bounds(o, {.L1 = 0.0177, .blip = 0.0973});
+}
+
+// Lesson 11's pressure-energy SPH (sph::pressure_energy_model(), the report's
+// `pe` column) on the rows of issue 25, at n = 200: each preset with an empty
+// [physics] table and the keys in which that model differs from the default.
+// Bounds as the presets' above: the value measured (beside each) plus 25 %.
+// The stationary contact stays level by construction: its blip, 2.8e-11, is
+// the h solve's tolerance at work (h P = x to 1e-9); allowed 1e-9.
+Outcome run_pressure_energy(const std::string& name) {
+    std::vector<std::string> set = {"physics={}"};
+    const sph::Model base = sph::scene_default_model(), pe = sph::pressure_energy_model();
+    for (const auto& k : sph::physics_keys())
+        if (sph::toml_value(k, pe) != sph::toml_value(k, base)) set.push_back("physics." + k.key + "=" + sph::toml_value(k, pe));
+    REQUIRE(set.size() == 4);   // formulation, conductivity and its form
+    return run_preset(name, set);
+}
+TEST_CASE("worksheet, pressure-energy") {   // 1.128e-2, 10.9 %, +0.52 %
+    const auto o = run_pressure_energy("worksheet");
+    check_contract(o);
+    check_bounds(o, {.L1 = 0.0141, .blip = 0.137, .shock = 0.0065});
+}
+TEST_CASE("sod, pressure-energy") {   // 8.47e-3, 2.12 %, +0.67 %
+    const auto o = run_pressure_energy("sod");
+    check_contract(o);
+    check_bounds(o, {.L1 = 0.0106, .blip = 0.0265, .shock = 0.0084});
+}
+TEST_CASE("strong_shock, pressure-energy") {   // 0.1151, 8.47 %, +0.81 %
+    const auto o = run_pressure_energy("strong_shock");
+    check_contract(o);
+    check_bounds(o, {.L1 = 0.144, .blip = 0.106, .shock = 0.0102});
+}
+TEST_CASE("stationary_contact, pressure-energy") {   // 2.50e-3, 2.8e-11
+    const auto o = run_pressure_energy("stationary_contact");
+    check_contract(o);
+    check_bounds(o, {.L1 = 0.00312, .blip = 1e-9});
+}
+TEST_CASE("leblanc, pressure-energy") {   // 4.75e-2, shock -8.77 %, eps behind it +10.7 %
+    const auto o = run_pressure_energy("leblanc");
+    check_contract(o);
+    check_bounds(o, {.L1 = 0.0594, .shock = 0.110});
+    CHECK(std::abs(measures_of(o).eps_post_shock) < 0.134);
 }
 
 TEST_CASE("conductivity and the switch never break a run: lattices, density and pressure ratios") {
@@ -422,6 +464,7 @@ TEST_CASE("every named model, printed as TOML by model_toml, loads back as itsel
         {"worksheet", sph::worksheet_model()},         {"grad_h", sph::grad_h_model()},
         {"accurate", sph::accurate_model()},           {"godunov", sph::godunov_model()},
         {"scene_default", sph::scene_default_model()}, {"godunov_default", sph::godunov_default_model(sph::scene_default_model())},
+        {"pressure_energy", sph::pressure_energy_model()},
     };
     for (const auto& [label, model] : named) {
         CAPTURE(label);
