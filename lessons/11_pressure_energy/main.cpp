@@ -11,7 +11,6 @@
 // Figure: lesson11_pressure_energy.png: pressure and eps near the contact at
 // t = 0.2, N = 1000, the default physics against pressure-energy SPH.
 #include <cstdio>
-#include <vector>
 
 #include "course/figures.hpp"
 #include "course/lesson_main.hpp"
