@@ -341,3 +341,13 @@ sph_wrong_function(wendland 09 lessons/09_wendland/wendland.cpp
   "return 5.0 / (8.0 * h)" "return 1.01 * 5.0 / (8.0 * h)" 1 "lesson 09's figure matches the expected one")
 sph_wrong_function(godunov_pair 10 lessons/10_godunov/godunov.cpp
   "const double F_ij = star.p * G_ij" "const double F_ij = 1.01 * star.p * G_ij" 1 "lesson 10's figure matches the expected one")
+
+# Lesson 11: its summed pressure 1 % high (each neighbour's share of it),
+# and the check that any correct pressure-energy SPH passes, a contact in
+# pressure balance kept level, must catch it: h from the pressure then
+# settles where P = 1.01 times the true sum, and P is no longer the
+# balance's.
+sph_perturbation(pressure_sum "11"
+  lessons/11_pressure_energy/pressure_energy.cpp "s.P += x_j * w;" "s.P += 1.01 * x_j * w;" 1)
+sph_must_fail(pressure_sum 11 number
+  "a contact in pressure balance on the 4:1 lattice stays level with the summed pressure, not with rho eps")
