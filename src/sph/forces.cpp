@@ -41,8 +41,8 @@ using Out = double* __restrict;
 
 // The loops vectorise only when the kernel and Pi_ij are inlined into them.
 // GCC stops inlining once a file has grown by a set fraction, and this one
-// holds 264 versions of the fast loops, so each fast loop says "flatten":
-// inline everything it calls.
+// holds about a hundred versions of the fast loops, so each fast loop says
+// "flatten": inline everything it calls.
 
 // Lessons 03-05, the worksheet's form: one dW_ij per pair. One range of pairs
 // (i, j = i + k), begin <= i < end, in two plain loops. The first works out
@@ -131,11 +131,14 @@ void compute_worksheet_forces(Particles& p, const Model& model, Pairs& pairs, co
 // and the pair may conduct heat. It also keeps j's part of the divergence.
 // The five switches are template parameters, as in add_pair_forces.
 //
-// Lesson 11 adds two: pe, the pressure-energy formulation, where each side's
-// factor is A_i = (gamma - 1) eps_i / (Omega_i P_i) times the other's
-// (gamma - 1) eps_j (q below), and levelling, the pressure-levelling form of
-// the conductivity (only with conducting).
-template <class K, bool grad_h, bool pdv, bool viscous, bool switched, bool conducting, bool pe, bool levelling>
+// Lesson 11 adds one, levelling, the pressure-levelling form of the
+// conductivity (only with conducting), and the factor q: in the
+// pressure-energy formulation each side's A_i = (gamma - 1) eps_i /
+// (Omega_i P_i) times the other's q_j = (gamma - 1) eps_j, in the
+// density-energy one q = 1 (a product by 1 is exact: the same bits). As an
+// array rather than a switch, it does not double the loop's versions, and
+// the file's compile time with them (35 s with -O3, 15 s without).
+template <class K, bool grad_h, bool pdv, bool viscous, bool switched, bool conducting, bool levelling>
 [[gnu::flatten]] void general_pair_forces(const Particles& p, In v, In A, In q, In inv_h, Out F_k, Out heat_j, Out div_v_j, Out a,
                          Out deps, Out div_v_sum, Index k, Index begin, Index end, const Viscosity& visc, double alpha_u,
                          double gamma) {
@@ -169,14 +172,7 @@ template <class K, bool grad_h, bool pdv, bool viscous, bool switched, bool cond
             C = alpha_u * conductivity_signal_speed(P[i], P[j], rho_ij) * (eps[i] - eps[j]) / rho_ij * rhat_dW;
         }
         const double dW = 0.5 * (dWi + dWj);
-        double Gi, Gj;
-        if constexpr (pe) {
-            Gi = A[i] * q[j] * dWi;
-            Gj = A[j] * q[i] * dWj;
-        } else {
-            Gi = A[i] * dWi;
-            Gj = A[j] * dWj;
-        }
+        const double Gi = A[i] * q[j] * dWi, Gj = A[j] * q[i] * dWj;
         const double GPi = Pi * dW;
         F_k[i] = Gi + Gj + GPi;
         a[i] -= m[j] * F_k[i];                                                              // (8), grad-h form
@@ -199,6 +195,7 @@ void compute_general_forces(Particles& p, const Model& model, Pairs& pairs, cons
         s.gamma1_eps = (model.gamma - 1.0) * p.eps;
         s.P_over_rho2 = s.gamma1_eps / (p.Omega * p.P);
     } else {
+        s.gamma1_eps.setOnes(n);                            // q_i = 1
         s.P_over_rho2 = p.P / (p.Omega * p.rho * p.rho);   // A_i = P_i / (Omega_i rho_i^2)
     }
     s.inv_h = 1.0 / p.h;
@@ -207,7 +204,7 @@ void compute_general_forces(Particles& p, const Model& model, Pairs& pairs, cons
     p.deps.setZero();
     p.div_v.setZero(n);   // sum_j m_j v_ij dW_ij(h_i) first; the divergence below
     const double *v = v_n.data(), *A = s.P_over_rho2.data(), *inv_h = s.inv_h.data();
-    const double* q = model.pressure_energy() ? s.gamma1_eps.data() : nullptr;
+    const double* q = s.gamma1_eps.data();
     double *F_k = s.pair_force.data(), *heat_j = s.pair_heat_j.data(), *div_v_j = s.pair_div_v_j.data();
     double *a = p.a.data(), *deps = p.deps.data(), *div_v_sum = p.div_v.data();
     const Viscosity& visc = model.viscosity;
@@ -218,12 +215,10 @@ void compute_general_forces(Particles& p, const Model& model, Pairs& pairs, cons
           with_flag(model.viscous(), [&](auto viscous) {
             with_flag(model.switched(), [&](auto switched) {
               with_conduction(model, [&](auto conducting, auto levelling) {
-                with_flag(model.pressure_energy(), [&](auto pe) {
-                  pairs.for_each_range(model.threads, [&](const Pairs::Range& r) {
-                      general_pair_forces<decltype(kernel), grad_h, pdv, viscous, switched, conducting, pe, levelling>(
-                          p, v, A, q, inv_h, F_k, heat_j, div_v_j, a, deps, div_v_sum, r.k, r.begin, r.end, visc, alpha_u,
-                          model.gamma);
-                  });
+                pairs.for_each_range(model.threads, [&](const Pairs::Range& r) {
+                    general_pair_forces<decltype(kernel), grad_h, pdv, viscous, switched, conducting, levelling>(
+                        p, v, A, q, inv_h, F_k, heat_j, div_v_j, a, deps, div_v_sum, r.k, r.begin, r.end, visc, alpha_u,
+                        model.gamma);
                 });
               });
             });
