@@ -1,7 +1,9 @@
-// What the force tests of lessons 03 and 10 share: both force paths run on
-// the same particles, and how far apart their results are.
+// What the force tests of lessons 03, 10 and 11 share: both force paths run
+// on the same particles, how far apart their results are, and how far each
+// is from conserving momentum and energy.
 #pragma once
 
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -48,6 +50,22 @@ inline ForcePaths run_both_force_paths(const Particles& p, const Model& model) {
     r.da = largest(r.fast.a - r.plain.a) / largest(r.plain.a);
     r.de = largest(r.fast.deps - r.plain.deps) / largest(r.plain.deps);
     return r;
+}
+
+// How far one force evaluation is from conserving momentum and energy:
+// |sum_i m_i a_i| over sum_i m_i |a_i|, and |sum_i m_i (v_i a_i + deps_i)|
+// over sum_i m_i (|v_i a_i| + |deps_i|). Sums of pair terms that cancel
+// leave round-off. Nothing accelerated at all counts as 1, a failure.
+struct Imbalance {
+    double momentum = 1.0, energy = 1.0;
+};
+
+inline Imbalance imbalance(const Particles& p) {
+    const double momentum_scale = (p.m * p.a.abs()).sum();
+    const double energy_scale = (p.m * ((p.v * p.a).abs() + p.deps.abs())).sum();
+    if (!(momentum_scale > 0.0)) return {};
+    return {std::abs((p.m * p.a).sum()) / momentum_scale,
+            energy_scale > 0.0 ? std::abs((p.m * (p.v * p.a + p.deps)).sum()) / energy_scale : 0.0};
 }
 
 }  // namespace sph::test

@@ -177,17 +177,12 @@ TEST_CASE("(8), (12) Godunov form: momentum and energy are conserved pair by pai
     // place of v_i, breaks this by the size of the terms.)
     for (const sph::Model& model : every_godunov_model(sph::Boundary::none)) {
         CAPTURE(describe(model));
-        sph::Particles p = disturbed(model);
-        sph::Pairs pairs = sph::find_pairs(p.x, p.h);
-        for (const bool plain : {false, true}) {
-            CAPTURE(plain);
-            if (plain) sph::plain_forces(p, model, pairs, p.v);
-            else sph::compute_forces(p, model, pairs, p.v);
-            const double momentum_scale = (p.m * p.a.abs()).sum();
-            const double energy_scale = (p.m * ((p.v * p.a).abs() + p.deps.abs())).sum();
-            REQUIRE(momentum_scale > 0.0);
-            REQUIRE(std::abs((p.m * p.a).sum()) <= 1e-13 * momentum_scale);
-            REQUIRE(std::abs((p.m * (p.v * p.a + p.deps)).sum()) <= 1e-13 * energy_scale);
+        const auto paths = sph::test::run_both_force_paths(disturbed(model), model);
+        for (const auto& [path, q] : {std::pair{"fast", &paths.fast}, std::pair{"plain", &paths.plain}}) {
+            CAPTURE(path);
+            const auto off = sph::test::imbalance(*q);
+            REQUIRE(off.momentum <= 1e-13);
+            REQUIRE(off.energy <= 1e-13);
         }
     }
 }
