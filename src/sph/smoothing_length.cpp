@@ -12,59 +12,74 @@ namespace sph {
 
 namespace {
 
-// The density sum at particle i with smoothing length h, and its derivative
-// with respect to h at fixed positions (all particles, real or not, count).
-struct DensityAt {
-    double rho = 0.0;
-    double drho_dh = 0.0;
+// The sums a smoothing length is solved from, at particle i with smoothing
+// length h: sum_j w_j W(x_ij, h) and its derivative with respect to h at
+// fixed positions (all particles, real or not, count). With the masses for
+// w this is the density (lesson 06); with lesson 11's pressure weights
+// x_j = (gamma - 1) m_j eps_j it is the summed pressure, and the density
+// comes with it (rho, the masses' sum).
+struct SumAt {
+    double value = 0.0;   // rho, or P
+    double d_dh = 0.0;    // drho/dh, or dP/dh
+    double rho = 0.0;     // the density, when value is P
 };
 
 // The sums over the neighbours of i within 2h, found by walking out from i
 // along the sorted positions in both directions (1D: no search structure).
-template <class K>
-DensityAt density_at(const Particles& p, Index i, double h) {
+// `with_rho`: the weights are not the masses, and the density is summed
+// beside them.
+template <class K, bool with_rho>
+SumAt sum_at(const Particles& p, const double* weight, Index i, double h) {
     const double inv_h = 1.0 / h, reach = K::reach * h;
     const double* x = p.x.data();
     const double* m = p.m.data();
-    DensityAt d;
+    SumAt s;
     // One neighbour's share: W, and dW/dh = -(W + r dW/dr) / h from the same W.
     const auto add = [&](Index j) {
         const double r = x[i] - x[j];
         const double w = K::W(r, inv_h);
-        d.rho += m[j] * w;
-        d.drho_dh += m[j] * (-(w + r * K::dW(r, inv_h)) * inv_h);
+        s.value += weight[j] * w;
+        s.d_dh += weight[j] * (-(w + r * K::dW(r, inv_h)) * inv_h);
+        if constexpr (with_rho) s.rho += m[j] * w;
     };
     add(i);
     for (Index j = i - 1; j >= 0 && x[i] - x[j] < reach; --j) add(j);
     for (Index j = i + 1; j < p.size() && x[j] - x[i] < reach; ++j) add(j);
-    return d;
+    if constexpr (!with_rho) s.rho = s.value;
+    return s;
 }
 
-
-// Newton-Raphson for particle i, from its current h; `first` is the sum at
-// that h where it has been made already (the fast path's pair loops).
-template <class K>
-void solve_one(Particles& p, Index i, double eta, SmoothingStats& stats, const DensityAt* first) {
+// Newton-Raphson for particle i, from its current h: a root of
+// f(h) = eta w_i / h - value(h) (lesson 06's h rho = eta m with the
+// masses, lesson 11's h P = eta x with the pressure weights), within
+// `tolerance` of eta w_i / h; Newton's step where it stays inside the
+// bracket of h known too small and too large, bisection where it would
+// not. `first` is the sum at the current h where it has been made already
+// (the fast path's pair loops). Sets h, rho and Omega_i = 1 + (h/value)
+// d value/dh at the root, and returns the sum there.
+template <class K, bool with_rho>
+SumAt solve_one(Particles& p, const double* weight, Index i, double eta, double tolerance, SmoothingStats& stats,
+                const SumAt* first) {
     constexpr int max_iterations = 100;   // bisection alone halves the bracket 100 times: never reached
     double h = p.h[i];
     double lo = 0.0, hi = std::numeric_limits<double>::infinity();   // f(lo) > 0 > f(hi)
     for (int it = 1;; ++it) {
         if (it > max_iterations)
             throw BrokeDown({.kind = Breakdown::Kind::no_smoothing_length, .particle = long(i - p.first), .x = p.x[i]});
-        const DensityAt d = it == 1 && first ? *first : density_at<K>(p, i, h);
+        const SumAt s = it == 1 && first ? *first : sum_at<K, with_rho>(p, weight, i, h);
         ++stats.sums;
-        const double rho_h = eta * p.m[i] / h;
-        const double f = rho_h - d.rho;   // > 0: h too small
-        if (std::abs(f) < h_tolerance * rho_h) {
+        const double target = eta * weight[i] / h;
+        const double f = target - s.value;   // > 0: h too small
+        if (std::abs(f) < tolerance * target) {
             p.h[i] = h;
-            p.rho[i] = d.rho;
-            p.Omega[i] = 1.0 + h / d.rho * d.drho_dh;
+            p.rho[i] = s.rho;
+            p.Omega[i] = 1.0 + h / s.value * s.d_dh;
             stats.most_iterations = std::max(stats.most_iterations, it);
-            return;
+            return s;
         }
         if (f > 0.0) lo = h;
         else hi = h;
-        const double df = -rho_h / h - d.drho_dh;   // f'(h) = -(rho/h) Omega at the root
+        const double df = -target / h - s.d_dh;   // f'(h) = -(value/h) Omega at the root
         double next = h - f / df;
         if (!(df < 0.0) || !(next > lo && next < hi)) {   // Newton would leave the bracket
             next = std::isfinite(hi) ? (lo > 0.0 ? 0.5 * (lo + hi) : 0.5 * hi) : 2.0 * h;
@@ -91,75 +106,10 @@ void add_pair_trials(const double* __restrict x, const double* __restrict m, con
     }
 }
 
-// Lesson 11: the pressure-energy formulation's sums at particle i with
-// smoothing length h: the summed pressure P = sum_j x_j W(x_ij, h), with
-// x_j = (gamma - 1) m_j eps_j, its derivative with respect to h, and the
-// density.
-struct PressureAt {
-    double P = 0.0;
-    double dP_dh = 0.0;
-    double rho = 0.0;
-};
-
-template <class K>
-PressureAt pressure_at(const Particles& p, const double* weight, Index i, double h) {
-    const double inv_h = 1.0 / h, reach = K::reach * h;
-    const double* x = p.x.data();
-    const double* m = p.m.data();
-    PressureAt s;
-    const auto add = [&](Index j) {
-        const double r = x[i] - x[j];
-        const double w = K::W(r, inv_h);
-        s.P += weight[j] * w;
-        s.dP_dh += weight[j] * (-(w + r * K::dW(r, inv_h)) * inv_h);
-        s.rho += m[j] * w;
-    };
-    add(i);
-    for (Index j = i - 1; j >= 0 && x[i] - x[j] < reach; --j) add(j);
-    for (Index j = i + 1; j < p.size() && x[j] - x[i] < reach; ++j) add(j);
-    return s;
-}
-
-// Lesson 11's h: a root of f(h) = eta x_i / h - P(h) (h_i P_i = eta x_i, the
-// summed pressure in place of lesson 06's density), by the same Newton
-// iteration and bracket as solve_one; P, rho and Omega_i = 1 + (h/P) dP/dh
-// at the root.
-template <class K>
-void solve_one_pressure(Particles& p, const double* weight, Index i, double eta, SmoothingStats& stats,
-                        const PressureAt* first) {
-    constexpr int max_iterations = 100;
-    double h = p.h[i];
-    double lo = 0.0, hi = std::numeric_limits<double>::infinity();   // f(lo) > 0 > f(hi)
-    for (int it = 1;; ++it) {
-        if (it > max_iterations)
-            throw BrokeDown({.kind = Breakdown::Kind::no_smoothing_length, .particle = long(i - p.first), .x = p.x[i]});
-        const PressureAt s = it == 1 && first ? *first : pressure_at<K>(p, weight, i, h);
-        ++stats.sums;
-        const double P_h = eta * weight[i] / h;
-        const double f = P_h - s.P;   // > 0: h too small
-        if (std::abs(f) < pressure_h_tolerance * P_h) {
-            p.h[i] = h;
-            p.P[i] = s.P;
-            p.rho[i] = s.rho;
-            p.Omega[i] = 1.0 + h / s.P * s.dP_dh;
-            stats.most_iterations = std::max(stats.most_iterations, it);
-            return;
-        }
-        if (f > 0.0) lo = h;
-        else hi = h;
-        const double df = -P_h / h - s.dP_dh;
-        double next = h - f / df;
-        if (!(df < 0.0) || !(next > lo && next < hi)) {
-            next = std::isfinite(hi) ? (lo > 0.0 ? 0.5 * (lo + hi) : 0.5 * hi) : 2.0 * h;
-            ++stats.bisections;
-        }
-        h = next;
-    }
-}
-
 // Lesson 11: the first sums of P, dP/dh and rho at every particle's current
 // h, in the pair loops (add_pair_trials with the pressure weights and with
-// the masses), then Newton particle by particle.
+// the masses), then Newton particle by particle (solve_one with the
+// pressure weights and lesson 11's tolerance).
 SmoothingStats solve_pressure_smoothing_lengths(Particles& p, const Model& model, Pairs& pairs) {
     SmoothingStats stats;
     const Index n = p.size();
@@ -185,8 +135,8 @@ SmoothingStats solve_pressure_smoothing_lengths(Particles& p, const Model& model
             add_pair_trials<K>(x, w, inv_h, P, dP_dh, r.k, r.begin, r.end);
         });
         for (Index i = p.first; i < p.last; ++i) {
-            const PressureAt first{P[i], dP_dh[i], rho[i]};
-            solve_one_pressure<K>(p, w, i, model.h_over_dx, stats, &first);
+            const SumAt first{P[i], dP_dh[i], rho[i]};
+            p.P[i] = solve_one<K, true>(p, w, i, model.h_over_dx, pressure_h_tolerance, stats, &first).value;
         }
     });
     return stats;
@@ -215,8 +165,8 @@ SmoothingStats solve_smoothing_lengths(Particles& p, const Model& model, Pairs& 
             add_pair_trials<K>(x, m, inv_h, rho, drho_dh, r.k, r.begin, r.end);
         });
         for (Index i = p.first; i < p.last; ++i) {
-            const DensityAt first{rho[i], drho_dh[i]};
-            solve_one<K>(p, i, model.h_over_dx, stats, &first);
+            const SumAt first{rho[i], drho_dh[i], rho[i]};
+            solve_one<K, false>(p, m, i, model.h_over_dx, h_tolerance, stats, &first);
         }
     });
     return stats;
