@@ -330,8 +330,8 @@ TEST_CASE("hard cases: the book's table is the committed report's (sph report --
         }
     }
     CHECK(checked == 18);   // six rows, three columns each
-    CHECK(book.find("(68 s of runs on the machine that made the committed report)") != std::string::npos);
-    CHECK(slurp(fs::path(SPH_SOURCE_DIR) / "figures" / "hard_cases.md").find("(68 s of runs on the machine") !=
+    CHECK(book.find("(55 s of runs on the machine that made the committed report)") != std::string::npos);
+    CHECK(slurp(fs::path(SPH_SOURCE_DIR) / "figures" / "hard_cases.md").find("(55 s of runs on the machine") !=
           std::string::npos);
 }
 

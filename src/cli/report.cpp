@@ -250,7 +250,9 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
         for (const Row* r : {&ws, &dflt, &gsph, &pe}) {
             if (r->stopped) continue;
             const plot::Rgb color = r == &dflt ? plot::blue : r == &ws ? plot::vermilion : r == &gsph ? plot::purple : plot::green;
-            const float size = r == &ws ? 5.0f : r == &dflt ? 4.0f : 3.0f;
+            // Where the schemes agree their points fall on one another: each
+            // drawn smaller than the one before, so that all show.
+            const float size = r == &ws ? 6.5f : r == &dflt ? 5.0f : r == &gsph ? 3.5f : 2.0f;
             panel.add(plot::markers(name_of(r), r->x, r->rho, color, size));
             panel.series.back().opacity = 0.6f;
         }
