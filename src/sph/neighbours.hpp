@@ -57,6 +57,7 @@ struct Pairs {
         Array trial_rho, trial_drho_dh;   // lesson 06's first sums, at each particle's h before the solve
         Array pressure_weight;            // lesson 11: x_i = (gamma - 1) m_i eps_i, each particle's share of the summed P
         Array trial_P, trial_dP_dh;       // lesson 11's first sums of P and dP/dh
+        Array settled;                    // 1 where the first sums already give h within the tolerance
         Array gamma1_eps;                 // lesson 11: (gamma - 1) eps_i, the other particle's factor in a pair's force
         std::array<Array, 8> slope_sums;   // lesson 10: each side's sums for the slopes (sph/godunov.cpp)
         std::array<Array, 3> slopes;       // and the limited slopes of rho, v, P

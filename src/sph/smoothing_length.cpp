@@ -89,6 +89,48 @@ SumAt solve_one(Particles& p, const double* weight, Index i, double eta, double 
     }
 }
 
+// The first iteration of solve_one for every real particle at once, in a
+// loop that vectorises: where the first sums (value, d_dh, rho_first at
+// the current h) are already within the tolerance, solve_one would stop
+// there; those particles are settled here, with the same operations (h
+// stays, rho, Omega and, with_value, the root value are set), and marked.
+// The others (settled = 0) go on to solve_one. Returns how many settled.
+template <bool with_value>
+Index settle_first(const double* __restrict h, double* __restrict rho, double* __restrict Omega,
+                   double* __restrict root_value, double* __restrict settled, const double* __restrict weight,
+                   const double* __restrict value, const double* __restrict d_dh, const double* __restrict rho_first,
+                   double eta, double tolerance, Index begin, Index end) {
+    Index count = 0;
+    for (Index i = begin; i < end; ++i) {
+        const double target = eta * weight[i] / h[i];
+        const double f = target - value[i];
+        const bool ok = std::abs(f) < tolerance * target;
+        settled[i] = ok ? 1.0 : 0.0;
+        count += ok;
+        rho[i] = ok ? rho_first[i] : rho[i];
+        Omega[i] = ok ? 1.0 + h[i] / value[i] * d_dh[i] : Omega[i];
+        if constexpr (with_value) root_value[i] = ok ? value[i] : root_value[i];
+    }
+    return count;
+}
+
+// settle_first, then solve_one for each particle it leaves, in order.
+template <class K, bool with_rho>
+void solve_all(Particles& p, const double* weight, double eta, double tolerance, SmoothingStats& stats, Array& settled,
+               const double* value, const double* d_dh, const double* rho_first) {
+    settled.resize(p.size());
+    const Index done = settle_first<with_rho>(p.h.data(), p.rho.data(), p.Omega.data(), with_rho ? p.P.data() : nullptr,
+                                              settled.data(), weight, value, d_dh, rho_first, eta, tolerance, p.first, p.last);
+    stats.sums += done;
+    if (done > 0) stats.most_iterations = std::max(stats.most_iterations, 1);
+    for (Index i = p.first; i < p.last; ++i) {
+        if (settled[i] != 0.0) continue;
+        const SumAt first{value[i], d_dh[i], rho_first[i]};
+        const SumAt root = solve_one<K, with_rho>(p, weight, i, eta, tolerance, stats, &first);
+        if constexpr (with_rho) p.P[i] = root.value;
+    }
+}
+
 // The fast path's first sums: for every pair (i, i + k) of one range, each
 // side's share of rho and drho/dh with its own h, in loops that vectorise.
 template <class K>
@@ -108,8 +150,8 @@ void add_pair_trials(const double* __restrict x, const double* __restrict m, con
 
 // Lesson 11: the first sums of P, dP/dh and rho at every particle's current
 // h, in the pair loops (add_pair_trials with the pressure weights and with
-// the masses), then Newton particle by particle (solve_one with the
-// pressure weights and lesson 11's tolerance).
+// the masses), then Newton (solve_all with the pressure weights and lesson
+// 11's tolerance).
 SmoothingStats solve_pressure_smoothing_lengths(Particles& p, const Model& model, Pairs& pairs) {
     SmoothingStats stats;
     const Index n = p.size();
@@ -134,10 +176,7 @@ SmoothingStats solve_pressure_smoothing_lengths(Particles& p, const Model& model
             add_pair_trials<K>(x, m, inv_h, rho, drho_dh, r.k, r.begin, r.end);
             add_pair_trials<K>(x, w, inv_h, P, dP_dh, r.k, r.begin, r.end);
         });
-        for (Index i = p.first; i < p.last; ++i) {
-            const SumAt first{P[i], dP_dh[i], rho[i]};
-            p.P[i] = solve_one<K, true>(p, w, i, model.h_over_dx, pressure_h_tolerance, stats, &first).value;
-        }
+        solve_all<K, true>(p, w, model.h_over_dx, pressure_h_tolerance, stats, s.settled, P, dP_dh, rho);
     });
     return stats;
 }
@@ -164,10 +203,7 @@ SmoothingStats solve_smoothing_lengths(Particles& p, const Model& model, Pairs& 
         pairs.for_each_range(model.threads, [=](const Pairs::Range& r) {
             add_pair_trials<K>(x, m, inv_h, rho, drho_dh, r.k, r.begin, r.end);
         });
-        for (Index i = p.first; i < p.last; ++i) {
-            const SumAt first{rho[i], drho_dh[i], rho[i]};
-            solve_one<K, false>(p, m, i, model.h_over_dx, h_tolerance, stats, &first);
-        }
+        solve_all<K, false>(p, m, model.h_over_dx, h_tolerance, stats, s.settled, rho, drho_dh, rho);
     });
     return stats;
 }
