@@ -90,6 +90,16 @@ const std::vector<Variant> variants = {
     {"Godunov SPH, HLLC solver",
      [](sph::Scene& sc) { sc.model.godunov.solver = sph::RiemannSolver::hllc; }, plot::grey,
      "worksheet_godunov", 16000, Shape::triangle_down},
+    // Lesson 11: the scenes' default physics with the summed pressure and
+    // the pressure-levelling conductivity, on the worksheet's lattice (4:1
+    // masses), as the lesson runs it.
+    {"pressure-energy SPH (lesson 11)",
+     [](sph::Scene& sc) {
+         const double dt_min = sc.model.dt_min;
+         sc.model = sph::pressure_energy_model();
+         sc.model.dt_min = dt_min;
+     },
+     plot::Rgb{0, 90, 70}, "worksheet", 16000, Shape::diamond},
     {"worksheet_accurate (preset)", [](sph::Scene&) {}, plot::black, "worksheet_accurate", 64000, Shape::disc},
 };
 
@@ -240,6 +250,25 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
         std::sort(per_step.begin(), per_step.end());
         std::sort(ratio.begin(), ratio.end());
         summary << "N = 1e5, the default physics of a scene (grad-h, h = m/ρ, conductivity 0.3), 1 thread: "
+                << printf_string("%.1f", per_step[1]) << " ns per particle-step, " << printf_string("%.2f", ratio[1])
+                << " times the worksheet scheme's (medians of 3, alternated).\n";
+    }
+    // Godunov SPH with HLLC (lesson 10) on the same tube against the
+    // worksheet's scheme per particle-step (the target: at most 3 times).
+    {
+        sph::Scene gsph = sph::load_scene("worksheet", {.n = 100000, .t_end = 0.0005,
+                                                        .set = {"physics={scheme=\"gsph\", riemann=\"hllc\"}"}});
+        sph::Scene fixed = sph::load_scene("worksheet", {.n = 100000, .t_end = 0.0005});
+        std::vector<double> ratio, per_step;
+        for (int k = 0; k < 3; ++k) {
+            const auto a = sph::run_scene(fixed), b = sph::run_scene(gsph);
+            const double ns_a = 1e9 * a.seconds / (double(a.steps) * 100000), ns_b = 1e9 * b.seconds / (double(b.steps) * 100000);
+            per_step.push_back(ns_b);
+            ratio.push_back(ns_b / ns_a);
+        }
+        std::sort(per_step.begin(), per_step.end());
+        std::sort(ratio.begin(), ratio.end());
+        summary << "N = 1e5, Godunov SPH with HLLC (physics = {scheme = \"gsph\", riemann = \"hllc\"}), 1 thread, to t = 0.0005: "
                 << printf_string("%.1f", per_step[1]) << " ns per particle-step, " << printf_string("%.2f", ratio[1])
                 << " times the worksheet scheme's (medians of 3, alternated).\n";
     }
