@@ -507,40 +507,43 @@ TEST_CASE("lesson 10: near vacuum without and with sph_in_rarefactions, from the
     }
 }
 
-TEST_CASE("README: the speed section quotes the committed report (sph bench --out figures)") {
-    // No run: the full report takes half an hour or more. Its rows in the
-    // README must be the report's rows, character for character, and each
-    // headline number must be the one the report's summary prints.
-    const std::string readme = slurp(fs::path(SPH_SOURCE_DIR) / "README.md");
+TEST_CASE("the book's speed section quotes the committed report (sph bench --out figures), and the README points to it") {
+    // A project guard (no run: the full report takes about twenty minutes).
+    // The section's table of rows must be the report's rows, character for
+    // character: N = 1000 and the largest N of each of the eleven variants.
+    // Its summary table quotes the report's summary: every quoted phrase
+    // ("...") of it must be in the report as written, so that a report
+    // made again and not copied into the book, or a book edited away from
+    // the report, fails here.
+    const std::string book = slurp(fs::path(SPH_SOURCE_DIR) / "worksheet" / "speed.md");
     const std::string report = slurp(fs::path(SPH_SOURCE_DIR) / "figures" / "speed_vs_error.md");
-    const auto from = readme.find("The table, for N = 1000 and the largest N"), to = readme.find("## Where things are");
+    const auto from = book.find("## The committed report");
     REQUIRE(from != std::string::npos);
-    REQUIRE(to > from);
-    int rows = 0;
-    for (const auto& line : table_rows(readme.substr(from, to - from))) {
-        if (line.front() == "variant") continue;
-        std::string row = "|";
-        for (const auto& cell : line) row += " " + cell + " |";
-        CHECK_MESSAGE(report.find(row) != std::string::npos, "not a row of the report: " << row);
-        ++rows;
+    const std::string section = book.substr(from, book.find("\n## ", from + 1) - from);
+    int rows = 0, quotes = 0;
+    for (const auto& line : table_rows(section)) {
+        if (line.size() == 9) {   // a row of the report's table
+            if (line.front() == "variant") continue;
+            std::string row = "|";
+            for (const auto& cell : line) row += " " + cell + " |";
+            CHECK_MESSAGE(report.find(row) != std::string::npos, "not a row of the report: " << row);
+            ++rows;
+        } else if (line.size() == 2 && line.front() != "what") {   // the summary's table: what | "quoted" ...
+            const std::string& cell = line[1];
+            for (std::size_t open = cell.find('"'); open != std::string::npos; open = cell.find('"', open + 1)) {
+                const auto close = cell.find('"', open + 1);
+                REQUIRE(close != std::string::npos);
+                const std::string quoted = cell.substr(open + 1, close - open - 1);
+                CHECK_MESSAGE(report.find(quoted) != std::string::npos, "the report does not say: " << quoted);
+                ++quotes;
+                open = close;
+            }
+        }
     }
-    CHECK(rows == 20);   // N = 1000 and the largest N of ten variants
-    const std::pair<const char*, const char*> headline[] = {
-        {"| 62.8 ns per particle-step on one thread, 34.9 on two", "1 thread: 62.8 ns per particle-step"},
-        {"| 62.8 ns per particle-step on one thread, 34.9 on two", "2 threads (OpenMP): 34.9 ns"},
-        {"| 116.3 ns per particle-step, 1.70 times the worksheet", "1 thread: 116.3 ns per particle-step, 1.70 times"},
-        {"| 0.0444 s (L1 6.768e-3) |", "N = 1000: 0.0444 s, L1 6.768e-03."},
-        {"`worksheet_accurate` at N = 500: 1.706e-3 in 0.0419 s", "at N = 500, L1 1.706e-03 in 0.0419 s."},
-        {"`worksheet_accurate` at N = 16000: 7.441e-5 in 43.3 s", "at N = 16000, L1 7.441e-05 in 43.2840 s."},
-        {"no: \"No variant's error grows with N.\"", "\nNo variant's error grows with N.\n"},
-        {"| 431 bytes per particle (N = 64000) |", "Peak memory: 431 bytes per particle"},
-        {"| 8.696e-4 / 2.387e-4 / 2.585e-5: order 0.85 from 1000 to 64000 |",
-         "L1 8.696e-04 at N = 1000, 2.387e-04 at N = 4000, 2.585e-05 at N = 64000, order 0.85 from N = 1000 to 64000."},
-    };
-    for (const auto& [quoted, printed] : headline) {
-        CHECK_MESSAGE(readme.find(quoted) != std::string::npos, "the README no longer says: " << quoted);
-        CHECK_MESSAGE(report.find(printed) != std::string::npos, "the report does not say: " << printed);
-    }
+    CHECK(rows == 22);      // N = 1000 and the largest N of eleven variants
+    CHECK(quotes >= 12);    // the summary's lines, each quoted
+    const std::string readme = slurp(fs::path(SPH_SOURCE_DIR) / "README.md");
+    CHECK(readme.find("(worksheet/speed.md#the-committed-report)") != std::string::npos);
 }
 
 TEST_CASE("the book's code is the code: every quoted block is in the file it names, whitespace aside") {
