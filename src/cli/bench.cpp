@@ -234,44 +234,32 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
                 << printf_string("%.1f", per_step[1]) << " ns per particle-step (median of 3, " << printf_string("%.1f", per_step[0])
                 << " to " << printf_string("%.1f", per_step[2]) << ").\n";
     }
+    // Another model on the same tube and N against the worksheet's scheme,
+    // per particle-step: three runs of each, alternated, and the medians
+    // of the other's time and of the ratio, in the summary's words.
+    const auto against_fixed = [&](const sph::Scene& fixed, const sph::Scene& other, const std::string& what) {
+        std::vector<double> ratio, per_step;
+        for (int k = 0; k < 3; ++k) {
+            const auto a = sph::run_scene(fixed), b = sph::run_scene(other);
+            const double ns_a = 1e9 * a.seconds / (double(a.steps) * 100000), ns_b = 1e9 * b.seconds / (double(b.steps) * 100000);
+            per_step.push_back(ns_b);
+            ratio.push_back(ns_b / ns_a);
+        }
+        std::sort(per_step.begin(), per_step.end());
+        std::sort(ratio.begin(), ratio.end());
+        summary << "N = 1e5, " << what << ": " << printf_string("%.1f", per_step[1]) << " ns per particle-step, "
+                << printf_string("%.2f", ratio[1]) << " times the worksheet scheme's (medians of 3, alternated).\n";
+    };
     // The default physics of a scene (grad-h h = m/rho, conductivity: what the
-    // hard cases run with) on the same tube, N and end time, against the
-    // worksheet's scheme per particle-step (the target: at most 2.5 times).
-    {
-        sph::Scene dflt = sph::load_scene("worksheet", {.n = 100000, .t_end = 0.002, .set = {"physics={}"}});
-        big.model.threads = 1;
-        std::vector<double> ratio, per_step;
-        for (int k = 0; k < 3; ++k) {
-            const auto a = sph::run_scene(big), b = sph::run_scene(dflt);
-            const double ns_a = 1e9 * a.seconds / (double(a.steps) * 100000), ns_b = 1e9 * b.seconds / (double(b.steps) * 100000);
-            per_step.push_back(ns_b);
-            ratio.push_back(ns_b / ns_a);
-        }
-        std::sort(per_step.begin(), per_step.end());
-        std::sort(ratio.begin(), ratio.end());
-        summary << "N = 1e5, the default physics of a scene (grad-h, h = m/ρ, conductivity 0.3), 1 thread: "
-                << printf_string("%.1f", per_step[1]) << " ns per particle-step, " << printf_string("%.2f", ratio[1])
-                << " times the worksheet scheme's (medians of 3, alternated).\n";
-    }
-    // Godunov SPH with HLLC (lesson 10) on the same tube against the
-    // worksheet's scheme per particle-step (the target: at most 3 times).
-    {
-        sph::Scene gsph = sph::load_scene("worksheet", {.n = 100000, .t_end = 0.0005,
-                                                        .set = {"physics={scheme=\"gsph\", riemann=\"hllc\"}"}});
-        sph::Scene fixed = sph::load_scene("worksheet", {.n = 100000, .t_end = 0.0005});
-        std::vector<double> ratio, per_step;
-        for (int k = 0; k < 3; ++k) {
-            const auto a = sph::run_scene(fixed), b = sph::run_scene(gsph);
-            const double ns_a = 1e9 * a.seconds / (double(a.steps) * 100000), ns_b = 1e9 * b.seconds / (double(b.steps) * 100000);
-            per_step.push_back(ns_b);
-            ratio.push_back(ns_b / ns_a);
-        }
-        std::sort(per_step.begin(), per_step.end());
-        std::sort(ratio.begin(), ratio.end());
-        summary << "N = 1e5, Godunov SPH with HLLC (physics = {scheme = \"gsph\", riemann = \"hllc\"}), 1 thread, to t = 0.0005: "
-                << printf_string("%.1f", per_step[1]) << " ns per particle-step, " << printf_string("%.2f", ratio[1])
-                << " times the worksheet scheme's (medians of 3, alternated).\n";
-    }
+    // hard cases run with), to the same end time (the target: at most 2.5
+    // times); Godunov SPH with HLLC (lesson 10), to t = 0.0005 (at most 3).
+    big.model.threads = 1;
+    against_fixed(big, sph::load_scene("worksheet", {.n = 100000, .t_end = 0.002, .set = {"physics={}"}}),
+                  "the default physics of a scene (grad-h, h = m/ρ, conductivity 0.3), 1 thread");
+    against_fixed(sph::load_scene("worksheet", {.n = 100000, .t_end = 0.0005}),
+                  sph::load_scene("worksheet", {.n = 100000, .t_end = 0.0005,
+                                                .set = {"physics={scheme=\"gsph\", riemann=\"hllc\"}"}}),
+                  "Godunov SPH with HLLC (physics = {scheme = \"gsph\", riemann = \"hllc\"}), 1 thread, to t = 0.0005");
     // The two wall-time targets: the worksheet at N = 1000, and the
     // quickest run of any variant that reaches L1 <= 2e-3.
     for (const auto& r : rows)
