@@ -251,8 +251,8 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
                 << printf_string("%.2f", ratio[1]) << " times the worksheet scheme's (medians of 3, alternated).\n";
     };
     // The default physics of a scene (grad-h h = m/rho, conductivity: what the
-    // hard cases run with), to the same end time (the target: at most 2.5
-    // times); Godunov SPH with HLLC (lesson 10), to t = 0.0005 (at most 3).
+    // hard cases run with), to the same end time (issue 28's target: at most
+    // 1.5 times); Godunov SPH with HLLC (lesson 10), to t = 0.0005 (at most 3).
     big.model.threads = 1;
     against_fixed(big, sph::load_scene("worksheet", {.n = 100000, .t_end = 0.002, .set = {"physics={}"}}),
                   "the default physics of a scene (grad-h, h = m/ρ, conductivity 0.3), 1 thread");
