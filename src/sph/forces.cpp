@@ -9,6 +9,7 @@
 #include "sph/godunov.hpp"
 #include "sph/kernels.hpp"
 #include "sph/parallel.hpp"
+#include "sph/vector_loops.hpp"
 #include "sph/viscosity.hpp"
 
 namespace sph {
@@ -34,10 +35,6 @@ void hold_boundary_particles(Particles& p, const Model& model) {
 
 namespace {
 
-// The pair loops' arrays are all distinct, and __restrict says so (otherwise
-// the compiler would have to check before it vectorises).
-using In = const double* __restrict;
-using Out = double* __restrict;
 
 // The loops vectorise only when the kernel and Pi_ij are inlined into them.
 // GCC stops inlining once a file has grown by a set fraction, and this one
@@ -73,13 +70,6 @@ template <bool one_h, bool viscous, bool pdv>
         a[i + k] += m[i] * F_k[i];          // (8), dW_ji = -dW_ij
         deps[i + k] += m[i] * heat_j[i];    // (12)
     }
-}
-
-// Calls f(std::bool_constant<b>{}): a run-time flag made a compile-time one.
-template <class F>
-void with_flag(bool b, F f) {
-    if (b) f(std::true_type{});
-    else f(std::false_type{});
 }
 
 // Calls f(conducting, levelling) as compile-time flags: no conduction,

@@ -3,23 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <type_traits>
 
 #include "sph/kernels.hpp"
+#include "sph/vector_loops.hpp"
 
 namespace sph {
 namespace {
-
-// The vector loops' arrays are all distinct, and __restrict says so.
-using In = const double* __restrict;
-using Out = double* __restrict;
-
-// Calls f(std::bool_constant<b>{}): a run-time flag made a compile-time one.
-template <class F>
-void with_flag(bool b, F f) {
-    if (b) f(std::true_type{});
-    else f(std::false_type{});
-}
 
 // The slopes' sums, per particle and per side: for the neighbours on the
 // left (side 0) and on the right (side 1), a numerator for each of rho, v, P
@@ -183,7 +172,7 @@ template <class K, bool grad_h, bool second_order, bool sph_in_rarefactions>
     for (Index i = begin; i < end; ++i) {
         const Index j = i + k;
         const double x_ij = x[i] - x[j];
-        const bool pair = std::abs(x_ij) < kernel_support * std::max(h[i], h[j]);   // interacting(x, h, i, j)
+        const bool pair = interacting(x, h, i, j);
         double dW_i, dW_j;
         if constexpr (grad_h) {
             dW_i = K::dW(x_ij, 1.0 / h[i]);
