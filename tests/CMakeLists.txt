@@ -84,10 +84,11 @@ foreach(source IN LISTS other_sources)
   target_link_libraries(test_${topic} PRIVATE test_${topic}_objects)
   set(topic_properties "")
   if(topic STREQUAL "fuzz")
-    # It runs the command in forked children of one process; with every
+    # It runs the command in forked workers of one process; with every
     # symbol bound at start-up, they need not each look up the same ones:
     # the program's (-z now) and, through LD_BIND_NOW in its ctest
-    # environment below, every library's (a tenth of the test's time).
+    # environment below, every library's (about a twentieth of the test's
+    # time: 3000 cases, three runs each way, 6.1 s against 6.4).
     target_link_libraries(test_${topic}_objects PUBLIC sph_cli)
     target_link_options(test_${topic} PRIVATE -Wl,-z,now)
     target_compile_definitions(test_${topic}_objects PRIVATE SPH_FUZZ_DEFAULT_CASES=${SPH_FUZZ_CASES}

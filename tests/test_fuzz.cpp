@@ -9,29 +9,37 @@
 // byte as it was; with 0 no number that is not one may be printed or
 // written; and no temporary file may be left behind.
 //
-// Each case runs sph_cli::sph_main in a child process (fork): the command's
-// libraries are loaded once, a crash or hang ends only the child, and the
-// parent checks what it left. Seeded, so a failure reproduces:
+// Each case runs sph_cli::sph_main in a worker, a child process (fork)
+// that runs a hundred cases one after another (SPH_FUZZ_CASES_PER_WORKER):
+// the command's libraries are loaded once, a crash or hang ends only the
+// worker (and is that case's failure), and the parent checks what each case
+// left. Seeded, so a failure reproduces:
 //   SPH_FUZZ_SEED=S SPH_FUZZ_CASES=N build/bin/test_fuzz
 // (the defaults: seed 15, 10 000 cases, two at a time (SPH_FUZZ_JOBS), each
 // run at most 100 steps long (SPH_FUZZ_MAX_STEPS); the build's cache
 // variables SPH_FUZZ_CASES and SPH_FUZZ_MAX_STEPS set the defaults); a
 // failing case's scene, command line and stderr are kept in
-// build/test-figures/fuzz/failed-K/.
+// build/test-figures/fuzz/failed-K/. With SPH_FUZZ_CASES_PER_WORKER=1 each
+// case has a process of its own, as a lone run of the command would.
 #include <doctest/doctest.h>
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <random>
 #include <regex>
@@ -276,39 +284,167 @@ struct Outcome {
     bool timed_out = false;
 };
 
-// Starts the command line in a child whose working folder is dir, with
-// stdout and stderr in dir's out.txt and err.txt siblings, for at most
-// `seconds` (a hang ends in SIGALRM).
-pid_t start_case(const fs::path& dir, const std::vector<std::string>& args, int seconds) {
-    const std::string out_file = dir.string() + ".out.txt", err_file = dir.string() + ".err.txt";
-    const pid_t child = ::fork();
-    REQUIRE(child >= 0);
-    if (child == 0) {
-        ::alarm(unsigned(seconds));
-        if (::chdir(dir.c_str()) != 0) ::_exit(100);
-        const int out = ::open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        const int err = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        const int in = ::open("/dev/null", O_RDONLY);
-        ::dup2(out, 1);
-        ::dup2(err, 2);
-        ::dup2(in, 0);
-        std::vector<char*> argv;
-        std::vector<std::string> copies = args;
-        for (auto& a : copies) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        const int status = sph_cli::sph_main(int(copies.size()), argv.data());
-        std::fflush(stdout);
-        std::fflush(stderr);
-        ::_exit(status);
-    }
-    return child;
-}
-
 Outcome outcome_of(int raw) {
     Outcome o;
     if (WIFEXITED(raw)) o.status = WEXITSTATUS(raw);
     else o.status = -WTERMSIG(raw), o.timed_out = WTERMSIG(raw) == SIGALRM;
     return o;
+}
+
+// Cases run in workers: child processes that each run cases one after
+// another, every case in the worker's own folder, until the parent closes
+// the worker's pipe (after SPH_FUZZ_CASES_PER_WORKER cases) and starts
+// another. A crash or a hang (SIGALRM after `seconds`) ends the worker, and
+// is that case's outcome; the next case gets a new worker. The parent pays
+// for a fork and the page faults of a fresh process once per worker, not
+// once per case (on this project's 2-core machine the fork, exit and fresh
+// pages cost more than a refused case's own work). A case that ran after
+// others in one process might in principle behave differently alone:
+// SPH_FUZZ_CASES_PER_WORKER=1 runs each case in a process of its own.
+
+bool write_all(int fd, const void* data, std::size_t size) {
+    const char* p = static_cast<const char*>(data);
+    while (size > 0) {
+        const ssize_t n = ::write(fd, p, size);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        p += n, size -= std::size_t(n);
+    }
+    return true;
+}
+
+bool read_all(int fd, void* data, std::size_t size) {   // false on end of file or error
+    char* p = static_cast<char*>(data);
+    while (size > 0) {
+        const ssize_t n = ::read(fd, p, size);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        p += n, size -= std::size_t(n);
+    }
+    return true;
+}
+
+// A command line over a pipe: the count, then each argument's length and bytes.
+bool send_args(int fd, const std::vector<std::string>& args) {
+    std::string message;
+    const auto put = [&](std::uint32_t n) { message.append(reinterpret_cast<const char*>(&n), sizeof n); };
+    put(std::uint32_t(args.size()));
+    for (const auto& a : args) put(std::uint32_t(a.size())), message += a;
+    return write_all(fd, message.data(), message.size());
+}
+
+bool receive_args(int fd, std::vector<std::string>& args) {
+    std::uint32_t count = 0;
+    if (!read_all(fd, &count, sizeof count)) return false;
+    args.assign(count, {});
+    for (auto& a : args) {
+        std::uint32_t size = 0;
+        if (!read_all(fd, &size, sizeof size)) return false;
+        a.resize(size);
+        if (size > 0 && !read_all(fd, a.data(), size)) return false;
+    }
+    return true;
+}
+
+// The worker's loop: for each command line received, the command runs with
+// its working folder dir and its stdout and stderr in dir's out.txt and
+// err.txt siblings (emptied first), then the exit status is sent back.
+[[noreturn]] void work(int from_parent, int to_parent, const fs::path& dir, int seconds) {
+    ::signal(SIGPIPE, SIG_DFL);   // (the parent ignores it)
+    const int in = ::open("/dev/null", O_RDONLY);
+    ::dup2(in, 0);
+    const std::string out_file = dir.string() + ".out.txt", err_file = dir.string() + ".err.txt";
+    const std::ios defaults(nullptr);
+    for (std::vector<std::string> args; receive_args(from_parent, args);) {
+        ::alarm(unsigned(seconds));
+        if (::chdir(dir.c_str()) != 0) ::_exit(100);   // (each time: the parent may have made the folder again)
+        const int out = ::open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        const int err = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (out < 0 || err < 0) ::_exit(101);
+        ::dup2(out, 1);
+        ::dup2(err, 2);
+        ::close(out);
+        ::close(err);
+        // What an earlier case may have left on the streams: a format, an error state.
+        for (std::ostream* s : {&std::cout, &std::cerr}) s->copyfmt(defaults), s->clear();
+        std::clearerr(stdout);
+        std::clearerr(stderr);
+        std::vector<char*> argv;
+        for (auto& a : args) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        const int status = sph_cli::sph_main(int(args.size()), argv.data());
+        std::cout.flush();
+        std::cerr.flush();
+        std::fflush(stdout);
+        std::fflush(stderr);
+        ::alarm(0);
+        if (!write_all(to_parent, &status, sizeof status)) ::_exit(102);
+    }
+    ::_exit(0);
+}
+
+struct Worker {
+    fs::path dir;
+    pid_t pid = -1;
+    int to = -1, from = -1;   // the pipes' parent ends
+    int done = 0;             // cases it has run
+};
+
+// Starts a worker in w.dir; `all` are every worker, whose pipe ends the new
+// process must not hold (else a worker would not see its pipe close).
+void start(Worker& w, std::vector<Worker>& all, int seconds) {
+    int down[2], up[2];
+    REQUIRE(::pipe(down) == 0);
+    REQUIRE(::pipe(up) == 0);
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+        for (const Worker& other : all)
+            if (other.pid > 0) ::close(other.to), ::close(other.from);
+        ::close(down[1]);
+        ::close(up[0]);
+        work(down[0], up[1], w.dir, seconds);
+    }
+    ::close(down[0]);
+    ::close(up[1]);
+    w.pid = child, w.to = down[1], w.from = up[0], w.done = 0;
+}
+
+// Ends an idle worker: its pipe closed, it exits.
+void stop(Worker& w) {
+    ::close(w.to);
+    ::close(w.from);
+    int raw = 0;
+    ::waitpid(w.pid, &raw, 0);
+    w.pid = -1;
+}
+
+// Waits for a case to end in one of the busy workers; returns that worker's
+// index and the case's outcome (a worker that died is reaped, to be started
+// again).
+std::pair<std::size_t, Outcome> wait_any(std::vector<Worker>& workers, const std::vector<bool>& busy) {
+    std::vector<pollfd> fds;
+    std::vector<std::size_t> which;
+    for (std::size_t j = 0; j < workers.size(); ++j)
+        if (busy[j]) fds.push_back({workers[j].from, POLLIN, 0}), which.push_back(j);
+    REQUIRE(!fds.empty());
+    for (;;) {
+        const int n = ::poll(fds.data(), nfds_t(fds.size()), -1);
+        if (n < 0 && errno == EINTR) continue;
+        REQUIRE(n > 0);
+        for (std::size_t f = 0; f < fds.size(); ++f) {
+            if (fds[f].revents == 0) continue;
+            Worker& w = workers[which[f]];
+            int status = 0;
+            if (read_all(w.from, &status, sizeof status)) return {which[f], Outcome{status, false}};
+            ::close(w.to);   // it died
+            ::close(w.from);
+            int raw = 0;
+            REQUIRE(::waitpid(w.pid, &raw, 0) == w.pid);
+            w.pid = -1;
+            return {which[f], outcome_of(raw)};
+        }
+    }
 }
 
 // Any temporary file (NAME.sph-tmp-...) below dir.
@@ -382,17 +518,20 @@ TEST_CASE("fuzz: mutated scene files and command lines end in 0, 2 or 3, never a
         fs::path dir;
         std::map<std::string, std::string> before;
     };
-    std::map<pid_t, Running> running;
-    std::vector<fs::path> free_slots;   // case folders, each as prepare() leaves it but for the scene
     const int jobs = std::getenv("SPH_FUZZ_JOBS") ? std::max(1, std::stoi(std::getenv("SPH_FUZZ_JOBS"))) : 2;
+    const int per_worker =
+        std::getenv("SPH_FUZZ_CASES_PER_WORKER") ? std::max(1, std::stoi(std::getenv("SPH_FUZZ_CASES_PER_WORKER"))) : 100;
+    std::vector<Worker> workers(static_cast<std::size_t>(jobs));   // each with its folder, as prepare() leaves it but for the scene
+    std::vector<Running> running(workers.size());
+    std::vector<bool> busy(workers.size(), false);
     for (int j = 0; j < jobs; ++j) {
-        free_slots.push_back(root / ("case-" + std::to_string(j)));
-        prepare(free_slots.back(), "");
+        workers[std::size_t(j)].dir = root / ("case-" + std::to_string(j));
+        prepare(workers[std::size_t(j)].dir, "");
     }
-    auto finish = [&](pid_t pid, int raw) {
-        const Running r = running.at(pid);
-        running.erase(pid);
-        const Outcome o = outcome_of(raw);
+    const auto ignored_sigpipe = ::signal(SIGPIPE, SIG_IGN);   // a write to a worker that died fails instead
+    auto finish = [&](std::size_t j, const Outcome& o) {
+        busy[j] = false;
+        const Running& r = running[j];
         const auto after = tree(r.dir);
         const std::string err = slurp(r.dir.string() + ".err.txt");
         const bool refused = o.status == 2;
@@ -421,7 +560,6 @@ TEST_CASE("fuzz: mutated scene files and command lines end in 0, 2 or 3, never a
             fs::remove_all(r.dir);
             prepare(r.dir, "");
         }
-        free_slots.push_back(r.dir);
     };
     const auto started = std::chrono::steady_clock::now();
     for (int k = 0; k < cases; ++k) {
@@ -430,26 +568,32 @@ TEST_CASE("fuzz: mutated scene files and command lines end in 0, 2 or 3, never a
         const std::string& preset = pick(rng, presets);
         Running r{k, chance(rng, 0.2) ? preset : mutate_scene(rng, preset), make_csv(rng), mutate_command(rng, max_steps),
                   {}, {}};
-        if (int(running.size()) >= jobs) {   // wait for a place
-            int raw = 0;
-            const pid_t done = ::waitpid(-1, &raw, 0);
-            REQUIRE(done > 0);
-            finish(done, raw);
+        auto idle = std::find(busy.begin(), busy.end(), false);
+        if (idle == busy.end()) {   // wait for a place
+            const auto [j, o] = wait_any(workers, busy);
+            finish(j, o);
+            idle = busy.begin() + std::ptrdiff_t(j);
         }
-        r.dir = free_slots.back();
-        free_slots.pop_back();
+        const std::size_t j = std::size_t(idle - busy.begin());
+        Worker& w = workers[j];
+        if (w.pid > 0 && w.done >= per_worker) stop(w);
+        if (w.pid <= 0) start(w, workers, seconds);
+        r.dir = w.dir;
         std::ofstream(r.dir / "scene.toml", std::ios::binary | std::ios::trunc) << r.scene;
         std::ofstream(r.dir / "data.csv", std::ios::binary | std::ios::trunc) << r.csv;
         r.before = tree(r.dir);
-        const pid_t pid = start_case(r.dir, r.args, seconds);
-        running.emplace(pid, std::move(r));
+        REQUIRE(send_args(w.to, r.args));
+        ++w.done;
+        running[j] = std::move(r);
+        busy[j] = true;
     }
-    while (!running.empty()) {
-        int raw = 0;
-        const pid_t done = ::waitpid(-1, &raw, 0);
-        REQUIRE(done > 0);
-        finish(done, raw);
+    while (std::find(busy.begin(), busy.end(), true) != busy.end()) {
+        const auto [j, o] = wait_any(workers, busy);
+        finish(j, o);
     }
+    for (Worker& w : workers)
+        if (w.pid > 0) stop(w);
+    ::signal(SIGPIPE, ignored_sigpipe);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     std::string summary;
     for (const auto& [outcome, n] : counts) summary += "  " + outcome + ": " + std::to_string(n) + "\n";
