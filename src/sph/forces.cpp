@@ -137,13 +137,7 @@ template <class K, bool grad_h, bool pdv, bool viscous, bool switched, bool cond
     for (Index i = begin; i < end; ++i) {   // the pair's terms, and what j = i + k does to i
         const Index j = i + k;
         const double r = x[i] - x[j];
-        double dWi, dWj;
-        if constexpr (grad_h) {
-            dWi = K::dW(r, inv_h[i]);
-            dWj = K::dW(r, inv_h[j]);
-        } else {
-            dWi = dWj = K::dW(r, 2.0 / (h[i] + h[j]));   // h_ij = (h_i + h_j) / 2
-        }
+        const double dWi = pair_dW<K, grad_h>(r, inv_h[i], h[i], h[j]), dWj = pair_dW<K, grad_h>(r, inv_h[j], h[j], h[i]);
         const double v_ij = v[i] - v[j];
         const double h_ij = 0.5 * (h[i] + h[j]), c_ij = 0.5 * (c[i] + c[j]), rho_ij = 0.5 * (rho[i] + rho[j]);
         double Pi = 0.0;

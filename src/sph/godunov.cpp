@@ -20,19 +20,6 @@ struct SlopeSums {
     Array& norm(int side) const { return sums[4 * side + 3]; }
 };
 
-// The kernel gradients of a pair on each side: with grad-h each particle's
-// own h, else both at h_ij.
-template <class K>
-void pair_gradients(const Particles& p, bool grad_h, Index i, Index j, double& dW_i, double& dW_j) {
-    const double x_ij = p.x[i] - p.x[j];
-    if (grad_h) {
-        dW_i = K::dW(x_ij, 1.0 / p.h[i]);
-        dW_j = K::dW(x_ij, 1.0 / p.h[j]);
-    } else {
-        dW_i = dW_j = K::dW(x_ij, 2.0 / (p.h[i] + p.h[j]));
-    }
-}
-
 // What one range's pairs (i, j = i + k), i left of j, add to the slope
 // sums: j is on i's right, i on j's left. In two loops that vectorise: i's
 // sums over its right neighbours, then j's over its left ones. Each sum gets at
@@ -45,7 +32,7 @@ template <class K, bool grad_h>
     for (Index i = begin; i < end; ++i) {   // j on i's right, through dW_ij(h_i)
         const Index j = i + k;
         const double x_ij = x[i] - x[j];
-        const double dW_i = grad_h ? K::dW(x_ij, 1.0 / h[i]) : K::dW(x_ij, 2.0 / (h[i] + h[j]));
+        const double dW_i = pair_dW<K, grad_h>(x_ij, 1.0 / h[i], h[i], h[j]);
         const double w_i = m[j] / rho[j] * dW_i;
         rho_R[i] += w_i * (rho[j] - rho[i]);
         v_R[i] += w_i * (v[j] - v[i]);
@@ -55,7 +42,7 @@ template <class K, bool grad_h>
     for (Index i = begin; i < end; ++i) {   // i on j's left, through dW_ji(h_j) = -dW_ij(h_j)
         const Index j = i + k;
         const double x_ij = x[i] - x[j];
-        const double dW_j = grad_h ? K::dW(x_ij, 1.0 / h[j]) : K::dW(x_ij, 2.0 / (h[i] + h[j]));
+        const double dW_j = pair_dW<K, grad_h>(x_ij, 1.0 / h[j], h[j], h[i]);
         const double w_j = m[i] / rho[i] * dW_j;
         rho_L[j] += w_j * (rho[j] - rho[i]);
         v_L[j] += w_j * (v[j] - v[i]);
@@ -115,11 +102,11 @@ void finish_slopes(const SlopeSums& s) {
 // What the pair (i, j), i left of j, does to both: (8) and (12) in their
 // Godunov form (sph/godunov.hpp), or with godunov.sph_in_rarefactions, where
 // the pair's Riemann problem leaves P* below both pressures, in lesson 06's.
-template <class K>
-void add_pair_forces(Particles& p, const Model& model, const Array& v, const SlopeSums& s, bool grad_h, Index i,
-                     Index j) {
-    double dW_i, dW_j;
-    pair_gradients<K>(p, grad_h, i, j, dW_i, dW_j);
+template <class K, bool grad_h>
+void add_pair_forces(Particles& p, const Model& model, const Array& v, const SlopeSums& s, Index i, Index j) {
+    const double x_ij = p.x[i] - p.x[j];
+    const double dW_i = pair_dW<K, grad_h>(x_ij, 1.0 / p.h[i], p.h[i], p.h[j]);
+    const double dW_j = pair_dW<K, grad_h>(x_ij, 1.0 / p.h[j], p.h[j], p.h[i]);
     const Array* slope = s.slopes;
     const Side left{p.x[i], p.rho[i], v[i], p.P[i], slope[0][i], slope[1][i], slope[2][i]};
     const Side right{p.x[j], p.rho[j], v[j], p.P[j], slope[0][j], slope[1][j], slope[2][j]};
@@ -173,13 +160,8 @@ template <class K, bool grad_h, bool second_order, bool sph_in_rarefactions>
         const Index j = i + k;
         const double x_ij = x[i] - x[j];
         const bool pair = interacting(x, h, i, j);
-        double dW_i, dW_j;
-        if constexpr (grad_h) {
-            dW_i = K::dW(x_ij, 1.0 / h[i]);
-            dW_j = K::dW(x_ij, 1.0 / h[j]);
-        } else {
-            dW_i = dW_j = K::dW(x_ij, 2.0 / (h[i] + h[j]));
-        }
+        const double dW_i = pair_dW<K, grad_h>(x_ij, 1.0 / h[i], h[i], h[j]);
+        const double dW_j = pair_dW<K, grad_h>(x_ij, 1.0 / h[j], h[j], h[i]);
         Primitive L{rho[i], v[i], P[i]}, R{rho[j], v[j], P[j]};
         if constexpr (second_order) {
             const double dx = x[j] - x[i];
@@ -269,9 +251,11 @@ void compute_godunov_forces(Particles& p, const Model& model, Pairs& pairs, cons
             finish_slopes(s);
         }
         if (model.godunov.solver == RiemannSolver::hllc) return;   // below, in loops that vectorise
-        pairs.for_each_range(model.threads, [&](const Pairs::Range& r) {
-            for (Index i = r.begin; i < r.end; ++i)
-                if (interacting(p.x, p.h, i, i + r.k)) add_pair_forces<K>(p, model, v_n, s, grad_h, i, i + r.k);
+        with_flag(grad_h, [&](auto one_h_each) {
+            pairs.for_each_range(model.threads, [&](const Pairs::Range& r) {
+                for (Index i = r.begin; i < r.end; ++i)
+                    if (interacting(p.x, p.h, i, i + r.k)) add_pair_forces<K, one_h_each>(p, model, v_n, s, i, i + r.k);
+            });
         });
     });
     if (model.godunov.solver == RiemannSolver::hllc) compute_hllc_forces(p, model, pairs, v_n, s);

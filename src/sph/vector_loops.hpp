@@ -1,4 +1,4 @@
-// What the solver's vector loops share (sph/forces.cpp, sph/godunov.cpp).
+// What the solver's pair loops share (sph/forces.cpp, sph/godunov.cpp).
 #pragma once
 
 #include <type_traits>
@@ -18,6 +18,16 @@ template <class F>
 void with_flag(bool b, F f) {
     if (b) f(std::true_type{});
     else f(std::false_type{});
+}
+
+// A pair's kernel gradient on one side, dW_ij for particle i of the pair
+// (i, j): with grad-h at i's own h (inv_h_i = 1 / h_i), else at the pair's
+// h_ij = (h_i + h_j) / 2, the same on both sides. (An inv_h_i not used is
+// not computed.)
+template <class K, bool grad_h>
+inline double pair_dW(double x_ij, double inv_h_i, double h_i, double h_j) {
+    if constexpr (grad_h) return K::dW(x_ij, inv_h_i);
+    else return K::dW(x_ij, 2.0 / (h_i + h_j));
 }
 
 }  // namespace sph
