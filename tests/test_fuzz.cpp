@@ -372,7 +372,11 @@ bool receive_args(int fd, std::vector<std::string>& args) {
         std::vector<char*> argv;
         for (auto& a : args) argv.push_back(a.data());
         argv.push_back(nullptr);
-        const int status = sph_cli::sph_main(int(args.size()), argv.data());
+        int status = 104;   // an exception out of the command: its case's failure, not the test's to catch in a child
+        try {
+            status = sph_cli::sph_main(int(args.size()), argv.data());
+        } catch (...) {
+        }
         std::cout.flush();
         std::cerr.flush();
         std::fflush(stdout);
