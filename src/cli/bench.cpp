@@ -121,6 +121,9 @@ long peak_rss_kib() {
     return 0;
 }
 
+// The cost of a run per particle and step, in nanoseconds.
+double ns_per_particle_step(double seconds, long steps, int n) { return 1e9 * seconds / (double(steps) * n); }
+
 // Runs one variant at one N often enough for a stable median: at least three
 // times, and until two seconds have been spent (at most fifteen times); a run
 // of more than 30 s only once (its spread then reads 0), which keeps the
@@ -147,7 +150,7 @@ Row measure(const Variant& v, int N) {
     r.median = times[times.size() / 2];
     r.fastest = times.front();
     r.slowest = times.back();
-    r.ns_per_particle_step = 1e9 * r.median / (double(run.steps) * N);
+    r.ns_per_particle_step = ns_per_particle_step(r.median, run.steps, N);
     r.L1_window = sph::l1_density_error(run.p, *exact, run.t, -0.4, 0.4);
     r.L1_tube = sph::l1_density_error(run.p, *exact, run.t, -1e300, 1e300);
     return r;
@@ -227,7 +230,7 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
         std::vector<double> per_step;
         for (int k = 0; k < 3; ++k) {
             const auto run = sph::run_scene(big);
-            per_step.push_back(1e9 * run.seconds / (double(run.steps) * 100000));
+            per_step.push_back(ns_per_particle_step(run.seconds, run.steps, big.n));
         }
         std::sort(per_step.begin(), per_step.end());
         summary << "N = 1e5, fixed h = 2 dx, " << threads << (threads == 1 ? " thread: " : " threads (OpenMP): ")
@@ -241,7 +244,8 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
         std::vector<double> ratio, per_step;
         for (int k = 0; k < 3; ++k) {
             const auto a = sph::run_scene(fixed), b = sph::run_scene(other);
-            const double ns_a = 1e9 * a.seconds / (double(a.steps) * 100000), ns_b = 1e9 * b.seconds / (double(b.steps) * 100000);
+            const double ns_a = ns_per_particle_step(a.seconds, a.steps, fixed.n);
+            const double ns_b = ns_per_particle_step(b.seconds, b.steps, other.n);
             per_step.push_back(ns_b);
             ratio.push_back(ns_b / ns_a);
         }
