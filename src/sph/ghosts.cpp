@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "sph/kernel.hpp"
+#include "sph/kernel_reach.hpp"
 
 namespace sph {
 namespace {

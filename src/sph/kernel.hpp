@@ -9,14 +9,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sph/kernel_reach.hpp"
+
 namespace sph {
 
 // The M4 kernel for a separation r = x_i - x_j (either sign), given 1/h: the
 // pair loops work 1/h out once, and the kernel then needs no division.
 struct M4 {
     // Its reach, in h: W and dW are zero from |r| = 2h on (eq. (8)'s "nearest
-    // neighbours, those within a distance of 2h").
-    static constexpr double reach = 2.0;
+    // neighbours, those within a distance of 2h"; sph/kernel_reach.hpp).
+    static constexpr double reach = kernel_support;
 
     // W(r, h), eq. (10). Its two branches in one expression: with
     // a = max(0, 2 - q) and b = max(0, 1 - q), W = 2/(3h) (a^3/4 - b^3). For
@@ -39,11 +41,5 @@ struct M4 {
         return 2.0 / 3.0 * std::copysign(1.0, r) * inv_h * inv_h * (-0.75 * a * a + 3.0 * b * b);
     }
 };
-
-// How far the model's kernel reaches, in h, for what does not know which
-// kernel it is (the neighbour search, the ghosts, the boundary particles):
-// particles farther apart than this times h do not interact. Every kernel
-// reaches as far as M4 (sph/kernels.hpp holds lesson 09's to it).
-constexpr double kernel_support = M4::reach;
 
 }  // namespace sph

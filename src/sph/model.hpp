@@ -56,6 +56,11 @@ struct Viscosity {
     double eta2_over_h2 = 0.01; // eta^2 / h^2, keeps mu_ij finite when two particles nearly meet
     bool operator==(const Viscosity&) const = default;
 };
+// Off: what lesson 03 runs with (Model's default).
+inline constexpr Viscosity no_viscosity{};
+// The usual choice, and the worksheet's (the source does not state one).
+// (Pi_ij itself, as the pair loops take it: sph/viscosity.hpp.)
+inline constexpr Viscosity monaghan_viscosity{.alpha = 1.0, .beta = 2.0};
 
 // What the conductivity's heat flow acts on (sph/conductivity.hpp).
 //   price:              lesson 07, Price 2008: on eps_i - eps_j, in every pair;

@@ -14,7 +14,6 @@
 #pragma once
 
 #include "sph/model.hpp"
-#include "sph/viscosity.hpp"
 
 namespace sph {
 

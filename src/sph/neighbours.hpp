@@ -17,7 +17,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "sph/kernel.hpp"
+#include "sph/kernel_reach.hpp"
 #include "sph/particles.hpp"
 
 namespace sph {

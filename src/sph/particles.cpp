@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sph/kernel.hpp"
+#include "sph/kernel_reach.hpp"
 
 namespace sph {
 

@@ -17,11 +17,6 @@
 
 namespace sph {
 
-// Off: what lesson 03 runs with (Model's default).
-inline constexpr Viscosity no_viscosity{};
-// The usual choice, and the worksheet's (the source does not state one).
-inline constexpr Viscosity monaghan_viscosity{.alpha = 1.0, .beta = 2.0};
-
 // Pi_ij as written above is lesson 04's own function
 // (lessons/04_viscosity/viscosity.cpp), what the lessons run. The pair loops
 // of the solver take the same number with one division instead of two (a
