@@ -35,7 +35,18 @@ function(sph_lesson_test target source course plain lesson)
   target_compile_definitions(${target} PRIVATE SPH_APNGDIS="${SPH_APNGDIS}")
   if(TARGET ${lesson})
     add_dependencies(${target} ${lesson})
-    target_compile_definitions(${target} PRIVATE SPH_LESSON_EXECUTABLE="$<TARGET_FILE:${lesson}>")
+    # The program's path, in a file of its own (tests/figure_check.hpp,
+    # lesson_executable): the suite's own object does not depend on it.
+    set(path_source ${CMAKE_CURRENT_BINARY_DIR}/lesson_executables/${target}.cpp)
+    file(GENERATE OUTPUT ${path_source} CONTENT
+      "// Written by the build (sph_lesson_test, tests/CMakeLists.txt): the lesson program ${target} checks.
+namespace sph::test {
+extern const char* const lesson_executable;
+const char* const lesson_executable = \"$<TARGET_FILE:${lesson}>\";
+}  // namespace sph::test
+")
+    target_sources(${target} PRIVATE ${path_source})
+    set_source_files_properties(${path_source} TARGET_DIRECTORY ${target} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   endif()
 endfunction()
 

@@ -18,6 +18,14 @@
 
 namespace sph::test {
 
+// The lesson program this suite checks: the real one, or for the suites of
+// tests/perturbations.cmake a perturbed copy. Each lesson suite's program
+// gets it from a file of its own that the build writes (sph_lesson_test in
+// tests/CMakeLists.txt), not from the suite's compile flags: a perturbed
+// suite then links the same object file as the real one wherever the change
+// does not reach what the suite compiles.
+extern const char* const lesson_executable;
+
 // Runs the lesson executable with its figures directory set to a fresh
 // folder under the build tree and returns the folder. Fails the test if the
 // lesson exits with an error.

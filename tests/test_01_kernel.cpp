@@ -110,14 +110,14 @@ TEST_CASE("a lesson run by hand writes into the build tree and leaves the commit
     namespace fs = std::filesystem;
     const fs::path committed = fs::path(SPH_FIGURES_DIR) / "lesson01_kernel.png";
     const auto before = fs::last_write_time(committed);
-    const std::string command = "MESA_SHADER_CACHE_DISABLE=true '" SPH_LESSON_EXECUTABLE "' > /dev/null";
+    const std::string command = "MESA_SHADER_CACHE_DISABLE=true '" + std::string(sph::test::lesson_executable) + "' > /dev/null";
     REQUIRE(std::system(command.c_str()) == 0);
     CHECK(fs::last_write_time(committed) == before);
     CHECK(fs::exists(fs::path(SPH_OUTPUT_DIR) / "lesson01_kernel.png"));
 }
 
 TEST_CASE("figures match the committed expected figures") {
-    sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson01", {"lesson01_kernel.png", "lesson01_interpolant.png"});
+    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson01", {"lesson01_kernel.png", "lesson01_interpolant.png"});
 }
 
 }  // TEST_SUITE

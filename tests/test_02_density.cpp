@@ -236,7 +236,7 @@ TEST_CASE("walls of ghosts: rebuilt in place when their sources stay, the same t
 }
 
 TEST_CASE("figures match the committed expected figures") {
-    sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson02", {"figure1_density.png", "lesson02_boundaries.png"});
+    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson02", {"figure1_density.png", "lesson02_boundaries.png"});
 }
 
 }  // TEST_SUITE

@@ -131,7 +131,7 @@ TEST_CASE("the numbers the book quotes: L1 = 7.00e-3 at t = 0.2, energy drift 1.
 }
 
 TEST_CASE("figures match the committed expected figures") {
-    sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson04", {"lesson04_viscosity.png"});
+    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson04", {"lesson04_viscosity.png"});
 }
 
 }  // TEST_SUITE

@@ -192,7 +192,7 @@ TEST_CASE("(11) as printed is first order in time, and the trapezoid energy upda
 }
 
 TEST_CASE("figures match the committed expected figures") {
-    sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson05", {"figure2_density.png", "figure3_density.png", "figure4_density.png",
+    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson05", {"figure2_density.png", "figure3_density.png", "figure4_density.png",
                                                                   "figure5_density.png", "figure6_solution.png",
                                                                   "lesson05_energy.png", "lesson05_animation.png"});
 }

@@ -153,7 +153,7 @@ TEST_CASE("the book's table: L1 at t = 0.2 for N = 250 ... 2000, fixed h and gra
 }
 
 TEST_CASE("lesson 06's figure matches the expected one") {
-    sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson06", {"lesson06_adaptive_h.png"});
+    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson06", {"lesson06_adaptive_h.png"});
 }
 
 }  // TEST_SUITE

@@ -72,7 +72,7 @@ TEST_CASE("the pressure blip at the contact: 4.8 % without, 0.50 % with (N = 100
 }
 
 TEST_CASE("lesson 07's figure matches the expected one") {
-    sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson07", {"lesson07_conductivity.png"});
+    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson07", {"lesson07_conductivity.png"});
 }
 
 }  // TEST_SUITE

@@ -109,7 +109,7 @@ TEST_CASE("in the run, alpha_i is high at the shock and alpha_min on the plateau
 }
 
 TEST_CASE("lesson 08's figure matches the expected one") {
-    sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson08", {"lesson08_viscosity_switch.png"});
+    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson08", {"lesson08_viscosity_switch.png"});
 }
 
 }  // TEST_SUITE

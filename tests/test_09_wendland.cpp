@@ -90,7 +90,7 @@ TEST_CASE("worksheet_accurate: the book's numbers, and at least as accurate as t
 }
 
 TEST_CASE("lesson 09's figure matches the expected one") {
-    sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson09", {"lesson09_wendland.png"});
+    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson09", {"lesson09_wendland.png"});
 }
 
 }  // TEST_SUITE

@@ -263,7 +263,7 @@ TEST_CASE("the runs the book quotes: the worksheet at N = 1000, first and second
 }
 
 TEST_CASE("lesson 10's figure matches the expected one") {
-    sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson10", {"lesson10_godunov.png"});
+    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson10", {"lesson10_godunov.png"});
 }
 
 }  // TEST_SUITE

@@ -231,7 +231,7 @@ TEST_CASE("the fast path equals the lesson's functions: the sums, h and the forc
 }
 
 TEST_CASE("lesson 11's figure matches the expected one") {
-    sph::test::check_lesson_figures(SPH_LESSON_EXECUTABLE, "lesson11", {"lesson11_pressure_energy.png"});
+    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson11", {"lesson11_pressure_energy.png"});
 }
 
 }  // TEST_SUITE
