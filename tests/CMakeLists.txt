@@ -7,7 +7,7 @@ include(doctest)
 # itself without doctest, which the learner's command uses too.
 add_library(figure_compare STATIC figure_compare.cpp)
 target_link_libraries(figure_compare PUBLIC sph_plot)
-add_library(test_support STATIC test_main.cpp figure_check.cpp)
+add_library(test_support STATIC test_main.cpp figure_check.cpp text_pattern.cpp)
 target_link_libraries(test_support PUBLIC figure_compare doctest::doctest)
 target_compile_definitions(test_support PUBLIC
   SPH_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-figures" SPH_FIGURES_DIR="${SPH_FIGURES_DIR}"

@@ -21,13 +21,13 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "commands.hpp"
+#include "text_pattern.hpp"
 
 namespace {
 
@@ -38,7 +38,7 @@ struct Quote {
     std::string file;      // under worksheet/
     std::string context;   // text of the book that holds the number
     std::string number;    // the number as quoted
-    std::string pattern;   // a regular expression whose first group is the printed number
+    std::string pattern;   // a POSIX extended regular expression (text_pattern.hpp) whose first group is the printed number
 };
 
 // A program of build/bin (a lesson, or sph) with its arguments, as a shell
@@ -60,6 +60,19 @@ std::string run(const std::string& command) {
     return slurp(out);
 }
 
+// The text with each run of whitespace (spaces, tabs, line ends) made one space.
+std::string spaces_made_one(const std::string& text) {
+    std::string out;
+    for (std::size_t k = 0; k < text.size(); ++k) {
+        if (!std::isspace(static_cast<unsigned char>(text[k]))) {
+            out += text[k];
+        } else if (k == 0 || !std::isspace(static_cast<unsigned char>(text[k - 1]))) {
+            out += ' ';
+        }
+    }
+    return out;
+}
+
 // Half a unit in the last figure of a number as written: "8.70e-4" -> 5e-7,
 // "0.60" -> 0.005, "1553" -> 0.5 (a count must match exactly).
 double half_unit(const std::string& quoted) {
@@ -79,11 +92,10 @@ std::string check_quotes(const std::string& command, const std::vector<Quote>& q
         const std::string book = slurp(fs::path(SPH_SOURCE_DIR) / "worksheet" / q.file);
         CHECK_MESSAGE(book.find(q.context) != std::string::npos, "the book no longer says this");
         REQUIRE(q.context.find(q.number) != std::string::npos);   // the quote itself is consistent
-        std::smatch m;
-        REQUIRE_MESSAGE(std::regex_search(printed, m, std::regex(q.pattern)), "not printed: " << q.pattern << "\n"
-                                                                                             << printed);
-        const double got = std::stod(m[1].str()), quoted = std::stod(q.number);
-        INFO("printed " << m[1].str() << ", quoted " << q.number);
+        const auto m = sph::test::Pattern(q.pattern).search(printed);
+        REQUIRE_MESSAGE(m.size() > 1, "not printed: " << q.pattern << "\n" << printed);
+        const double got = std::stod(m[1]), quoted = std::stod(q.number);
+        INFO("printed " << m[1] << ", quoted " << q.number);
         CHECK(std::abs(got - quoted) <= half_unit(q.number) * (1 + 1e-9));
     }
     return printed;
@@ -216,7 +228,7 @@ TEST_CASE("lesson 10: its tables") {
                       lesson10_row("| lesson 06 (viscosity alone) | 2.821e-02 | 77.2 % | 6060 |", "lesson 06",
                                    "2.821e-02", "77.2", "6060"),
                       lesson10_row("| Godunov SPH | 3.439e-02 | 9.7 % | 10368 |", "Godunov SPH", "3.439e-02", "9.7",
-                                   "10368", R"(lesson 06 [^\n]*\n[^\n]*)")})
+                                   "10368", "lesson 06 .*\n.*")})   // (the line after lesson 06's: "." stops at a line's end)
         quotes.insert(quotes.end(), rows.begin(), rows.end());
     const std::string toro_4 = "| 4 | 46.095 | 39.572 (−14.2 %) | 82.9831 (+80.0 %) |";
     quotes.push_back({"10_godunov.md", toro_4, "46.095", R"(test 4: ([0-9.]+))"});
@@ -234,7 +246,7 @@ TEST_CASE("lesson 10: the strong shock's density spike, from the run's CSV") {
     const std::string book = slurp(fs::path(SPH_SOURCE_DIR) / "worksheet" / "10_godunov.md");
     const std::string command = "sph run strong_shock --n 500 --set 'domain=[-0.5, 0.5]' --set 'physics={scheme=\"gsph\", "
                                 "smoothing=\"adaptive\", h_over_dx=1.0, cfl=0.15, timestep=\"signal\"}' --csv strong.csv";
-    const auto squeeze = [](std::string t) { return std::regex_replace(t, std::regex(R"(\s+)"), " "); };
+    const auto squeeze = spaces_made_one;
     CHECK_MESSAGE(squeeze(book).find(squeeze("`build/bin/" + command + "`")) != std::string::npos,
                   "the book no longer gives the command");
     run(command);
@@ -282,12 +294,18 @@ std::vector<std::vector<std::string>> table_rows(const std::string& text) {
 // The numbers written in a cell, as written ("−0.9" with the book's minus
 // sign read as "-0.9").
 std::vector<std::string> numbers_in(std::string cell) {
-    cell = std::regex_replace(cell, std::regex("\u2212"), "-");   // (not string::replace: GCC 12 warns falsely, -Wrestrict)
-    std::vector<std::string> out;
-    const std::regex number(R"([-+]?[0-9]+(\.[0-9]+)?(e[-+]?[0-9]+)?)");
-    for (auto it = std::sregex_iterator(cell.begin(), cell.end(), number); it != std::sregex_iterator(); ++it)
-        out.push_back(it->str());
-    return out;
+    const std::string minus = "\u2212";
+    std::string ascii;
+    for (std::size_t k = 0; k < cell.size();) {
+        if (cell.compare(k, minus.size(), minus) == 0) {
+            ascii += '-';
+            k += minus.size();
+        } else {
+            ascii += cell[k++];
+        }
+    }
+    static const sph::test::Pattern number(R"([-+]?[0-9]+(\.[0-9]+)?(e[-+]?[0-9]+)?)");
+    return number.every_match(ascii);
 }
 
 TEST_CASE("hard cases: the book's table is the committed report's (sph report --out figures)") {
@@ -400,7 +418,7 @@ TEST_CASE("lesson 10: near vacuum without and with sph_in_rarefactions, from the
     // run); the column with it comes from a report run, left out for its
     // cost, as the README's report is.
     const std::string book = slurp(fs::path(SPH_SOURCE_DIR) / "worksheet" / "10_godunov.md");
-    const auto squeeze = [](std::string t) { return std::regex_replace(t, std::regex(R"(\s+)"), " "); };
+    const auto squeeze = spaces_made_one;
     const std::string L1 = R"(L1\(rho\) = ([0-9.e-]+))";
     const char* vacuum_context = "print L1(ρ) 5.354e-4 without it and 3.297e-4 with it";
     const char* centre_context = "has ε +148.2 %\nand −1.7 % from its exact value";

@@ -42,7 +42,6 @@
 #include <iostream>
 #include <map>
 #include <random>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -51,6 +50,7 @@
 #include "io/atomic_file.hpp"
 #include "scene/physics_keys.hpp"
 #include "sph_main.hpp"
+#include "text_pattern.hpp"
 
 namespace fs = std::filesystem;
 using sph::test::slurp;
@@ -464,8 +464,8 @@ bool has_temporaries(const fs::path& dir) {
 // or wrote one into a CSV it created or changed.
 bool not_a_number_out(const std::map<std::string, std::string>& before, const std::map<std::string, std::string>& after,
                       const std::string& printed) {
-    static const std::regex number_that_is_not(R"([=,(\[] *-?(nan|inf))", std::regex::icase);
-    if (std::regex_search(printed, number_that_is_not)) return true;
+    static const sph::test::Pattern number_that_is_not(R"([=,([] *-?(nan|inf))", true);
+    if (number_that_is_not.found_in(printed)) return true;
     for (const auto& [name, bytes] : after) {
         if (name.size() < 4 || name.compare(name.size() - 4, 4, ".csv") != 0) continue;
         if (const auto was = before.find(name); was != before.end() && was->second == bytes) continue;

@@ -15,7 +15,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -27,6 +26,7 @@
 #include "io/text.hpp"
 #include "scene/limits.hpp"
 #include "scene/scene.hpp"
+#include "text_pattern.hpp"
 
 namespace fs = std::filesystem;
 using namespace sph::test;
@@ -574,8 +574,8 @@ TEST_CASE("scenes/README's table of limits is the loader's, and every range's me
     for (std::string line; std::getline(example, line);) {
         const std::string comment = line.find('#') == std::string::npos ? "" : line.substr(line.find('#'));
         CAPTURE(line);
-        CHECK(std::regex_search(comment, std::regex(R"([\[(] *-?[0-9.]+(e[-+]?[0-9]+)? *, *-?[0-9.]+)")) == false);
-        CHECK(std::regex_search(comment, std::regex(R"([<>]=? *-?[0-9])")) == false);
+        CHECK(sph::test::Pattern(R"([[(] *-?[0-9.]+(e[-+]?[0-9]+)? *, *-?[0-9.]+)").found_in(comment) == false);
+        CHECK(sph::test::Pattern(R"([<>]=? *-?[0-9])").found_in(comment) == false);
     }
     // Each range as the loader enforces it: a value beyond each end is
     // refused with the table's range in the message, for the scene each
