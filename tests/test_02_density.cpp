@@ -119,7 +119,7 @@ TEST_CASE("summation density conserves mass: the interpolant integrates to sum m
 TEST_CASE("the sorted sweep's band holds exactly the brute-force pairs") {
     // The loops visit the pairs (i, i+k) of each run and count those that
     // interact: every brute-force pair must be visited, each once, the band no
-    // wider than the farthest pair needs, and the count exact.
+    // wider than the farthest pair needs.
     // The last trials have many blocks of 64 and h jumping tenfold at
     // x = 0.5, with now and then one particle whose h is a hundred times the
     // rest: each block's search stops at its own reach, which must still
@@ -150,9 +150,54 @@ TEST_CASE("the sorted sweep's band holds exactly the brute-force pairs") {
             for (sph::Index i = begin; i < end; ++i)
                 if (sph::interacting(x, h, i, i + k)) CHECK(band.insert({i, i + k}).second);   // each pair once
         CHECK(pairs.k_max == widest);
-        CHECK(pairs.count == sph::Index(brute.size()));
         CHECK(band == brute);
     }
+}
+
+TEST_CASE("the pairs brought to new h at the same x are those a new search finds") {
+    // A project check of a fast path: refresh_pairs keeps each block's band
+    // where its two end checks hold and searches the block again elsewhere;
+    // it must give the bands and ranges find_pairs gives, to the last range,
+    // for h that barely move (every band kept), move a lot (many searched
+    // again), become one h, stop being one, and for blocks with no pairs.
+    std::mt19937 rng(28);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const auto same = [](const sph::Pairs& a, const sph::Pairs& b) {
+        bool ranges = a.ranges.size() == b.ranges.size();
+        for (std::size_t r = 0; ranges && r < a.ranges.size(); ++r)
+            ranges = a.ranges[r].k == b.ranges[r].k && a.ranges[r].begin == b.ranges[r].begin && a.ranges[r].end == b.ranges[r].end;
+        return ranges && a.block_ranges == b.block_ranges && a.block_k == b.block_k && a.k_max == b.k_max && a.one_h == b.one_h;
+    };
+    for (int trial = 0; trial < 40; ++trial) {
+        const int n = 300 + 97 * trial;
+        sph::Array x(n), h(n);
+        for (int i = 0; i < n; ++i) x[i] = u(rng);
+        std::sort(x.data(), x.data() + n);
+        const bool one_h_before = trial % 5 == 0;
+        for (int i = 0; i < n; ++i) {   // one h, or dense and rarefied halves with sparse outliers
+            const double base = one_h_before ? 2.0 / n : (x[i] < 0.5 ? 0.6 : 3.0) / n;
+            h[i] = base * (one_h_before ? 1.0 : (1.0 + 0.2 * u(rng)) * (i % 89 == 7 ? 30.0 : 1.0));
+        }
+        if (trial % 7 == 3) h.segment(0, n / 3).setConstant(1e-9);   // blocks without a pair
+        sph::Pairs pairs = sph::find_pairs(x, h);
+        for (const double change : {1e-6, 1e-3, 0.1, 0.6}) {
+            CAPTURE(trial);
+            CAPTURE(change);
+            sph::Array h_new(n);
+            for (int i = 0; i < n; ++i) h_new[i] = h[i] * (1.0 + change * (2.0 * u(rng) - 1.0));
+            if (trial % 6 == 1 && change == 0.1) h_new.setConstant(h_new.maxCoeff());   // one h from here on
+            const long generation = pairs.generation;
+            sph::refresh_pairs(x, h_new, pairs);
+            CHECK(pairs.generation == generation + 1);   // a list made from the old pairs knows it is old
+            CHECK(same(pairs, sph::find_pairs(x, h_new)));
+            h = h_new;
+        }
+    }
+    // Pairs of another number of particles: a new search.
+    sph::Array x = sph::Array::LinSpaced(500, 0.0, 1.0), h = sph::Array::Constant(500, 0.004);
+    sph::Pairs pairs = sph::find_pairs(x.head(200), h.head(200));
+    sph::refresh_pairs(x, h, pairs);
+    CHECK(same(pairs, sph::find_pairs(x, h)));
 }
 
 TEST_CASE("the neighbour search refuses particles out of order") {
@@ -218,9 +263,10 @@ TEST_CASE("walls of ghosts: rebuilt in place when their sources stay, the same t
             sph::Particles fresh = p;
             fresh.ghost_source.clear();
             const std::vector<sph::Index> sources_before = p.ghost_source;
-            sph::rebuild_ghosts(p, boundary);
-            sph::rebuild_ghosts(fresh, boundary);
+            const bool moved = sph::rebuild_ghosts(p, boundary);
+            CHECK(sph::rebuild_ghosts(fresh, boundary));   // a new copy: the pairs found before are not its particles'
             CAPTURE(shift);
+            CHECK(moved == (shift > 1e-3));   // in place, nothing moved in the arrays
             CHECK((p.ghost_source == sources_before) == (shift < 1e-3));   // both ways were taken
             REQUIRE(p.first == fresh.first);
             REQUIRE(p.last == fresh.last);

@@ -41,12 +41,14 @@ void find_block_reach(const Array& x, const Array& h, Pairs& pairs, Index blocks
     auto& window = pairs.window;
     window.clear();
     std::size_t head = 0;
-    Index next = 0, j = 0;   // the next block to enter the window; the first particle out of reach
+    // The block of the last particle in reach is the last block whose first
+    // particle is in reach (x is sorted): one comparison a block.
+    Index next = 0, reached = 0;   // the next block to enter the window; the last block in reach so far
     for (Index b = 0; b < blocks; ++b) {
         const Index end = std::min(n, (b + 1) * Pairs::block);
         const double limit = x[end - 1] + reach_max;
-        while (j < n && x[j] < limit) ++j;
-        const Index last = std::max(b, (j - 1) / Pairs::block);   // the block of the last particle in reach
+        while (reached + 1 < blocks && x[(reached + 1) * Pairs::block] < limit) ++reached;
+        const Index last = std::max(b, reached);
         for (; next <= last; ++next) {
             while (window.size() > head && block_h[std::size_t(window.back())] <= block_h[std::size_t(next)]) window.pop_back();
             window.push_back(next);
@@ -58,58 +60,66 @@ void find_block_reach(const Array& x, const Array& h, Pairs& pairs, Index blocks
 }
 }  // namespace
 
-void find_pairs(const Array& x, const Array& h, Pairs& pairs, int threads) {
-    const Index n = x.size();
-    // No pair can be farther apart than the largest reach.
-    const double h_max = n > 0 ? h.maxCoeff() : 0.0, reach_max = kernel_support * h_max;
-    const bool one_h = pairs.one_h = n > 0 && h.minCoeff() == h_max;
-    // Block by block, offset by offset: the pairs (i, i + k) of the block's
-    // particles i. Because x is sorted, once no particle of the block reaches
-    // its k-th neighbour on the right, none reaches a farther one either: the
-    // block's band ends there. Each offset is one branch-free count over the
-    // block (it vectorises); with one h, in reach is interacting. Blocks are
-    // independent, so threads (sph/parallel.hpp) may share them; the ranges
-    // are then listed in order.
-    const Index blocks = (n + Pairs::block - 1) / Pairs::block;
-    pairs.block_k.resize(std::size_t(blocks));   // the farthest neighbour of any particle in the block
-    find_block_reach(x, h, pairs, blocks, one_h, reach_max);
-    Index disorder = 0, count = 0;              // how many x[i + 1] < x[i] (must be none); pairs
-    for_each_piece(0, blocks, threads, [&](Index first_block, Index last_block) {
-        Index my_disorder = 0, my_count = 0;
-        for (Index b = first_block; b < last_block; ++b) {
-            const Index begin = b * Pairs::block, end = std::min(n, begin + Pairs::block);
-            const double reach = pairs.block_reach[std::size_t(b)];
-            Index k_block = 0;
-            for (Index k = 1; begin < std::min(end, n - k); ++k) {
-                const Index stop = std::min(end, n - k);
-                Index in_reach = 0, interact = 0;
-                if (k == 1) {   // and the order, on the way
-                    for (Index i = begin; i < stop; ++i) {
-                        const double dx = x[i + 1] - x[i];
-                        in_reach += dx < reach;
-                        my_disorder += !(dx >= 0.0);
-                    }
-                } else {
-                    for (Index i = begin; i < stop; ++i) in_reach += x[i + k] - x[i] < reach;
-                }
-                if (in_reach == 0) break;
-                if (one_h) {
-                    interact = in_reach;
-                } else {
-                    for (Index i = begin; i < stop; ++i) interact += interacting(x, h, i, i + k);
-                }
-                my_count += interact;
-                if (interact > 0) k_block = k;
+namespace {
+// Block b's band: the farthest offset k at which one of its particles
+// interacts. Because x is sorted, once no particle of the block reaches its
+// k-th neighbour on the right, none reaches a farther one either: the
+// search ends there. Each offset is one branch-free count over the block (it
+// vectorises); with one h, in reach is interacting. The first offset also
+// counts, into `disorder`, the particles that are left of the one before.
+Index search_block(const Array& x, const Array& h, Index b, double reach, bool one_h, Index& disorder) {
+    const Index n = x.size(), begin = b * Pairs::block, end = std::min(n, begin + Pairs::block);
+    Index k_block = 0;
+    for (Index k = 1; begin < std::min(end, n - k); ++k) {
+        const Index stop = std::min(end, n - k);
+        Index in_reach = 0, interact = 0;
+        if (k == 1) {   // and the order, on the way
+            for (Index i = begin; i < stop; ++i) {
+                const double dx = x[i + 1] - x[i];
+                in_reach += dx < reach;
+                disorder += !(dx >= 0.0);
             }
-            pairs.block_k[std::size_t(b)] = k_block;
+        } else {
+            for (Index i = begin; i < stop; ++i) in_reach += x[i + k] - x[i] < reach;
         }
-#pragma omp atomic
-        disorder += my_disorder;
-#pragma omp atomic
-        count += my_count;
-    }, Pairs::block);
-    pairs.count = count;
-    ++pairs.generation;
+        if (in_reach == 0) break;
+        if (one_h) {
+            interact = in_reach;
+        } else {
+            for (Index i = begin; i < stop; ++i) interact += interacting(x, h, i, i + k);
+        }
+        if (interact > 0) k_block = k;
+    }
+    return k_block;
+}
+
+// Would search_block, at the same x and these h, end where it ended before,
+// at k_old? It would if a pair at k_old still interacts and no particle
+// reaches its (k_old + 1)-th neighbour: a pair that interacts is in reach,
+// and in reach at one offset is in reach at every nearer one, so the search
+// passes every offset up to k_old and stops at the next. Two counts in
+// place of the search's two or three per offset.
+bool band_holds(const Array& x, const Array& h, Index b, double reach, bool one_h, Index k_old) {
+    const Index n = x.size(), begin = b * Pairs::block, end = std::min(n, begin + Pairs::block);
+    if (k_old > 0) {
+        const Index stop = std::min(end, n - k_old);
+        Index interact = 0;
+        if (one_h) {
+            for (Index i = begin; i < stop; ++i) interact += x[i + k_old] - x[i] < reach;
+        } else {
+            for (Index i = begin; i < stop; ++i) interact += interacting(x, h, i, i + k_old);
+        }
+        if (interact == 0) return false;
+    }
+    const Index k = k_old + 1, stop = std::min(end, n - k);
+    Index in_reach = 0;
+    for (Index i = begin; i < stop; ++i) in_reach += x[i + k] - x[i] < reach;
+    return in_reach == 0;   // (no particle has a k-th neighbour: the search stops there too)
+}
+
+// The ranges from the blocks' bands: (k, begin, end) for k = 1 ... band.
+void list_ranges(Pairs& pairs, Index n) {
+    const Index blocks = Index(pairs.block_k.size());
     pairs.k_max = 0;
     pairs.ranges.clear();
     pairs.block_ranges.assign(1, 0);
@@ -119,11 +129,63 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs, int threads) {
         pairs.block_ranges.push_back(pairs.ranges.size());
         pairs.k_max = std::max(pairs.k_max, k_block);
     }
+}
+
+// Each block's reach (find_block_reach) for these x and h, and whether they
+// share one h. No pair can be farther apart than the largest reach.
+void find_reaches(const Array& x, const Array& h, Pairs& pairs, Index blocks) {
+    const Index n = x.size();
+    const double h_max = n > 0 ? h.maxCoeff() : 0.0;
+    pairs.one_h = n > 0 && h.minCoeff() == h_max;
+    find_block_reach(x, h, pairs, blocks, pairs.one_h, kernel_support * h_max);
+}
+}  // namespace
+
+void find_pairs(const Array& x, const Array& h, Pairs& pairs, int threads) {
+    // Block by block (search_block); blocks are independent, so threads
+    // (sph/parallel.hpp) may share them; the ranges are then listed in order.
+    const Index n = x.size(), blocks = (n + Pairs::block - 1) / Pairs::block;
+    pairs.block_k.resize(std::size_t(blocks));   // the farthest neighbour of any particle in the block
+    find_reaches(x, h, pairs, blocks);
+    Index disorder = 0;   // how many x[i + 1] < x[i] (must be none)
+    for_each_piece(0, blocks, threads, [&](Index first_block, Index last_block) {
+        Index mine = 0;
+        for (Index b = first_block; b < last_block; ++b)
+            pairs.block_k[std::size_t(b)] = search_block(x, h, b, pairs.block_reach[std::size_t(b)], pairs.one_h, mine);
+#pragma omp atomic
+        disorder += mine;
+    }, Pairs::block);
+    ++pairs.generation;
+    list_ranges(pairs, n);
     if (disorder > 0)
         for (Index i = 1; i < n; ++i)
             if (!(x[i] >= x[i - 1]))
                 throw BrokeDown({.kind = Breakdown::Kind::out_of_order, .particle = long(i), .x = x[i],
                                  .x_before = x[i - 1]});
+}
+
+void refresh_pairs(const Array& x, const Array& h, Pairs& pairs, int threads) {
+    const Index n = x.size(), blocks = (n + Pairs::block - 1) / Pairs::block;
+    if (Index(pairs.block_k.size()) != blocks || Index(pairs.block_ranges.size()) != blocks + 1) {
+        find_pairs(x, h, pairs, threads);   // not pairs of these particles
+        return;
+    }
+    find_reaches(x, h, pairs, blocks);
+    Index changed = 0;
+    for_each_piece(0, blocks, threads, [&](Index first_block, Index last_block) {
+        Index mine = 0, no_disorder = 0;   // x was in order when these pairs were found
+        for (Index b = first_block; b < last_block; ++b) {
+            const double reach = pairs.block_reach[std::size_t(b)];
+            Index& k_block = pairs.block_k[std::size_t(b)];
+            if (band_holds(x, h, b, reach, pairs.one_h, k_block)) continue;
+            k_block = search_block(x, h, b, reach, pairs.one_h, no_disorder);
+            ++mine;
+        }
+#pragma omp atomic
+        changed += mine;
+    }, Pairs::block);
+    ++pairs.generation;   // the same band, but other pairs in it interact
+    if (changed > 0) list_ranges(pairs, n);
 }
 
 void list_pairs(const Pairs& pairs, const Array& x, const Array& h, std::vector<Pair>& list) {
