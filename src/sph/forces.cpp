@@ -118,7 +118,8 @@ void compute_worksheet_forces(Particles& p, const Model& model, Pairs& pairs, co
 // Lessons 06-09: one range of pairs in the general form. Each side of a pair
 // has its own kernel gradient, dWi with h_i and dWj with h_j (the same, with
 // h_ij, when h does not follow the density), its own A = P/(Omega rho^2),
-// and the pair may conduct heat. It also keeps j's part of the divergence.
+// and the pair may conduct heat. With the switch it also keeps j's part of
+// the divergence.
 // The five switches are template parameters, as in add_pair_forces.
 //
 // Lesson 11 adds one, levelling, the pressure-levelling form of the
@@ -161,14 +162,16 @@ template <class K, bool grad_h, bool pdv, bool viscous, bool switched, bool cond
         F_k[i] = Gi + Gj + GPi;
         a[i] -= m[j] * F_k[i];                                                              // (8), grad-h form
         deps[i] += m[j] * ((pdv ? Gi + 0.5 * GPi : 0.5 * (Gi + Gj + GPi)) * v_ij + C);      // (12), grad-h form
-        div_v_sum[i] += m[j] * v_ij * dWi;
         heat_j[i] = (pdv ? Gj + 0.5 * GPi : 0.5 * (Gi + Gj + GPi)) * v_ij - C;
-        div_v_j[i] = v_ij * dWj;
+        if constexpr (switched) {   // the divergence only the switch reads
+            div_v_sum[i] += m[j] * v_ij * dWi;
+            div_v_j[i] = v_ij * dWj;
+        }
     }
     for (Index i = begin; i < end; ++i) {   // and i back to j
         a[i + k] += m[i] * F_k[i];
         deps[i + k] += m[i] * heat_j[i];
-        div_v_sum[i + k] += m[i] * div_v_j[i];
+        if constexpr (switched) div_v_sum[i + k] += m[i] * div_v_j[i];
     }
 }
 
@@ -186,7 +189,7 @@ void compute_general_forces(Particles& p, const Model& model, Pairs& pairs, cons
     for (Array* w : {&s.pair_force, &s.pair_heat_j, &s.pair_div_v_j}) w->resize(n);
     p.a.setZero();
     p.deps.setZero();
-    p.div_v.setZero(n);   // sum_j m_j v_ij dW_ij(h_i) first; the divergence below
+    if (model.switched()) p.div_v.setZero(n);   // sum_j m_j v_ij dW_ij(h_i) first; the divergence below
     const double *v = v_n.data(), *A = s.P_over_rho2.data(), *inv_h = s.inv_h.data();
     const double* q = s.gamma1_eps.data();
     double *F_k = s.pair_force.data(), *heat_j = s.pair_heat_j.data(), *div_v_j = s.pair_div_v_j.data();
@@ -210,7 +213,7 @@ void compute_general_forces(Particles& p, const Model& model, Pairs& pairs, cons
         });
       });
     });
-    p.div_v = -p.div_v / (p.Omega * p.rho);   // div v_i = -1/(Omega_i rho_i) sum_j m_j v_ij dW_ij(h_i)
+    if (model.switched()) p.div_v = -p.div_v / (p.Omega * p.rho);   // div v_i = -1/(Omega_i rho_i) sum_j m_j v_ij dW_ij(h_i)
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ namespace sph {
 
 // The sums over the pairs the neighbour search found, in loops that
 // vectorise (src/sph/forces.cpp says how): fills p.a, p.deps (and p.div_v
-// when a later lesson's option is on: the switch needs it); zero a and deps
+// where the viscosity switch is on, which needs it, and in Godunov SPH); zero a and deps
 // for the boundary particles, which are held fixed. v_n is the velocity at
 // the time of the force: p.v for lesson 03's integrator, the estimate of eq.
 // (9) for lesson 05's leap-frog. pairs lends its scratch arrays. The plain
