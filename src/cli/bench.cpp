@@ -1,8 +1,9 @@
 // `sph bench [--quick]`: the worksheet problem to t = 0.2 at N = 125 ... 64000
 // (doubling; --quick stops at 4000) for each solver variant, each timing
 // repeated for a stable median; the L1 density error over [-0.4, 0.4] and
-// over the whole tube, and the order of convergence between rows. Writes
-// speed_vs_error.png (L1 against wall time, log-log), .csv and .md.
+// over the whole tube, and the order of convergence between rows; in its
+// summary, the quickest run to three errors, also between the doublings.
+// Writes speed_vs_error.png (L1 against wall time, log-log), .csv and .md.
 #include "bench.hpp"
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -169,6 +171,49 @@ double fitted_exponent(const std::vector<double>& x, const std::vector<double>& 
 
 using sph::printf_string;   // the numbers of the summary and the tables
 
+// n rounded up to two significant digits (8047 -> 8100, 391 -> 400).
+int two_digits_up(double n) {
+    const double unit = std::pow(10.0, std::floor(std::log10(n)) - 1.0);
+    return int(std::ceil(n / unit - 1e-9) * unit);
+}
+
+// The quickest run to L1 <= target between the doublings. Where two rows of
+// a variant bracket the target, its error falls between them as a power of
+// N, which puts the crossing at N* (rounded up to two digits); the run there
+// takes about the lower row's time times (N*/N)^2. The candidates are run in
+// the order of that estimate, each while its estimate beats the quickest run
+// so far (`best`, the doublings' own to begin with) and is at most 20 s; a
+// run whose error is still above the target is made again with 3 % more
+// particles, up to four times, and never at the upper row's N.
+std::optional<Row> quickest_between(const std::vector<Row>& rows, double target, double best) {
+    struct Candidate { const Variant* v; int N, N_upper; double estimate; };
+    std::vector<Candidate> candidates;
+    for (std::size_t k = 1; k < rows.size(); ++k) {
+        const Row &a = rows[k - 1], &b = rows[k];
+        if (a.variant != b.variant || !(a.L1_window > target && b.L1_window <= target)) continue;
+        const double order = std::log(a.L1_window / b.L1_window) / std::log(double(b.N) / a.N);
+        const int N = two_digits_up(a.N * std::pow(a.L1_window / target, 1.0 / order));
+        const double estimate = a.median * std::pow(double(N) / a.N, 2.0);
+        for (const auto& v : variants)
+            if (v.name == a.variant && N < b.N && estimate <= 20.0) candidates.push_back({&v, N, b.N, estimate});
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) { return x.estimate < y.estimate; });
+    std::optional<Row> quickest;
+    for (const auto& c : candidates) {
+        if (c.estimate >= best) break;
+        for (int N = c.N, tries = 0; N < c.N_upper && tries < 4; N = std::max(N + 1, two_digits_up(1.03 * N)), ++tries) {
+            const Row r = measure(*c.v, N);
+            if (r.L1_window > target) continue;
+            if (r.median < best) {
+                best = r.median;
+                quickest = r;
+            }
+            break;
+        }
+    }
+    return quickest;
+}
+
 // The figure: L1 against wall time, one curve per variant, N at the points.
 void plot_report(const std::vector<Row>& rows, const std::filesystem::path& out_dir) {
     plot::Figure fig(1200, 820);
@@ -264,8 +309,9 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
                   sph::load_scene("worksheet", {.n = 100000, .t_end = 0.0005,
                                                 .set = {"physics={scheme=\"gsph\", riemann=\"hllc\"}"}}),
                   "Godunov SPH with HLLC (physics = {scheme = \"gsph\", riemann = \"hllc\"}), 1 thread, to t = 0.0005");
-    // The two wall-time targets: the worksheet at N = 1000, and the
-    // quickest run of any variant that reaches L1 <= 2e-3.
+    // The worksheet at N = 1000; the quickest run of any variant to L1 <=
+    // 2e-3, 1e-4 and 3e-5 on the doublings, and between them where a
+    // variant's crossing there is quicker (quickest_between).
     for (const auto& r : rows)
         if (r.variant == variants.front().name && r.N == 1000)
             summary << "The worksheet (fixed h) at N = 1000: " << printf_string("%.4f", r.median) << " s, L1 "
@@ -274,10 +320,16 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
         const Row* quickest = nullptr;
         for (const auto& r : rows)
             if (r.L1_window <= target && (!quickest || r.median < quickest->median)) quickest = &r;
-        if (quickest)
-            summary << "Quickest to L1 <= " << written << ": " << quickest->variant << " at N = "
-                    << quickest->N << ", L1 " << printf_string("%.3e", quickest->L1_window) << " in "
-                    << printf_string("%.4f", quickest->median) << " s.\n";
+        const auto said = [](const Row& r) {
+            return r.variant + " at N = " + std::to_string(r.N) + ", L1 " + printf_string("%.3e", r.L1_window) + " in " +
+                   printf_string("%.4f", r.median) + " s";
+        };
+        const auto between = quickest ? quickest_between(rows, target, quickest->median) : std::nullopt;
+        if (between)
+            summary << "Quickest to L1 <= " << written << ": " << said(*between) << " (between the doublings; on them: "
+                    << said(*quickest) << ").\n";
+        else if (quickest)
+            summary << "Quickest to L1 <= " << written << ": " << said(*quickest) << ".\n";
         else
             summary << "No variant reaches L1 <= " << written << " at the N run (up to " << N_max << ").\n";
     }
