@@ -154,20 +154,40 @@ TEST_CASE("the sorted sweep's band holds exactly the brute-force pairs") {
     }
 }
 
-TEST_CASE("the pairs brought to new h at the same x are those a new search finds") {
-    // A project check of a fast path: refresh_pairs keeps each block's band
-    // where its two end checks hold and searches the block again elsewhere;
-    // it must give the bands and ranges find_pairs gives, to the last range,
-    // for h that barely move (every band kept), move a lot (many searched
-    // again), become one h, stop being one, and for blocks with no pairs.
+TEST_CASE("a search that starts from the last one's bands finds what a search from nothing finds") {
+    // A project check of a fast path: find_pairs into a Pairs that holds an
+    // earlier search keeps each block's band where its two end checks hold
+    // and searches the block again elsewhere; it must give the bands and
+    // ranges of a search into an empty Pairs, to the last range: for h that
+    // barely move (every band kept) and move a lot (many searched again),
+    // particles that move, one h and many, blocks without pairs, and
+    // another number of particles.
+    // The reference is worked out here, not by find_pairs: a block's band is
+    // the farthest offset at which one of its particles interacts, and its
+    // ranges are (k, begin, min(end, n - k)) for k = 1 ... band.
     std::mt19937 rng(28);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    const auto same = [](const sph::Pairs& a, const sph::Pairs& b) {
-        bool ranges = a.ranges.size() == b.ranges.size();
-        for (std::size_t r = 0; ranges && r < a.ranges.size(); ++r)
-            ranges = a.ranges[r].k == b.ranges[r].k && a.ranges[r].begin == b.ranges[r].begin && a.ranges[r].end == b.ranges[r].end;
-        return ranges && a.block_ranges == b.block_ranges && a.block_k == b.block_k && a.k_max == b.k_max && a.one_h == b.one_h;
+    const auto expected = [](const sph::Array& x, const sph::Array& h, const sph::Pairs& found) {
+        const sph::Index n = x.size(), blocks = (n + sph::Pairs::block - 1) / sph::Pairs::block;
+        const double reach = sph::kernel_support * h.maxCoeff();   // no pair interacts farther apart
+        std::vector<sph::Pairs::Range> ranges;
+        sph::Index k_max = 0;
+        for (sph::Index b = 0; b < blocks; ++b) {
+            const sph::Index begin = b * sph::Pairs::block, end = std::min(n, begin + sph::Pairs::block);
+            sph::Index band = 0;
+            for (sph::Index i = begin; i < end; ++i)
+                for (sph::Index j = i + 1; j < n && x[j] - x[i] < reach; ++j)
+                    if (sph::interacting(x, h, i, j)) band = std::max(band, j - i);
+            for (sph::Index k = 1; k <= band; ++k) ranges.push_back({k, begin, std::min(end, n - k)});
+            k_max = std::max(k_max, band);
+        }
+        bool same = found.ranges.size() == ranges.size() && found.k_max == k_max && found.one_h == (h.minCoeff() == h.maxCoeff());
+        for (std::size_t r = 0; same && r < ranges.size(); ++r)
+            same = found.ranges[r].k == ranges[r].k && found.ranges[r].begin == ranges[r].begin && found.ranges[r].end == ranges[r].end;
+        return same;
     };
+    sph::Pairs warm;   // one Pairs through every trial: each search starts from the one before
+    int searches = 0;
     for (int trial = 0; trial < 40; ++trial) {
         const int n = 300 + 97 * trial;
         sph::Array x(n), h(n);
@@ -179,25 +199,37 @@ TEST_CASE("the pairs brought to new h at the same x are those a new search finds
             h[i] = base * (one_h_before ? 1.0 : (1.0 + 0.2 * u(rng)) * (i % 89 == 7 ? 30.0 : 1.0));
         }
         if (trial % 7 == 3) h.segment(0, n / 3).setConstant(1e-9);   // blocks without a pair
-        sph::Pairs pairs = sph::find_pairs(x, h);
+        sph::find_pairs(x, h, warm);
+        CHECK(expected(x, h, warm));
         for (const double change : {1e-6, 1e-3, 0.1, 0.6}) {
             CAPTURE(trial);
             CAPTURE(change);
             sph::Array h_new(n);
             for (int i = 0; i < n; ++i) h_new[i] = h[i] * (1.0 + change * (2.0 * u(rng) - 1.0));
             if (trial % 6 == 1 && change == 0.1) h_new.setConstant(h_new.maxCoeff());   // one h from here on
-            const long generation = pairs.generation;
-            sph::refresh_pairs(x, h_new, pairs);
-            CHECK(pairs.generation == generation + 1);   // a list made from the old pairs knows it is old
-            CHECK(same(pairs, sph::find_pairs(x, h_new)));
+            if (trial % 3 == 2) {   // the particles move too, a fraction of their spacing, staying in order
+                for (int i = 1; i + 1 < n; ++i) x[i] += 0.3 * change * (u(rng) - 0.5) * std::min(x[i + 1] - x[i], x[i] - x[i - 1]);
+            }
+            const long generation = warm.generation;
+            sph::find_pairs(x, h_new, warm);
+            CHECK(warm.generation == generation + 1);   // a list made from the old pairs knows it is old
+            CHECK(expected(x, h_new, warm));
             h = h_new;
+            ++searches;
         }
     }
-    // Pairs of another number of particles: a new search.
+    CHECK(searches == 160);
+    // One particle fewer, the same blocks and bands: the last block's ranges
+    // end one sooner.
     sph::Array x = sph::Array::LinSpaced(500, 0.0, 1.0), h = sph::Array::Constant(500, 0.004);
-    sph::Pairs pairs = sph::find_pairs(x.head(200), h.head(200));
-    sph::refresh_pairs(x, h, pairs);
-    CHECK(same(pairs, sph::find_pairs(x, h)));
+    sph::find_pairs(x, h, warm);
+    const sph::Array x_fewer = x.head(499), h_fewer = h.head(499);
+    sph::find_pairs(x_fewer, h_fewer, warm);
+    CHECK(expected(x_fewer, h_fewer, warm));
+    // Out of order is refused from a warm start as from nothing.
+    sph::find_pairs(x, h, warm);
+    std::swap(x[300], x[301]);
+    CHECK_THROWS_WITH_AS(sph::find_pairs(x, h, warm), doctest::Contains("out of order: x[301]"), std::runtime_error);
 }
 
 TEST_CASE("the neighbour search refuses particles out of order") {
@@ -263,10 +295,9 @@ TEST_CASE("walls of ghosts: rebuilt in place when their sources stay, the same t
             sph::Particles fresh = p;
             fresh.ghost_source.clear();
             const std::vector<sph::Index> sources_before = p.ghost_source;
-            const bool moved = sph::rebuild_ghosts(p, boundary);
-            CHECK(sph::rebuild_ghosts(fresh, boundary));   // a new copy: the pairs found before are not its particles'
+            sph::rebuild_ghosts(p, boundary);
+            sph::rebuild_ghosts(fresh, boundary);
             CAPTURE(shift);
-            CHECK(moved == (shift > 1e-3));   // in place, nothing moved in the arrays
             CHECK((p.ghost_source == sources_before) == (shift < 1e-3));   // both ways were taken
             REQUIRE(p.first == fresh.first);
             REQUIRE(p.last == fresh.last);

@@ -18,14 +18,13 @@ void rotate_real(Particles& p, bool last_to_front) {
 
 }  // namespace
 
-bool rebuild_ghosts(Particles& p, Boundary boundary) {
-    if (!has_ghosts(boundary)) return false;
+void rebuild_ghosts(Particles& p, Boundary boundary) {
+    if (!has_ghosts(boundary)) return;
     const double L = p.x_hi - p.x_lo;
     // Particles that left a periodic tube come back at the other end.
-    bool wrapped = false;
     if (boundary == Boundary::periodic) {
-        while (p.x[p.last - 1] >= p.x_hi) { p.x[p.last - 1] -= L; rotate_real(p, true); wrapped = true; }
-        while (p.x[p.first] < p.x_lo) { p.x[p.first] += L; rotate_real(p, false); wrapped = true; }
+        while (p.x[p.last - 1] >= p.x_hi) { p.x[p.last - 1] -= L; rotate_real(p, true); }
+        while (p.x[p.first] < p.x_lo) { p.x[p.first] += L; rotate_real(p, false); }
     }
     const Index n = p.real_count();
     const double reach = kernel_support * p.h.segment(p.first, n).maxCoeff();
@@ -88,7 +87,6 @@ bool rebuild_ghosts(Particles& p, Boundary boundary) {
         add_ghost(nl + n + g, k, mirror ? 2.0 * p.x_hi - x : x + L);
     }
     if (!same_places) p = std::move(fresh);
-    return wrapped || !same_places;
 }
 
 namespace {

@@ -26,10 +26,7 @@ inline bool has_ghosts(Boundary b) { return b == Boundary::reflecting || b == Bo
 // nothing for a boundary without ghosts. Where every ghost has the source it
 // had, they are written in place (no allocation: the usual case, a step or
 // one of lesson 06's passes for h); else all the particles are copied anew.
-// True when any particle moved in the arrays or in x: a periodic end
-// wrapped one, or the ghosts were laid out anew (then the pairs found before
-// are not these particles'); false for a boundary without ghosts.
-bool rebuild_ghosts(Particles& p, Boundary boundary);
+void rebuild_ghosts(Particles& p, Boundary boundary);
 
 // Density, energy, pressure and sound speed of the ghosts from their sources.
 void copy_state_to_ghosts(Particles& p, Boundary boundary);

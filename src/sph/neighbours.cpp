@@ -65,23 +65,14 @@ namespace {
 // interacts. Because x is sorted, once no particle of the block reaches its
 // k-th neighbour on the right, none reaches a farther one either: the
 // search ends there. Each offset is one branch-free count over the block (it
-// vectorises); with one h, in reach is interacting. The first offset also
-// counts, into `disorder`, the particles that are left of the one before.
-Index search_block(const Array& x, const Array& h, Index b, double reach, bool one_h, Index& disorder) {
+// vectorises); with one h, in reach is interacting.
+Index search_block(const Array& x, const Array& h, Index b, double reach, bool one_h) {
     const Index n = x.size(), begin = b * Pairs::block, end = std::min(n, begin + Pairs::block);
     Index k_block = 0;
     for (Index k = 1; begin < std::min(end, n - k); ++k) {
         const Index stop = std::min(end, n - k);
         Index in_reach = 0, interact = 0;
-        if (k == 1) {   // and the order, on the way
-            for (Index i = begin; i < stop; ++i) {
-                const double dx = x[i + 1] - x[i];
-                in_reach += dx < reach;
-                disorder += !(dx >= 0.0);
-            }
-        } else {
-            for (Index i = begin; i < stop; ++i) in_reach += x[i + k] - x[i] < reach;
-        }
+        for (Index i = begin; i < stop; ++i) in_reach += x[i + k] - x[i] < reach;
         if (in_reach == 0) break;
         if (one_h) {
             interact = in_reach;
@@ -93,12 +84,12 @@ Index search_block(const Array& x, const Array& h, Index b, double reach, bool o
     return k_block;
 }
 
-// Would search_block, at the same x and these h, end where it ended before,
-// at k_old? It would if a pair at k_old still interacts and no particle
-// reaches its (k_old + 1)-th neighbour: a pair that interacts is in reach,
-// and in reach at one offset is in reach at every nearer one, so the search
-// passes every offset up to k_old and stops at the next. Two counts in
-// place of the search's two or three per offset.
+// Would search_block end at k_old for these (sorted) x and h? It would if a
+// pair at k_old interacts and no particle reaches its (k_old + 1)-th
+// neighbour: a pair that interacts is in reach, and in reach at one offset
+// is in reach at every nearer one, so the search passes every offset up to
+// k_old and stops at the next. Two counts in place of the search's two or
+// three per offset.
 bool band_holds(const Array& x, const Array& h, Index b, double reach, bool one_h, Index k_old) {
     const Index n = x.size(), begin = b * Pairs::block, end = std::min(n, begin + Pairs::block);
     if (k_old > 0) {
@@ -129,63 +120,50 @@ void list_ranges(Pairs& pairs, Index n) {
         pairs.block_ranges.push_back(pairs.ranges.size());
         pairs.k_max = std::max(pairs.k_max, k_block);
     }
-}
-
-// Each block's reach (find_block_reach) for these x and h, and whether they
-// share one h. No pair can be farther apart than the largest reach.
-void find_reaches(const Array& x, const Array& h, Pairs& pairs, Index blocks) {
-    const Index n = x.size();
-    const double h_max = n > 0 ? h.maxCoeff() : 0.0;
-    pairs.one_h = n > 0 && h.minCoeff() == h_max;
-    find_block_reach(x, h, pairs, blocks, pairs.one_h, kernel_support * h_max);
+    pairs.particles = n;
 }
 }  // namespace
 
 void find_pairs(const Array& x, const Array& h, Pairs& pairs, int threads) {
-    // Block by block (search_block); blocks are independent, so threads
-    // (sph/parallel.hpp) may share them; the ranges are then listed in order.
+    // Block by block. From one search to the next (a step, or one of lesson
+    // 06's passes for h) the particles move a little and h changes a
+    // little, so the band a block had is almost always the band it has:
+    // each block is checked at the end of the band of the last search
+    // (band_holds, which holds for any sorted x and h, so nothing is
+    // assumed of where they came from) and searched only where that fails;
+    // a block new to these pairs starts from a band of 0. Blocks are
+    // independent, so threads (sph/parallel.hpp) may share them; the ranges
+    // are then listed in order. The order of x is counted on the way.
     const Index n = x.size(), blocks = (n + Pairs::block - 1) / Pairs::block;
-    pairs.block_k.resize(std::size_t(blocks));   // the farthest neighbour of any particle in the block
-    find_reaches(x, h, pairs, blocks);
-    Index disorder = 0;   // how many x[i + 1] < x[i] (must be none)
+    pairs.block_k.resize(std::size_t(blocks), 0);   // the farthest neighbour of any particle in the block
+    const double h_max = n > 0 ? h.maxCoeff() : 0.0;   // no pair can be farther apart than the largest reach
+    pairs.one_h = n > 0 && h.minCoeff() == h_max;
+    find_block_reach(x, h, pairs, blocks, pairs.one_h, kernel_support * h_max);
+    Index disorder = 0, searched = 0;   // how many x[i + 1] < x[i] (must be none); blocks whose band changed
     for_each_piece(0, blocks, threads, [&](Index first_block, Index last_block) {
-        Index mine = 0;
-        for (Index b = first_block; b < last_block; ++b)
-            pairs.block_k[std::size_t(b)] = search_block(x, h, b, pairs.block_reach[std::size_t(b)], pairs.one_h, mine);
+        Index my_disorder = 0, my_searched = 0;
+        for (Index b = first_block; b < last_block; ++b) {
+            const double reach = pairs.block_reach[std::size_t(b)];
+            Index& k_block = pairs.block_k[std::size_t(b)];
+            if (band_holds(x, h, b, reach, pairs.one_h, k_block)) continue;
+            const Index found = search_block(x, h, b, reach, pairs.one_h);
+            my_searched += found != k_block;
+            k_block = found;
+        }
+        for (Index i = first_block * Pairs::block, stop = std::min(n - 1, last_block * Pairs::block); i < stop; ++i)
+            my_disorder += !(x[i + 1] - x[i] >= 0.0);
 #pragma omp atomic
-        disorder += mine;
+        disorder += my_disorder;
+#pragma omp atomic
+        searched += my_searched;
     }, Pairs::block);
     ++pairs.generation;
-    list_ranges(pairs, n);
+    if (searched > 0 || pairs.particles != n || Index(pairs.block_ranges.size()) != blocks + 1) list_ranges(pairs, n);
     if (disorder > 0)
         for (Index i = 1; i < n; ++i)
             if (!(x[i] >= x[i - 1]))
                 throw BrokeDown({.kind = Breakdown::Kind::out_of_order, .particle = long(i), .x = x[i],
                                  .x_before = x[i - 1]});
-}
-
-void refresh_pairs(const Array& x, const Array& h, Pairs& pairs, int threads) {
-    const Index n = x.size(), blocks = (n + Pairs::block - 1) / Pairs::block;
-    if (Index(pairs.block_k.size()) != blocks || Index(pairs.block_ranges.size()) != blocks + 1) {
-        find_pairs(x, h, pairs, threads);   // not pairs of these particles
-        return;
-    }
-    find_reaches(x, h, pairs, blocks);
-    Index changed = 0;
-    for_each_piece(0, blocks, threads, [&](Index first_block, Index last_block) {
-        Index mine = 0, no_disorder = 0;   // x was in order when these pairs were found
-        for (Index b = first_block; b < last_block; ++b) {
-            const double reach = pairs.block_reach[std::size_t(b)];
-            Index& k_block = pairs.block_k[std::size_t(b)];
-            if (band_holds(x, h, b, reach, pairs.one_h, k_block)) continue;
-            k_block = search_block(x, h, b, reach, pairs.one_h, no_disorder);
-            ++mine;
-        }
-#pragma omp atomic
-        changed += mine;
-    }, Pairs::block);
-    ++pairs.generation;   // the same band, but other pairs in it interact
-    if (changed > 0) list_ranges(pairs, n);
 }
 
 void list_pairs(const Pairs& pairs, const Array& x, const Array& h, std::vector<Pair>& list) {

@@ -42,6 +42,7 @@ struct Pairs {
     std::vector<double> block_h;             // (find_pairs' own: block b's largest h,
     std::vector<Index> window;               // and the blocks of a sliding maximum over them)
     Index k_max = 0;    // the widest band
+    Index particles = 0;   // how many particles the ranges are for
     bool one_h = false; // every particle has the same h (the loops then share one kernel value)
     long generation = 0;   // how many times find_pairs has filled these (so that a list made from them knows when it is old)
 
@@ -118,17 +119,10 @@ const std::vector<Pair>& pair_list(Pairs& pairs, const Array& x, const Array& h)
 // threads: as for the step (sph/parallel.hpp); the pairs do not depend on them.
 Pairs find_pairs(const Array& x, const Array& h, int threads = 1);
 
-// The same into an existing Pairs, keeping its scratch arrays.
+// The same into an existing Pairs, keeping its scratch arrays, and starting
+// from its bands: each block is checked where its band ended and searched
+// again only where that fails (the same pairs as a search from nothing,
+// for any x and h, quicker where they changed little since the last call).
 void find_pairs(const Array& x, const Array& h, Pairs& pairs, int threads = 1);
-
-// The pairs again after h changed but x did not (lesson 06's passes for h
-// within a step): what find_pairs(x, h, pairs) would give, the same bands and
-// ranges, but each block is only checked at the end of the band it had (is
-// the farthest offset still interacting, the next one out of reach?) and
-// searched again only where that fails, which is rare: h moves little from
-// one pass to the next. `pairs` must have been found for these x, ghosts
-// and all (of another number of particles it calls find_pairs; other x of
-// the same number it cannot tell).
-void refresh_pairs(const Array& x, const Array& h, Pairs& pairs, int threads = 1);
 
 }  // namespace sph

@@ -14,16 +14,6 @@ Pairs update_density(Particles& p, const Model& model, const Steps& steps) {
     return pairs;
 }
 
-namespace {
-// After h changed and x did not: the ghosts take their sources' new h, and
-// the pairs are brought to it (refresh_pairs, the same as a new search);
-// a new search where the ghosts moved.
-void pairs_for_new_h(Particles& p, const Model& model, Pairs& pairs) {
-    if (rebuild_ghosts(p, model.boundary)) find_pairs(p.x, p.h, pairs, model.threads);
-    else refresh_pairs(p.x, p.h, pairs, model.threads);
-}
-}  // namespace
-
 // How many times adaptive h and the density are found from each other in a
 // step: the fixed point converges fast, because rho depends weakly on h.
 constexpr int adaptive_h_passes = 2;
@@ -39,7 +29,8 @@ SmoothingStats update_density(Particles& p, const Model& model, Pairs& pairs, co
         rebuild_ghosts(p, model.boundary);
         find_pairs(p.x, p.h, pairs, model.threads);   // with the h before the solve: its first sums
         const SmoothingStats work = steps.solve_smoothing_lengths(p, model, pairs);
-        pairs_for_new_h(p, model, pairs);
+        rebuild_ghosts(p, model.boundary);
+        find_pairs(p.x, p.h, pairs, model.threads);
         steps.equation_of_state(p, model);
         copy_state_to_ghosts(p, model.boundary);
         return work;
@@ -53,7 +44,8 @@ SmoothingStats update_density(Particles& p, const Model& model, Pairs& pairs, co
     // Adaptive h: h = eta m / rho and the density again.
     for (int pass = 0; pass < adaptive_h_passes && model.smoothing == Smoothing::adaptive; ++pass) {
         p.h.segment(f, n) = eta * p.m.segment(f, n) / p.rho.segment(f, n);
-        pairs_for_new_h(p, model, pairs);
+        rebuild_ghosts(p, model.boundary);   // ghosts take their sources' new h
+        find_pairs(p.x, p.h, pairs, model.threads);
         steps.summation_density(p, model, pairs);
     }
     steps.equation_of_state(p, model);
