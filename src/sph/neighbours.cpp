@@ -58,9 +58,7 @@ void find_block_reach(const Array& x, const Array& h, Pairs& pairs, Index blocks
         reach[std::size_t(b)] = kernel_support * block_h[std::size_t(window[head])];
     }
 }
-}  // namespace
 
-namespace {
 // Block b's band: the farthest offset k at which one of its particles
 // interacts. Because x is sorted, once no particle of the block reaches its
 // k-th neighbour on the right, none reaches a farther one either: the
@@ -139,15 +137,15 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs, int threads) {
     const double h_max = n > 0 ? h.maxCoeff() : 0.0;   // no pair can be farther apart than the largest reach
     pairs.one_h = n > 0 && h.minCoeff() == h_max;
     find_block_reach(x, h, pairs, blocks, pairs.one_h, kernel_support * h_max);
-    Index disorder = 0, searched = 0;   // how many x[i + 1] < x[i] (must be none); blocks whose band changed
+    Index disorder = 0, changed = 0;   // how many x[i + 1] < x[i] (must be none); blocks whose band changed
     for_each_piece(0, blocks, threads, [&](Index first_block, Index last_block) {
-        Index my_disorder = 0, my_searched = 0;
+        Index my_disorder = 0, my_changed = 0;
         for (Index b = first_block; b < last_block; ++b) {
             const double reach = pairs.block_reach[std::size_t(b)];
             Index& k_block = pairs.block_k[std::size_t(b)];
             if (band_holds(x, h, b, reach, pairs.one_h, k_block)) continue;
             const Index found = search_block(x, h, b, reach, pairs.one_h);
-            my_searched += found != k_block;
+            my_changed += found != k_block;
             k_block = found;
         }
         for (Index i = first_block * Pairs::block, stop = std::min(n - 1, last_block * Pairs::block); i < stop; ++i)
@@ -155,10 +153,10 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs, int threads) {
 #pragma omp atomic
         disorder += my_disorder;
 #pragma omp atomic
-        searched += my_searched;
+        changed += my_changed;
     }, Pairs::block);
     ++pairs.generation;
-    if (searched > 0 || pairs.particles != n || Index(pairs.block_ranges.size()) != blocks + 1) list_ranges(pairs, n);
+    if (changed > 0 || pairs.particles != n || Index(pairs.block_ranges.size()) != blocks + 1) list_ranges(pairs, n);
     if (disorder > 0)
         for (Index i = 1; i < n; ++i)
             if (!(x[i] >= x[i - 1]))
