@@ -191,8 +191,7 @@ std::optional<Row> quickest_between(const std::vector<Row>& rows, double target,
     for (std::size_t k = 1; k < rows.size(); ++k) {
         const Row &a = rows[k - 1], &b = rows[k];
         if (a.variant != b.variant || !(a.L1_window > target && b.L1_window <= target)) continue;
-        const double order = std::log(a.L1_window / b.L1_window) / std::log(double(b.N) / a.N);
-        const int N = two_digits_up(a.N * std::pow(a.L1_window / target, 1.0 / order));
+        const int N = two_digits_up(a.N * std::pow(a.L1_window / target, 1.0 / b.order));   // (b.order: from a to b)
         const double estimate = a.median * std::pow(double(N) / a.N, 2.0);
         for (const auto& v : variants)
             if (v.name == a.variant && N < b.N && estimate <= 20.0) candidates.push_back({&v, N, b.N, estimate});
