@@ -156,7 +156,7 @@ void find_pairs(const Array& x, const Array& h, Pairs& pairs, int threads) {
         changed += my_changed;
     }, Pairs::block);
     ++pairs.generation;
-    if (changed > 0 || pairs.particles != n || Index(pairs.block_ranges.size()) != blocks + 1) list_ranges(pairs, n);
+    if (changed > 0 || pairs.particles != n) list_ranges(pairs, n);
     if (disorder > 0)
         for (Index i = 1; i < n; ++i)
             if (!(x[i] >= x[i - 1]))

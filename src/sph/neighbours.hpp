@@ -42,7 +42,7 @@ struct Pairs {
     std::vector<double> block_h;             // (find_pairs' own: block b's largest h,
     std::vector<Index> window;               // and the blocks of a sliding maximum over them)
     Index k_max = 0;    // the widest band
-    Index particles = 0;   // how many particles the ranges are for
+    Index particles = -1;  // how many particles the ranges are for (-1: none listed yet)
     bool one_h = false; // every particle has the same h (the loops then share one kernel value)
     long generation = 0;   // how many times find_pairs has filled these (so that a list made from them knows when it is old)
 
