@@ -34,6 +34,11 @@ std::vector<std::string> Pattern::search(const std::string& text) const {
     return parts;
 }
 
+bool Pattern::found_in(const std::string& text) const {
+    std::vector<regmatch_t> m;
+    return match_from(text, 0, m);
+}
+
 std::vector<std::string> Pattern::every_match(const std::string& text) const {
     std::vector<std::string> found;
     std::vector<regmatch_t> m;

@@ -26,7 +26,7 @@ public:
     // match, then each group, "" for a group that took no part; empty if
     // there is none.
     std::vector<std::string> search(const std::string& text) const;
-    bool found_in(const std::string& text) const { return !search(text).empty(); }
+    bool found_in(const std::string& text) const;
     // Every match, left to right, each whole.
     std::vector<std::string> every_match(const std::string& text) const;
 
