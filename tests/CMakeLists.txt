@@ -1,182 +1,144 @@
-# One doctest executable per lesson: tests/test_NN_topic.cpp -> test_lessonNN,
-# its cases labelled lessonNN (ctest --test-dir build -L lessonNN).
+# The tests: one doctest suite per lesson (tests/test_NN_topic.cpp ->
+# test_lessonNN, label lessonNN), the suites beyond the lessons
+# (tests/test_topic.cpp -> test_topic, label topic), the other OpenGL back
+# end, the layers, and the perturbed copies (perturbations.cmake).
 find_package(doctest REQUIRED)
 include(doctest)
 
-# The doctest main and the figure checks (plotting only); the comparison
-# itself without doctest, which the learner's command uses too.
+# The doctest main and the figure checks; the comparison itself without
+# doctest, which the learner's loop uses too.
 add_library(figure_compare STATIC figure_compare.cpp)
 target_link_libraries(figure_compare PUBLIC sph_plot)
 add_library(test_support STATIC test_main.cpp figure_check.cpp text_pattern.cpp)
 target_link_libraries(test_support PUBLIC figure_compare doctest::doctest)
-target_compile_definitions(test_support PUBLIC
-  SPH_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-figures" SPH_FIGURES_DIR="${SPH_FIGURES_DIR}"
-  SPH_OUTPUT_DIR="${SPH_OUTPUT_DIR}" SPH_BENCH_DIR="${SPH_BENCH_DIR}")
-
-# Each ctest test runs one doctest case by name. A name that CMake cannot pass
-# on (a ';' splits a CMake list) would select no case and pass without
-# running anything: such a test fails instead.
-set(no_case_ran "test cases: 0 ")
-
-# An APNG decoder written by others (Debian's apngdis), to check our
-# animations against: .ci/setup installs it.
-find_program(SPH_APNGDIS apngdis)
+find_program(SPH_APNGDIS apngdis)   # an APNG decoder written by others, to check our animations against
 if(NOT SPH_APNGDIS)
   set(SPH_APNGDIS "")
 endif()
+target_compile_definitions(test_support PUBLIC SPH_APNGDIS="${SPH_APNGDIS}"
+  SPH_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-figures" SPH_FIGURES_DIR="${SPH_FIGURES_DIR}"
+  SPH_OUTPUT_DIR="${SPH_OUTPUT_DIR}" SPH_BENCH_DIR="${SPH_BENCH_DIR}" SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  SPH_COMMAND="$<TARGET_FILE:sph_command>" SPH_BIN_DIR="$<TARGET_FILE_DIR:sph_command>")
 
-# A lesson's test executable, built against a course library, the steps and
-# the lessons' functions (the real ones, or perturbed copies), whose figure
-# checks run the given lesson executable.
-function(sph_lesson_test target source course plain lesson)
-  add_executable(${target} ${source})
+# Each ctest test runs one doctest case by name; a name that CMake cannot
+# pass on (a ';' splits it) would select no case and pass: it fails instead.
+set(no_case_ran "test cases: 0 ")
+
+# sph_lesson_test(target n course plain program functions...): lesson n's
+# suite, linked with the course library, the steps and the functions given,
+# checking `program`. The program's path and the figures the manifest names
+# come in a file of their own (figure_check.hpp), so that a perturbed
+# suite links the main build's object of the suite itself.
+function(sph_lesson_test target n course plain program)
+  add_executable(${target} test_${SPH_${n}_DIR}.cpp)
   sph_precompiled(${target})
   target_link_libraries(${target} PRIVATE test_support ${course} ${plain} ${ARGN})
-  target_compile_definitions(${target} PRIVATE SPH_APNGDIS="${SPH_APNGDIS}")
-  if(TARGET ${lesson})
-    add_dependencies(${target} ${lesson})
-    # The program's path, in a file of its own (tests/figure_check.hpp,
-    # lesson_executable): the suite's own object does not depend on it.
-    set(path_source ${CMAKE_CURRENT_BINARY_DIR}/lesson_executables/${target}.cpp)
-    file(GENERATE OUTPUT ${path_source} CONTENT
-      "// Written by the build (sph_lesson_test, tests/CMakeLists.txt): the lesson program ${target} checks.
+  add_dependencies(${target} ${program})
+  set(facts ${CMAKE_CURRENT_BINARY_DIR}/lesson_programs/${target}.cpp)
+  file(GENERATE OUTPUT ${facts} CONTENT "// Written by the build (tests/CMakeLists.txt): the program ${target} checks.
 namespace sph::test {
 extern const char* const lesson_executable;
-const char* const lesson_executable = \"$<TARGET_FILE:${lesson}>\";
+extern const char* const lesson_name;
+extern const char* const lesson_figures;
+const char* const lesson_executable = \"$<TARGET_FILE:${program}>\";
+const char* const lesson_name = \"lesson${n}\";
+const char* const lesson_figures = \"${SPH_${n}_figures}\";
 }  // namespace sph::test
 ")
-    target_sources(${target} PRIVATE ${path_source})
-    set_source_files_properties(${path_source} TARGET_DIRECTORY ${target} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
-  endif()
+  target_sources(${target} PRIVATE ${facts})
+  set_source_files_properties(${facts} TARGET_DIRECTORY ${target} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endfunction()
-
-file(GLOB test_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS test_[0-9][0-9]_*.cpp)
-list(SORT test_sources)
-foreach(source IN LISTS test_sources)
-  string(REGEX MATCH "^test_([0-9][0-9])_([a-z0-9_]+)\\.cpp$" _ ${source})
-  set(number ${CMAKE_MATCH_1})
-  set(topic ${CMAKE_MATCH_2})
-  sph_lesson_test(test_lesson${number} ${source} sph_course sph_plain_steps lesson${number}_${topic} ${SPH_FUNCTIONS})
-  doctest_discover_tests(test_lesson${number}
-    TEST_PREFIX "lesson${number}: "
-    PROPERTIES LABELS lesson${number} ENVIRONMENT "SPH_EXPECT_BACKEND=${SPH_RENDERER}"
-      FAIL_REGULAR_EXPRESSION "${no_case_ran}")
+foreach(n IN LISTS SPH_LESSONS)
+  sph_lesson_test(test_lesson${n} ${n} sph_course sph_plain_steps lesson${SPH_${n}_DIR} ${SPH_FUNCTIONS})
+  doctest_discover_tests(test_lesson${n} TEST_PREFIX "lesson${n}: "
+    PROPERTIES LABELS lesson${n} ENVIRONMENT "SPH_EXPECT_BACKEND=${SPH_RENDERER}" FAIL_REGULAR_EXPRESSION "${no_case_ran}")
 endforeach()
 
 # How many mutated inputs the fuzz test tries, and how many steps a run may
-# take (the sanitizer build of .ci/setup, where each costs ten times as much,
-# tries fewer and shorter).
+# take (the sanitizer build of .ci/setup tries fewer and shorter).
 set(SPH_FUZZ_CASES 10000 CACHE STRING "Cases of the fuzz test")
 set(SPH_FUZZ_MAX_STEPS 100 CACHE STRING "The fuzz test's step limit for each run")
-
-# Suites beyond the lessons: tests/test_topic.cpp -> test_topic, label topic
-# (plot: the figure renderer; scenes: the presets and the stability contract;
-# cli: the sph command; hostile: bad input and faults; fuzz: mutated input;
-# book: the book's quoted numbers and code against its commands and files).
-file(GLOB other_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS test_[a-z]*.cpp)
-list(REMOVE_ITEM other_sources test_main.cpp)   # doctest's main, in test_support
-# The book check runs again what the lesson suites run, to compare the
-# printed numbers with the book's: the sanitizer build of .ci/setup, which
-# does not run it, does not build it either.
+# The book check runs again what the lesson suites run, to compare printed
+# numbers with the book's: the sanitizer build does not build it.
 option(SPH_BOOK_TESTS "Build the book check (label book)" ON)
+file(GLOB other_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS test_[a-z]*.cpp)
+list(REMOVE_ITEM other_sources test_main.cpp)
 if(NOT SPH_BOOK_TESTS)
   list(REMOVE_ITEM other_sources test_book.cpp)
 endif()
 list(SORT other_sources)
 foreach(source IN LISTS other_sources)
   string(REGEX REPLACE "^test_([a-z_]+)\\.cpp$" "\\1" topic ${source})
-  # (Compiled into an object library, test_TOPIC_objects, that the
-  # renderer's suite links twice: with each OpenGL back end, below.)
+  # (An object library, which the renderer's suite links twice: once per back end.)
   add_library(test_${topic}_objects OBJECT ${source})
   sph_precompiled(test_${topic}_objects)
   target_link_libraries(test_${topic}_objects PUBLIC test_support sph_scene sph_course sph_plain_steps ${SPH_FUNCTIONS})
-  target_compile_definitions(test_${topic}_objects PRIVATE SPH_APNGDIS="${SPH_APNGDIS}")
   add_executable(test_${topic})
   target_link_libraries(test_${topic} PRIVATE test_${topic}_objects)
-  set(topic_properties "")
+  add_dependencies(test_${topic} sph_command)
+  set(properties "")
   if(topic STREQUAL "fuzz")
-    # It runs the command in forked workers of one process; with every
-    # symbol bound at start-up, they need not each look up the same ones:
-    # the program's (-z now) and, through LD_BIND_NOW in its ctest
-    # environment below, every library's (about a twentieth of the test's
-    # time: 3000 cases, three runs each way, 6.1 s against 6.4).
+    # It runs the command in forked workers: with every symbol bound at
+    # start-up (-z now, LD_BIND_NOW), they need not each look them up. The
+    # longest test, started first (COST), ends with the others.
     target_link_libraries(test_${topic}_objects PUBLIC sph_cli)
     target_link_options(test_${topic} PRIVATE -Wl,-z,now)
     target_compile_definitions(test_${topic}_objects PRIVATE SPH_FUZZ_DEFAULT_CASES=${SPH_FUZZ_CASES}
                                                      SPH_FUZZ_DEFAULT_MAX_STEPS=${SPH_FUZZ_MAX_STEPS})
-    # The longest test by far, on one core while the rest share the other:
-    # started first (ctest starts the costliest first), it ends with them
-    # instead of running alone at the end.
-    set(topic_properties ENVIRONMENT_MODIFICATION LD_BIND_NOW=set:1 COST 1000)
+    set(properties ENVIRONMENT_MODIFICATION LD_BIND_NOW=set:1 COST 1000)
+  elseif(topic STREQUAL "scenes")
+    # Its two-thread case shares the machine with another test: libgomp's
+    # threads then sleep at a barrier instead of spinning (same results).
+    set(properties ENVIRONMENT_MODIFICATION OMP_WAIT_POLICY=set:passive)
+  elseif(topic STREQUAL "manifest")
+    target_link_libraries(test_${topic}_objects PRIVATE tomlplusplus::tomlplusplus)
+  elseif(topic STREQUAL "book")
+    foreach(n IN LISTS SPH_LESSONS)   # (they run the lesson programs)
+      add_dependencies(test_${topic} lesson${SPH_${n}_DIR})
+    endforeach()
   endif()
-  if(topic STREQUAL "scenes")
-    # Its OpenMP case runs two threads while another test has the second
-    # core: libgomp's default lets a thread spin at each barrier, waiting for
-    # one that is not running. Told to sleep instead (OMP_WAIT_POLICY), the
-    # case takes 1.5 s of CPU rather than 23 s, the same results to the bit.
-    set(topic_properties ENVIRONMENT_MODIFICATION OMP_WAIT_POLICY=set:passive)
-  endif()
-  if(topic STREQUAL "book")
-    # It runs the commands the book gives: sph and the lessons it quotes.
-    add_dependencies(test_${topic} lesson02_density lesson03_pressure lesson04_viscosity lesson05_leapfrog lesson06_adaptive_h
-                                    lesson07_conductivity lesson08_viscosity_switch lesson10_godunov
-                                    lesson11_pressure_energy)
-    target_compile_definitions(test_${topic}_objects PRIVATE SPH_BIN_DIR="$<TARGET_FILE_DIR:sph_command>")
-  endif()
-  add_dependencies(test_${topic} sph_command)
-  target_compile_definitions(test_${topic}_objects PRIVATE SPH_COMMAND="$<TARGET_FILE:sph_command>"
-    SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  doctest_discover_tests(test_${topic}
-    TEST_PREFIX "${topic}: "
-    PROPERTIES LABELS ${topic} ENVIRONMENT "SPH_EXPECT_BACKEND=${SPH_RENDERER}" ${topic_properties}
+  doctest_discover_tests(test_${topic} TEST_PREFIX "${topic}: "
+    PROPERTIES LABELS ${topic} ENVIRONMENT "SPH_EXPECT_BACKEND=${SPH_RENDERER}" ${properties}
       FAIL_REGULAR_EXPRESSION "${no_case_ran}" TIMEOUT 1200)
 endforeach()
 
-# The other OpenGL back end, where both are installed (SPH_OTHER_RENDERER,
-# CMakeLists.txt): the lessons' programs and the renderer's suite linked once
-# more with the other context (no file compiled again), and their figure
-# checks run on them (label other_backend): "osmesa" and "egl" must draw
-# the same figures.
+# The other OpenGL back end, where both are installed: the lessons' programs
+# and the renderer's suite linked once more with the other context (nothing
+# compiled again), and their figure checks run on them (label other_backend).
 option(SPH_OTHER_BACKEND_TESTS "Where both OpenGL back ends are installed, check the figures with the other one too" ON)
 if(SPH_OTHER_RENDERER AND SPH_OTHER_BACKEND_TESTS)
   set(other ${SPH_OTHER_RENDERER})
-  foreach(dir IN LISTS SPH_LESSON_DIRS)
-    string(SUBSTRING ${dir} 0 2 number)
-    sph_lesson_program(lesson${dir}_${other} lesson${dir}_main ${SPH_FUNCTIONS})
-    set_target_properties(lesson${dir}_${other} PROPERTIES SPH_OTHER_BACKEND ON)
-    add_dependencies(test_lesson${number} lesson${dir}_${other})
-    # Every figure check of the lesson's suite ("figures match ...",
-    # "lesson NN's figure matches ..."), on the program drawn with the other
-    # back end (tests/figure_check.cpp, SPH_LESSON_UNDER_TEST).
-    set(test "${other}: lesson${number}: its figures match the expected ones")
-    add_test(NAME "${test}" COMMAND test_lesson${number} "--test-case=*figure*match*")
+  foreach(n IN LISTS SPH_LESSONS)
+    set(program lesson${SPH_${n}_DIR})
+    sph_lesson_program(${program}_${other} ${n} ${program}_main sph_plain_steps ${SPH_FUNCTIONS})
+    set_target_properties(${program}_${other} PROPERTIES SPH_OTHER_BACKEND ON)
+    add_dependencies(test_lesson${n} ${program}_${other})
+    set(test "${other}: lesson${n}: figures match the committed expected figures")
+    add_test(NAME "${test}" COMMAND test_lesson${n} "--test-case=figures match the committed expected figures")
     set_tests_properties("${test}" PROPERTIES LABELS other_backend FAIL_REGULAR_EXPRESSION "${no_case_ran}"
-      ENVIRONMENT "SPH_EXPECT_BACKEND=${other};SPH_LESSON_UNDER_TEST=$<TARGET_FILE:lesson${dir}_${other}>")
+      ENVIRONMENT "SPH_EXPECT_BACKEND=${other};SPH_LESSON_UNDER_TEST=$<TARGET_FILE:${program}_${other}>")
   endforeach()
   add_executable(test_plot_${other})
   target_link_libraries(test_plot_${other} PRIVATE test_plot_objects)
   set_target_properties(test_plot_${other} PROPERTIES SPH_OTHER_BACKEND ON)
-  doctest_discover_tests(test_plot_${other}
-    TEST_PREFIX "${other}: plot: "
-    PROPERTIES LABELS other_backend ENVIRONMENT "SPH_EXPECT_BACKEND=${other}"
-      FAIL_REGULAR_EXPRESSION "${no_case_ran}")
+  doctest_discover_tests(test_plot_${other} TEST_PREFIX "${other}: plot: "
+    PROPERTIES LABELS other_backend ENVIRONMENT "SPH_EXPECT_BACKEND=${other}" FAIL_REGULAR_EXPRESSION "${no_case_ran}")
 endif()
 
-# The layers hold (label "layers"): code built against the plotting layer
+# The layers hold (label layers): code built against the plotting layer
 # cannot include the solver's headers, while the same file without that
 # include builds.
 foreach(check plot_includes_solver plot_alone)
   add_library(layer_${check} OBJECT EXCLUDE_FROM_ALL layers/${check}.cpp)
   target_link_libraries(layer_${check} PRIVATE sph_plot)
   add_test(NAME "layers: ${check}" COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layer_${check})
+  set_tests_properties("layers: ${check}" PROPERTIES LABELS layers)
 endforeach()
-set_tests_properties("layers: plot_includes_solver" PROPERTIES LABELS layers
-  PASS_REGULAR_EXPRESSION "sph/kernel.hpp: No such file or directory")
-set_tests_properties("layers: plot_alone" PROPERTIES LABELS layers)
+set_tests_properties("layers: plot_includes_solver" PROPERTIES PASS_REGULAR_EXPRESSION "sph/kernel.hpp: No such file or directory")
 
 # The checks must be able to fail: the same tests against a deliberately
-# broken solver (label "perturbed"). The sanitizer build of .ci/setup leaves
-# them out: they test the tests, not the code.
+# broken course (label perturbed). The sanitizer build leaves them out: they
+# test the tests, not the code.
 option(SPH_PERTURBED_TESTS "Build the perturbed copies of the lessons and their tests" ON)
 if(SPH_PERTURBED_TESTS)
   include(perturbations.cmake)

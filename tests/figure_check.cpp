@@ -24,10 +24,25 @@ std::string run_lesson(const std::string& executable, const std::string& lesson)
     return dir.string();
 }
 
-void check_lesson_figures(const std::string& executable, const std::string& lesson,
-                          const std::vector<std::string>& names) {
+void check_lesson_figures() {
+    std::vector<std::string> names;
+    for (std::string rest = lesson_figures; !rest.empty();) {
+        const auto end = rest.find(';');
+        names.push_back(rest.substr(0, end));
+        rest = end == std::string::npos ? "" : rest.substr(end + 1);
+    }
+    REQUIRE_MESSAGE(!names.empty(), lesson_name << "'s manifest names no figure");
     const char* under_test = std::getenv("SPH_LESSON_UNDER_TEST");
-    const std::string dir = run_lesson(under_test && *under_test ? under_test : executable, lesson);
+    const std::string dir = run_lesson(under_test && *under_test ? under_test : lesson_executable, lesson_name);
+    // A figure the program draws and the manifest does not name is one no
+    // check compares (and no list of the course shows).
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        const std::string name = entry.path().filename().string();
+        if (entry.path().extension() == ".png") {
+            INFO(lesson_name << " draws " << name << ", which its manifest (lesson.toml, figures) does not name");
+            CHECK(std::find(names.begin(), names.end(), name) != names.end());
+        }
+    }
     for (const auto& name : names) {
         REQUIRE_MESSAGE(std::filesystem::exists(std::filesystem::path(SPH_FIGURES_DIR) / name), "no expected figure " << name);
         REQUIRE_MESSAGE(std::filesystem::exists(std::filesystem::path(dir) / name), "the lesson did not write " << name);

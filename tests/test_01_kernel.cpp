@@ -81,7 +81,7 @@ TEST_CASE("dW/dr against a centred finite difference of W") {
     CHECK(dW(0.5, 1.0) == -dW(-0.5, 1.0));    // odd: equal and opposite pair forces
 }
 
-TEST_CASE("uniform lattice sum for h/dx = 1.2, 1.5, 2") {
+TEST_CASE("uniform lattice sum at three h/dx") {
     // The M4 sum over a unit-density lattice is not exactly one: the bias of
     // the worksheet notes, +0.18 % at 1.2 dx, +0.41 % at 1.5, none at 2. The
     // reference values have five decimals: half a unit of the last, 5e-6.
@@ -117,7 +117,7 @@ TEST_CASE("a lesson run by hand writes into the build tree and leaves the commit
 }
 
 TEST_CASE("figures match the committed expected figures") {
-    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson01", {"lesson01_kernel.png", "lesson01_interpolant.png"});
+    sph::test::check_lesson_figures();
 }
 
 }  // TEST_SUITE

@@ -71,7 +71,7 @@ TEST_CASE("uniform lattice: rho = rho0 times the lattice sum") {
     }
 }
 
-TEST_CASE("(1) the worksheet state: 1 and 0.25 away from the jump") {
+TEST_CASE("(1) the worksheet state away from the jump") {
     // At h = 2 dx the lattice sum is exactly one, so beyond 2h from the jump
     // the density is the initial state's to round-off (1e-12 relative).
     const auto p = worksheet(2.0, sph::Boundary::fixed);
@@ -84,7 +84,7 @@ TEST_CASE("(1) the worksheet state: 1 and 0.25 away from the jump") {
     CHECK(checked == N - 8);   // 4 particles each side of the jump are within 2h
 }
 
-TEST_CASE("boundary particles keep the end densities within 0.5 % of ambient") {
+TEST_CASE("boundary particles keep the end densities near ambient") {
     const auto held = worksheet(2.0, sph::Boundary::fixed);
     CHECK(std::abs(held.rho[held.first] / 1.0 - 1.0) < 0.005);
     CHECK(std::abs(held.rho[held.last - 1] / 0.25 - 1.0) < 0.005);
@@ -313,7 +313,7 @@ TEST_CASE("walls of ghosts: rebuilt in place when their sources stay, the same t
 }
 
 TEST_CASE("figures match the committed expected figures") {
-    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson02", {"figure1_density.png", "lesson02_boundaries.png"});
+    sph::test::check_lesson_figures();
 }
 
 }  // TEST_SUITE

@@ -639,7 +639,7 @@ TEST_CASE("every enumerator of Model has a name of its own (sph/model_names.hpp)
 }
 
 TEST_CASE("figures match the committed expected figures") {
-    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson03", {"lesson03_no_viscosity.png"});
+    sph::test::check_lesson_figures();
 }
 
 }  // TEST_SUITE

@@ -120,7 +120,7 @@ TEST_CASE("the shocked gas is smooth: density noise below 0.2 % of rho*R") {
     CHECK_RELATIVE(mean, exact.rho_star_right(), 0.005);
 }
 
-TEST_CASE("the numbers the book quotes: L1 = 7.00e-3 at t = 0.2, energy drift 1.06e-3") {
+TEST_CASE("the numbers the book quotes: L1 and the energy drift") {
     // Three figures each, so half a unit of the last: 5e-6 of L1 and of the drift.
     const auto& r = viscous_run();
     CHECK(r.run.steps == 474);
@@ -131,7 +131,7 @@ TEST_CASE("the numbers the book quotes: L1 = 7.00e-3 at t = 0.2, energy drift 1.
 }
 
 TEST_CASE("figures match the committed expected figures") {
-    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson04", {"lesson04_viscosity.png"});
+    sph::test::check_lesson_figures();
 }
 
 }  // TEST_SUITE

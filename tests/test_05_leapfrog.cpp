@@ -77,7 +77,7 @@ TEST_CASE("(4), (7), (13) the run lands exactly on each figure time") {
     CHECK(r.snapshots[3].steps == 475);   // as the book says
 }
 
-TEST_CASE("L1 density error on [-0.4, 0.4] at each figure time") {
+TEST_CASE("L1 density error at each figure time") {
     // The book's table: 1.90e-3, 2.88e-3, 4.70e-3, 6.77e-3, to three figures
     // (half a unit of the last: 5e-6). The error grows with time because
     // fixed h does not follow the rarefaction (see the book). Round-off and
@@ -192,9 +192,7 @@ TEST_CASE("(11) as printed is first order in time, and the trapezoid energy upda
 }
 
 TEST_CASE("figures match the committed expected figures") {
-    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson05", {"figure2_density.png", "figure3_density.png", "figure4_density.png",
-                                                                  "figure5_density.png", "figure6_solution.png",
-                                                                  "lesson05_energy.png", "lesson05_animation.png"});
+    sph::test::check_lesson_figures();
 }
 
 }  // TEST_SUITE

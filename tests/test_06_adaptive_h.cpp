@@ -137,7 +137,7 @@ TEST_CASE("h = m/rho with grad-h terms converges where fixed h stalls, and conse
     CHECK(fixed.h_work.sums == 0);
 }
 
-TEST_CASE("the book's table: L1 at t = 0.2 for N = 250 ... 2000, fixed h and grad-h") {
+TEST_CASE("the book's table: L1 against N, fixed h and grad-h") {
     // What lesson 06 prints and the book's table quotes, to three figures.
     const auto exact = sph::exact_solution(sph::worksheet_tube, 1.4);
     struct Row { int N; double fixed, grad_h; };
@@ -152,8 +152,8 @@ TEST_CASE("the book's table: L1 at t = 0.2 for N = 250 ... 2000, fixed h and gra
     }
 }
 
-TEST_CASE("lesson 06's figure matches the expected one") {
-    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson06", {"lesson06_adaptive_h.png"});
+TEST_CASE("figures match the committed expected figures") {
+    sph::test::check_lesson_figures();
 }
 
 }  // TEST_SUITE

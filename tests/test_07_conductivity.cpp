@@ -53,7 +53,7 @@ TEST_CASE("heat flows from the hot side to the cold one, and the total is kept")
     CHECK(std::abs(total) < 1e-12 * scale);
 }
 
-TEST_CASE("the pressure blip at the contact: 4.8 % without, 0.50 % with (N = 1000), and L1 hardly moves") {
+TEST_CASE("the pressure blip at the contact, without and with conductivity, and L1 hardly moves") {
     // The claim: without, over 3 % (the effect is there to remove); with,
     // under 2 %, and at least five times smaller. The book's table, to the
     // figures it quotes: blips 4.8 % and 0.50 %, L1 1.41e-3 and 1.42e-3.
@@ -71,8 +71,8 @@ TEST_CASE("the pressure blip at the contact: 4.8 % without, 0.50 % with (N = 100
     CHECK_QUOTED(sph::l1_density_error(after.p, exact, after.t, -0.4, 0.4), 1.42e-3, 3);
 }
 
-TEST_CASE("lesson 07's figure matches the expected one") {
-    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson07", {"lesson07_conductivity.png"});
+TEST_CASE("figures match the committed expected figures") {
+    sph::test::check_lesson_figures();
 }
 
 }  // TEST_SUITE

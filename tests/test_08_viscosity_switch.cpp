@@ -108,8 +108,8 @@ TEST_CASE("in the run, alpha_i is high at the shock and alpha_min on the plateau
     CHECK_QUOTED(L1_with, 1.26e-3, 3);
 }
 
-TEST_CASE("lesson 08's figure matches the expected one") {
-    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson08", {"lesson08_viscosity_switch.png"});
+TEST_CASE("figures match the committed expected figures") {
+    sph::test::check_lesson_figures();
 }
 
 }  // TEST_SUITE

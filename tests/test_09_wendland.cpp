@@ -53,7 +53,7 @@ TEST_CASE("lattice bias: M4 exact at whole h/dx, Wendland C2 biased high and fal
     CHECK(sph::lattice_sum<sph::WendlandC2>(4.0) - 1.0 < sph::lattice_sum<sph::WendlandC2>(3.0) - 1.0);
 }
 
-TEST_CASE("runs with Wendland C2 at h = 3 m/rho and M4 at h = m/rho: the errors the book quotes") {
+TEST_CASE("runs with Wendland C2 and M4 at their own h: the errors the book quotes") {
     // The book, at N = 1000 (lesson 06's run with each kernel): L1 3.87e-3
     // with Wendland C2 at h = 3 m/rho, 1.41e-3 with M4 at h = m/rho, to
     // three figures; and M4 the more accurate.
@@ -89,8 +89,8 @@ TEST_CASE("worksheet_accurate: the book's numbers, and at least as accurate as t
     CHECK(std::log(L1_1000 / L1_4000) / std::log(4.0) >= 0.8);
 }
 
-TEST_CASE("lesson 09's figure matches the expected one") {
-    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson09", {"lesson09_wendland.png"});
+TEST_CASE("figures match the committed expected figures") {
+    sph::test::check_lesson_figures();
 }
 
 }  // TEST_SUITE

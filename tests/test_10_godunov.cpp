@@ -232,7 +232,7 @@ TEST_CASE("Godunov SPH keeps a uniform moving state uniform, on a ring") {
     }
 }
 
-TEST_CASE("the runs the book quotes: the worksheet at N = 1000, first and second order, and the strong shock") {
+TEST_CASE("the runs the book quotes: the worksheet, first and second order, and the strong shock") {
     // The book's numbers to the figures it prints them (lesson 10's output),
     // and the targets: a contact blip under 2 % on the worksheet, under 10 %
     // of p* on the strong shock (N = 500, as the lesson runs it), where
@@ -262,8 +262,8 @@ TEST_CASE("the runs the book quotes: the worksheet at N = 1000, first and second
     CHECK_QUOTED(sph::l1_density_error(run.p, exact_strong, run.t, -0.4, 0.4), 3.439e-2, 4);
 }
 
-TEST_CASE("lesson 10's figure matches the expected one") {
-    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson10", {"lesson10_godunov.png"});
+TEST_CASE("figures match the committed expected figures") {
+    sph::test::check_lesson_figures();
 }
 
 }  // TEST_SUITE

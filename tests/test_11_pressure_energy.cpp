@@ -145,7 +145,7 @@ TEST_CASE("a contact in pressure balance on the 4:1 lattice stays level with the
     CHECK(pressure_departure(blipped.p) > 0.1);
 }
 
-TEST_CASE("energy is conserved over the worksheet's run, and the blip is a fifth of the default physics' (N = 1000)") {
+TEST_CASE("energy is conserved over the worksheet's run, and the blip is well under the default physics'") {
     // Which kind of check: any correct implementation, with bounds from what
     // the scheme is for. The worksheet's lattice (4:1 masses), N = 1000, to
     // t = 0.2, the lessons' measures (sph/errors.hpp: the blip within 0.03 of
@@ -230,8 +230,8 @@ TEST_CASE("the fast path equals the lesson's functions: the sums, h and the forc
     MESSAGE("largest difference between the fast path and the lesson's functions: " << worst);
 }
 
-TEST_CASE("lesson 11's figure matches the expected one") {
-    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson11", {"lesson11_pressure_energy.png"});
+TEST_CASE("figures match the committed expected figures") {
+    sph::test::check_lesson_figures();
 }
 
 }  // TEST_SUITE

@@ -30,7 +30,7 @@ void set_enum(Model& m, double v) { m.*field = E(int(v)); }
 const std::vector<PhysicsKey>& table() {
     static const std::vector<PhysicsKey> keys = {
     {"scheme", "scheme", Type::choice, KeyScheme::both, choices_of<Scheme>(),
-     "\"sph\": lessons 03-09; \"gsph\": Godunov SPH (lesson 10), which sets no viscosity or conductivity and "
+     "\"sph\": SPH with artificial viscosity (lesson 04 and the options of the lessons after it); \"gsph\": Godunov SPH (lesson 10), which sets no viscosity or conductivity and "
      "takes the exact solver at second order, the rest as here (below)",
      get_enum<Scheme, &Model::scheme>, set_enum<Scheme, &Model::scheme>},
     {"riemann", "godunov.solver", Type::choice, KeyScheme::gsph,
@@ -96,7 +96,7 @@ const std::vector<PhysicsKey>& table() {
      "\"m4\": eq. (10); \"wendland_c2\": lesson 09, wants h_over_dx 3 or more",
      get_enum<Kernel, &Model::kernel>, set_enum<Kernel, &Model::kernel>},
     {"formulation", "formulation", Type::choice, KeyScheme::sph, choices_of<Formulation>(),
-     "\"density_energy\": P = (gamma - 1) rho eps (lessons 03-10); \"pressure_energy\": P summed over the "
+     "\"density_energy\": P = (gamma - 1) rho eps (lesson 03); \"pressure_energy\": P summed over the "
      "neighbours, and h from it with smoothing = \"grad_h\" (lesson 11)",
      get_enum<Formulation, &Model::formulation>, set_enum<Formulation, &Model::formulation>},
     };

@@ -1,158 +1,146 @@
 # The learner's track: write a lesson's functions yourself, and checks that
 # tell right from wrong (worksheet/README.md, "Do it yourself"; ./learn).
 #
-# The learner's copy of a lesson's files (lessons/NN_topic/yours/*.cpp, not
-# committed) is made from the lesson's own files by tools/skeleton.awk: each
+# The learner's copy of a lesson's files, lessons/NN_topic/yours/*.cpp (not
+# committed), is made from the lesson's own by tools/skeleton.awk: each
 # BEGIN SOLUTION ... END SOLUTION region becomes a line that says, when it
-# runs, that it is not written yet. The learner's checks of lesson NN
-# (tests/learner/check_NN_topic.cpp) and the lesson programs are linked
-# with whichever copy of each lesson's functions is chosen (an object
-# library per lesson, as the perturbed copies are): the reference, the
-# skeleton, the learner's own, a catalogued mistake or a correct variant.
-# So an edit of one of the learner's files recompiles that file only.
+# runs, that it is not written yet. The checks of lesson NN
+# (tests/learner/check_NN_topic.cpp) and the lesson programs link whichever
+# copy of each lesson's functions is chosen (sph_function_set): the
+# reference, the skeleton, the learner's own, a catalogued mistake or a
+# correct variant from the lesson's manifest.
 #
-#   SPH_LEARNER_FROM=NN   the learner's own targets, yours_checkMM and
-#                         yours_lessonMM_topic (build/yours/bin/), with the
-#                         learner's functions from lesson NN on and the
-#                         reference's before it; ./learn sets it.
-#   SPH_LEARNER_TESTS     the tests of the track itself (label learner):
-#                         every lesson started at itself fails with its own
-#                         not-written line, the reference passes, every
-#                         catalogued mistake fails with its message and
-#                         every variant passes (tests/learner/catalogue.cmake).
-
-# The lessons a learner writes and whose checks judge them.
-set(SPH_LEARNER_LESSONS 01 02 03 04 05)
-
-add_library(sph_judge STATIC ${CMAKE_SOURCE_DIR}/tests/learner/judge.cpp ${CMAKE_SOURCE_DIR}/tests/learner/common.cpp)
-target_include_directories(sph_judge PUBLIC ${CMAKE_SOURCE_DIR}/tests/learner ${CMAKE_SOURCE_DIR}/tests)   # (tests/: simpson.hpp)
+#   SPH_LEARNER_FROM=NN   the learner's own targets (build/yours/bin/):
+#                         yours_checkMM and yours_lessonMM_topic, with the
+#                         learner's functions from lesson NN up to MM and the
+#                         reference's elsewhere (so a file that does not
+#                         compile is blamed on its own lesson); ./learn sets it.
+#   SPH_LEARNER_TESTS     the tests of the track itself (label learner).
+add_library(sph_judge STATIC tests/learner/judge.cpp tests/learner/common.cpp)
+target_include_directories(sph_judge PUBLIC tests/learner tests)   # (tests/: simpson.hpp)
 target_link_libraries(sph_judge PUBLIC sph_lesson01_headers sph_solver)
 sph_precompiled(sph_judge)
-foreach(number IN LISTS SPH_LEARNER_LESSONS)
-  set(dir ${SPH_LESSON_DIR_${number}})
-  add_library(sph_judge${number} OBJECT ${CMAKE_SOURCE_DIR}/tests/learner/check_${dir}.cpp)
-  sph_precompiled(sph_judge${number})
-  target_link_libraries(sph_judge${number} PUBLIC sph_judge sph_lesson${number}_headers sph_solver sph_plain_steps)
+foreach(n IN LISTS SPH_LEARNER_LESSONS)
+  add_library(sph_judge${n} OBJECT tests/learner/check_${SPH_${n}_DIR}.cpp)
+  sph_precompiled(sph_judge${n})
+  target_link_libraries(sph_judge${n} PUBLIC sph_judge sph_lesson${n}_headers sph_solver sph_plain_steps)
 endforeach()
-
 # What ./learn shows of the learner's figures (tests/figure_compare.hpp).
-add_executable(compare_figures ${CMAKE_SOURCE_DIR}/tests/learner/compare_figures.cpp ${CMAKE_SOURCE_DIR}/tests/figure_compare.cpp)
-target_include_directories(compare_figures PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+add_executable(compare_figures tests/learner/compare_figures.cpp tests/figure_compare.cpp)
+target_include_directories(compare_figures PRIVATE tests)
 target_link_libraries(compare_figures PRIVATE sph_plot)
 set_target_properties(compare_figures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/yours/bin)
-# Without the track's own tests (the sanitizer build of .ci/setup), the
-# checks and the comparison are built only when ./learn asks for them.
-if(NOT (BUILD_TESTING AND SPH_LEARNER_TESTS))
+if(NOT (BUILD_TESTING AND SPH_LEARNER_TESTS))   # (then built only when ./learn asks)
   set_target_properties(sph_judge compare_figures PROPERTIES EXCLUDE_FROM_ALL TRUE)
-  foreach(number IN LISTS SPH_LEARNER_LESSONS)
-    set_target_properties(sph_judge${number} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  foreach(n IN LISTS SPH_LEARNER_LESSONS)
+    set_target_properties(sph_judge${n} PROPERTIES EXCLUDE_FROM_ALL TRUE)
   endforeach()
 endif()
 
-# sph_learner_copy(out_var number kind root): the object library of lesson
-# `number`'s functions compiled from the copies in root/NN_topic/yours/
-# (same file names as the lesson's own), built at -O1 (a learner's edit
-# compiles quickly, and their gaps leave parameters unused).
-function(sph_learner_copy out_var number kind root)
-  set(sources "")
-  foreach(source IN LISTS SPH_LESSON_SOURCES_${number})
-    get_filename_component(name ${source} NAME)
-    list(APPEND sources ${root}/${SPH_LESSON_DIR_${number}}/yours/${name})
-  endforeach()
-  set(target sph_functions${number}_${kind})
-  if(NOT TARGET ${target})
-    sph_functions(${target} ${number} sph_solver ${sources})
-    target_compile_options(${target} PRIVATE -O1 -Wno-unused-parameter)
-    if(kind STREQUAL "yours")   # the learner's work in progress: built only when asked for
-      set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL TRUE)
-    endif()
-  endif()
-  set(${out_var} ${target} PARENT_SCOPE)
-endfunction()
-
-# sph_learner_set(out_var from kind root [number target ...]): every
-# lesson's functions, the reference's before lesson `from` and root's copies
-# (as `kind`) from it on, for the lessons a learner writes; then any pairs
-# (number, object library) given replace those lessons'. from = 99: the
-# reference's everywhere.
-function(sph_learner_set out_var from kind root)
-  set(replacements ${ARGN})
-  set(set "")
-  foreach(number IN LISTS SPH_LESSON_NUMBERS)
-    set(target sph_functions${number})
-    if(number IN_LIST SPH_LEARNER_LESSONS AND NOT number LESS from)
-      sph_learner_copy(target ${number} ${kind} ${root})
-    endif()
-    list(FIND replacements ${number} at)
-    if(at GREATER_EQUAL 0)
-      math(EXPR at "${at} + 1")
-      list(GET replacements ${at} target)
-    endif()
-    list(APPEND set ${target})
-  endforeach()
-  set(${out_var} ${set} PARENT_SCOPE)
-endfunction()
-
-# sph_learner_check(target number functions...): lesson `number`'s checks
-# linked with the functions given.
-function(sph_learner_check target number)
-  add_executable(${target} $<TARGET_OBJECTS:sph_judge${number}>)
-  target_link_libraries(${target} PRIVATE sph_judge sph_judge${number} sph_plain_steps sph_solver ${ARGN})
-endfunction()
-
-# sph_write_skeletons(root from overwrite): the learner's copy of every file
-# of the lessons a learner writes, from lesson `from` on, as
-# root/NN_topic/yours/FILE, made by the script ./learn uses; unless
-# `overwrite`, a copy already there is left as it is (it may be the
-# learner's work).
-function(sph_write_skeletons root from overwrite)
-  foreach(number IN LISTS SPH_LEARNER_LESSONS)
-    if(number LESS from)
+# sph_learner_files(out root from to overwrite): "NN file..." for the
+# lessons a learner writes from `from` to `to`, their files root/NN_topic/
+# yours/FILE, written from the reference where missing (or, with
+# `overwrite`, always: a copy there may be the learner's work otherwise).
+function(sph_learner_files out root from to overwrite)
+  set(files "")
+  foreach(n IN LISTS SPH_LEARNER_LESSONS)
+    if(n LESS from OR n GREATER to)
       continue()
     endif()
-    set(dir ${SPH_LESSON_DIR_${number}})
-    foreach(source IN LISTS SPH_LESSON_SOURCES_${number})
+    list(APPEND files ${n})
+    foreach(source IN LISTS SPH_${n}_SOURCES)
       file(RELATIVE_PATH relative ${CMAKE_SOURCE_DIR} ${source})
       get_filename_component(name ${source} NAME)
-      set(out ${root}/${dir}/yours/${name})
-      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
-      if(EXISTS ${out} AND NOT overwrite)
+      set(copy ${root}/${SPH_${n}_DIR}/yours/${name})
+      list(APPEND files ${copy})
+      if(EXISTS ${copy} AND NOT overwrite)
         continue()
       endif()
-      file(MAKE_DIRECTORY ${root}/${dir}/yours)
-      execute_process(COMMAND awk -v lesson=${number} -v source=${relative} -f ${CMAKE_SOURCE_DIR}/tools/skeleton.awk ${source}
-                      OUTPUT_FILE ${out}.new ERROR_VARIABLE error RESULT_VARIABLE status)
+      file(MAKE_DIRECTORY ${root}/${SPH_${n}_DIR}/yours)
+      execute_process(COMMAND awk -v lesson=${n} -v source=${relative} -f ${CMAKE_SOURCE_DIR}/tools/skeleton.awk ${source}
+                      OUTPUT_FILE ${copy}.new ERROR_VARIABLE error RESULT_VARIABLE status)
       if(NOT status EQUAL 0)
-        file(REMOVE ${out}.new)
         message(FATAL_ERROR "tools/skeleton.awk on ${relative}: ${error}")
       endif()
-      file(COPY_FILE ${out}.new ${out} ONLY_IF_DIFFERENT)
-      file(REMOVE ${out}.new)
+      file(COPY_FILE ${copy}.new ${copy} ONLY_IF_DIFFERENT)
+      file(REMOVE ${copy}.new)
     endforeach()
   endforeach()
+  set(${out} ${files} PARENT_SCOPE)
 endfunction()
 
-# The learner's own build: their copies in lessons/NN_topic/yours/ (./learn
-# makes any that are missing, and so does configuring).
-set(SPH_LEARNER_FROM "" CACHE STRING "Build the learner's own targets, with their functions from this lesson on (01-05; ./learn sets it)")
+# sph_learner_check(target n functions...): lesson n's checks, linked with them.
+function(sph_learner_check target n)
+  add_executable(${target} $<TARGET_OBJECTS:sph_judge${n}>)
+  target_link_libraries(${target} PRIVATE sph_judge sph_judge${n} sph_plain_steps sph_solver ${ARGN})
+endfunction()
+
+set(SPH_LEARNER_FROM "" CACHE STRING "Build the learner's own targets, with their functions from this lesson on (./learn sets it)")
 if(SPH_LEARNER_FROM)
   if(NOT SPH_LEARNER_FROM IN_LIST SPH_LEARNER_LESSONS)
     message(FATAL_ERROR "SPH_LEARNER_FROM=${SPH_LEARNER_FROM}: a lesson a learner writes, one of ${SPH_LEARNER_LESSONS}")
   endif()
-  sph_write_skeletons(${CMAKE_SOURCE_DIR}/lessons ${SPH_LEARNER_FROM} FALSE)
-  sph_learner_set(yours_set ${SPH_LEARNER_FROM} yours ${CMAKE_SOURCE_DIR}/lessons)
-  foreach(number IN LISTS SPH_LEARNER_LESSONS)
-    set(dir ${SPH_LESSON_DIR_${number}})
-    sph_learner_check(yours_check${number} ${number} ${yours_set})
-    sph_lesson_program(yours_lesson${dir} lesson${dir}_main ${yours_set})
-    foreach(target yours_check${number} yours_lesson${dir})
-      set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL TRUE RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/yours/bin)
-    endforeach()
-    set_target_properties(yours_check${number} PROPERTIES OUTPUT_NAME check${number})
-    set_target_properties(yours_lesson${dir} PROPERTIES OUTPUT_NAME lesson${dir})
+  foreach(n IN LISTS SPH_LEARNER_LESSONS)
+    sph_learner_files(files ${CMAKE_SOURCE_DIR}/lessons ${SPH_LEARNER_FROM} ${n} FALSE)
+    sph_function_set(functions yours sph_solver ${files})
+    set(program yours_lesson${SPH_${n}_DIR})
+    sph_learner_check(yours_check${n} ${n} ${functions})
+    sph_lesson_program(${program} ${n} lesson${SPH_${n}_DIR}_main sph_plain_steps ${functions})
+    set_target_properties(yours_check${n} ${program} PROPERTIES EXCLUDE_FROM_ALL TRUE
+      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/yours/bin)
+    set_target_properties(yours_check${n} PROPERTIES OUTPUT_NAME check${n})
+    set_target_properties(${program} PROPERTIES OUTPUT_NAME lesson${SPH_${n}_DIR})
+  endforeach()
+  foreach(n IN LISTS SPH_LEARNER_LESSONS)   # (the learner's work in progress: built only when asked for)
+    if(TARGET sph_functions${n}_yours)
+      set_target_properties(sph_functions${n}_yours PROPERTIES EXCLUDE_FROM_ALL TRUE)
+    endif()
   endforeach()
 endif()
 
-if(BUILD_TESTING AND SPH_LEARNER_TESTS)
-  include(${CMAKE_SOURCE_DIR}/tests/learner/catalogue.cmake)
+if(NOT (BUILD_TESTING AND SPH_LEARNER_TESTS))
+  return()
 endif()
+# The tests of the track (label learner), from skeletons the build writes
+# (under a path with lessons/ in it, as the learner's): the reference passes
+# every lesson's checks; started at a lesson, its checks and its program stop
+# at its first function with its own line; each catalogued mistake fails
+# with its message, each variant passes.
+set(skeletons ${CMAKE_BINARY_DIR}/learner/lessons)
+function(sph_learner_test name regex program)
+  set_target_properties(${program} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/learner/bin)
+  add_test(NAME "learner: ${name}" COMMAND ${program} ${ARGN})
+  set_tests_properties("learner: ${name}" PROPERTIES LABELS learner TIMEOUT 120 PASS_REGULAR_EXPRESSION "${regex}"
+                       ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+endfunction()
+foreach(n IN LISTS SPH_LEARNER_LESSONS)
+  set(dir ${SPH_${n}_DIR})
+  sph_learner_check(learner_check${n} ${n} ${SPH_FUNCTIONS})
+  sph_learner_test("the reference passes lesson ${n}'s checks" "lesson ${n}: all [0-9]+ checks pass" learner_check${n})
+  sph_learner_files(files ${skeletons} ${n} 99 TRUE)
+  sph_function_set(functions skeleton sph_solver ${files})
+  sph_learner_check(learner_start${n}_check ${n} ${functions})
+  sph_lesson_program(learner_start${n}_lesson ${n} lesson${dir}_main sph_plain_steps ${functions})
+  set(not_written "lesson ${n}: [^\n]+, is not written yet \\(lessons/${dir}/yours/[a-z_]+\\.cpp:[0-9]+\\)")
+  sph_learner_test("started at lesson ${n}, its checks say what to write first" "^${not_written}\n" learner_start${n}_check)
+  sph_learner_test("started at lesson ${n}, its program says what to write first" "${not_written}"
+                   learner_start${n}_lesson ${CMAKE_BINARY_DIR}/learner/figures/start${n})
+  foreach(k IN LISTS SPH_${n}_mistake)
+    set(name ${SPH_${n}_mistake_${k}_name})
+    set(file lessons/${dir}/${SPH_${n}_mistake_${k}_file})
+    set(copy ${CMAKE_BINARY_DIR}/learner/mistakes/${name}/${file})
+    sph_changed_copy(${copy} ${file} "${SPH_${n}_mistake_${k}_change}")   # (quoted: keeps a change to nothing)
+    sph_function_set(functions mistake_${name} sph_solver ${n} ${copy})
+    sph_learner_check(learner_mistake_${name} ${n} ${functions})
+    sph_learner_test("mistake ${name}: lesson ${n}'s checks say what it is" "^lesson ${n}: ${SPH_${n}_mistake_${k}_message}"
+                     learner_mistake_${name})
+  endforeach()
+  foreach(k IN LISTS SPH_${n}_variant)
+    set(name ${SPH_${n}_variant_${k}_name})
+    sph_function_set(functions variant_${name} sph_solver ${n}
+                     ${CMAKE_SOURCE_DIR}/tests/learner/variants/${name}/${SPH_${n}_variant_${k}_file})
+    sph_learner_check(learner_variant_${name} ${n} ${functions})
+    sph_learner_test("variant ${name}: lesson ${n}'s checks pass it" "lesson ${n}: all [0-9]+ checks pass"
+                     learner_variant_${name})
+  endforeach()
+endforeach()
