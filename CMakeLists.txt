@@ -152,34 +152,9 @@ function(sph_precompiled target)   # [solver]: the solver's header
   endif()
 endfunction()
 
-# The solver, and what the lessons' mains share (functions: tests/
-# perturbations.cmake builds copies of both against a changed header).
-file(GLOB SPH_SOLVER_SOURCES CONFIGURE_DEPENDS src/sph/*.cpp)
-function(sph_solver_library target)
-  add_library(${target} ${SPH_SOLVER_SOURCES})
-  sph_layer(${target} sph)
-  sph_precompiled(${target} solver)
-  target_compile_options(${target} PRIVATE ${SPH_SOLVER_FLAGS})
-  target_link_libraries(${target} PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
-endfunction()
-function(sph_course_library target solver)
-  add_library(${target} ${CMAKE_SOURCE_DIR}/src/course/figures.cpp)
-  sph_layer(${target} course)
-  sph_precompiled(${target})
-  target_link_libraries(${target} PUBLIC ${solver} sph_plot sph_io)
-endfunction()
-sph_solver_library(sph_solver)
-
 file(GLOB sources CONFIGURE_DEPENDS src/io/*.cpp)
 add_library(sph_io ${sources})
 sph_layer(sph_io io)
-
-file(GLOB sources CONFIGURE_DEPENDS src/scene/*.cpp)
-add_library(sph_scene ${sources})
-sph_layer(sph_scene scene)
-sph_precompiled(sph_scene)
-target_compile_definitions(sph_scene PRIVATE SPH_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
-target_link_libraries(sph_scene PUBLIC sph_solver sph_io PRIVATE tomlplusplus::tomlplusplus)
 
 file(GLOB sources CONFIGURE_DEPENDS src/plot/*.cpp)
 list(FILTER sources EXCLUDE REGEX "/gl_context_[a-z]+\\.cpp$")
@@ -209,7 +184,17 @@ endif()
 add_library(sph_lesson_main src/course/lesson_main.cpp)   # the frame of every lesson's main
 sph_layer(sph_lesson_main course)
 target_compile_definitions(sph_lesson_main PRIVATE SPH_OUTPUT_DIR="${SPH_OUTPUT_DIR}")
-sph_course_library(sph_course sph_solver)
+
+# The solver (src/sph/), what the lessons' mains share (src/course/), and
+# the lessons, from their manifests: their functions, programs and figures.
+include(cmake/lessons.cmake)
+
+file(GLOB sources CONFIGURE_DEPENDS src/scene/*.cpp)
+add_library(sph_scene ${sources})
+sph_layer(sph_scene scene)
+sph_precompiled(sph_scene)
+target_compile_definitions(sph_scene PRIVATE SPH_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
+target_link_libraries(sph_scene PUBLIC sph_solver sph_io PRIVATE tomlplusplus::tomlplusplus)
 
 # The `sph` command (and as a library, for the fuzz test that runs it in one process).
 file(GLOB sources CONFIGURE_DEPENDS src/cli/*.cpp)
@@ -222,9 +207,6 @@ target_compile_definitions(sph_cli PRIVATE SPH_BENCH_DIR="${SPH_BENCH_DIR}")
 add_executable(sph_command src/cli/main.cpp)
 set_target_properties(sph_command PROPERTIES OUTPUT_NAME sph)
 target_link_libraries(sph_command PRIVATE sph_cli)
-
-# The lessons, from their manifests: their functions, programs and figures.
-include(cmake/lessons.cmake)
 
 include(CTest)
 option(SPH_LEARNER_TESTS "Build the tests of the learner's track (the mistake catalogue, the variants, the skeletons)" ON)

@@ -49,23 +49,64 @@ foreach(n IN LISTS SPH_LESSONS)
   set(previous sph_lesson${n}_headers)
 endforeach()
 
-# Each lesson's functions are an object library, sph_functionsNN: a program
-# or a test links the set it is given, these or copies of some of them (a
-# perturbed copy, a learner's own, a catalogued mistake), so the choice is
-# made when linking, and an edit recompiles one file.
-set(SPH_FUNCTIONS "")
-foreach(n IN LISTS SPH_LESSONS)
-  add_library(sph_functions${n} OBJECT ${SPH_${n}_SOURCES})
-  sph_precompiled(sph_functions${n})
-  target_link_libraries(sph_functions${n} PUBLIC sph_lesson${n}_headers sph_solver)
-  list(APPEND SPH_FUNCTIONS sph_functions${n})
-endforeach()
+# The solver, the course's library, the steps and each lesson's functions
+# (an object library each, so that a program or a test is given the set it
+# links): sph_course_copy(suffix [NN file... ...]) builds them all as
+# sph_solverSUFFIX, sph_courseSUFFIX, sph_plain_stepsSUFFIX and
+# sph_functionsNNSUFFIX, lesson NN's from the files given after it if any,
+# and sets SPH_FUNCTIONSSUFFIX to the functions' list. The main build's
+# suffix is empty; tests/perturbations.cmake builds copies against a
+# changed header, at -O1 (built for what they show, not for speed).
+function(sph_course_copy suffix)
+  set(changed "")
+  foreach(arg IN LISTS ARGN)
+    if(arg MATCHES "^[0-9][0-9]$")
+      set(n ${arg})
+      list(APPEND changed ${n})
+    else()
+      list(APPEND files_${n} ${arg})
+    endif()
+  endforeach()
+  add_library(sph_solver${suffix} ${SPH_SOLVER_SOURCES})
+  sph_layer(sph_solver${suffix} sph)
+  sph_precompiled(sph_solver${suffix} solver)
+  target_compile_options(sph_solver${suffix} PRIVATE ${SPH_SOLVER_FLAGS})
+  target_link_libraries(sph_solver${suffix} PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+  add_library(sph_course${suffix} ${CMAKE_SOURCE_DIR}/src/course/figures.cpp)
+  sph_layer(sph_course${suffix} course)
+  target_link_libraries(sph_course${suffix} PUBLIC sph_solver${suffix} sph_plot sph_io)
+  add_library(sph_plain_steps${suffix} OBJECT ${CMAKE_SOURCE_DIR}/src/course/plain_steps.cpp)
+  target_include_directories(sph_plain_steps${suffix} PUBLIC ${SPH_INCLUDE_ROOTS}/course)
+  list(GET SPH_LESSONS -1 last)
+  target_link_libraries(sph_plain_steps${suffix} PUBLIC sph_lesson${last}_headers sph_solver${suffix})
+  set(targets sph_course${suffix} sph_plain_steps${suffix})
+  set(functions "")
+  foreach(n IN LISTS SPH_LESSONS)
+    if(NOT n IN_LIST changed)
+      set(files_${n} ${SPH_${n}_SOURCES})
+    endif()
+    add_library(sph_functions${n}${suffix} OBJECT ${files_${n}})
+    target_link_libraries(sph_functions${n}${suffix} PUBLIC sph_lesson${n}_headers sph_solver${suffix})
+    list(APPEND targets sph_functions${n}${suffix})
+    list(APPEND functions sph_functions${n}${suffix})
+  endforeach()
+  foreach(target IN LISTS targets)
+    sph_precompiled(${target})
+  endforeach()
+  if(suffix)
+    foreach(target IN LISTS targets ITEMS sph_solver${suffix})
+      target_compile_options(${target} PRIVATE -O1)
+    endforeach()
+  endif()
+  set(SPH_FUNCTIONS${suffix} ${functions} PARENT_SCOPE)
+endfunction()
+file(GLOB SPH_SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/sph/*.cpp)
+sph_course_copy("")
 
-# sph_function_set(out tag solver [NN file... ...]): every lesson's functions,
-# in lesson order. Lesson NN, if named, is compiled from the files after it,
-# as sph_functionsNN_tag (at -O1: built for what they show, not for speed);
-# so is every lesson against a solver other than the main one.
-function(sph_function_set out tag solver)
+# sph_function_set(out tag [NN file... ...]): the main build's functions,
+# but lesson NN's, if named, compiled from the files after it (at -O1, as
+# sph_functionsNN_tag): a learner's own, a catalogued mistake, a wrong function.
+function(sph_function_set out tag)
   set(changed "")
   foreach(arg IN LISTS ARGN)
     if(arg MATCHES "^[0-9][0-9]$")
@@ -78,15 +119,12 @@ function(sph_function_set out tag solver)
   set(set "")
   foreach(n IN LISTS SPH_LESSONS)
     set(target sph_functions${n})
-    if(n IN_LIST changed OR NOT solver STREQUAL "sph_solver")
+    if(n IN_LIST changed)
       set(target sph_functions${n}_${tag})
-      if(NOT n IN_LIST changed)
-        set(files_${n} ${SPH_${n}_SOURCES})
-      endif()
       if(NOT TARGET ${target})
         add_library(${target} OBJECT ${files_${n}})
         sph_precompiled(${target})
-        target_link_libraries(${target} PUBLIC sph_lesson${n}_headers ${solver})
+        target_link_libraries(${target} PUBLIC sph_lesson${n}_headers sph_solver)
         target_compile_options(${target} PRIVATE -O1 -Wno-unused-parameter)
       endif()
     endif()
@@ -95,45 +133,39 @@ function(sph_function_set out tag solver)
   set(${out} ${set} PARENT_SCOPE)
 endfunction()
 
-# What puts the functions together into sums and steps (src/course/
-# plain_steps.hpp); the lessons that run steps link it.
-function(sph_plain_steps target solver)
-  add_library(${target} OBJECT ${CMAKE_SOURCE_DIR}/src/course/plain_steps.cpp)
-  sph_precompiled(${target})
-  target_include_directories(${target} PUBLIC ${SPH_INCLUDE_ROOTS}/course)
-  list(GET SPH_LESSONS -1 last)
-  target_link_libraries(${target} PUBLIC sph_lesson${last}_headers ${solver})
-endfunction()
-sph_plain_steps(sph_plain_steps sph_solver)
-
-# One program per lesson: lessons/01_kernel/main.cpp -> build/bin/lesson01_kernel.
-# Its main is compiled once (TARGET_main) and linked with the set of
-# functions given: a lesson whose manifest says steps = false links its own
-# functions and the earlier lessons', the solver and the plotter; every
-# other lesson the course's library, the steps and every lesson's functions.
-function(sph_lesson target n solver course plain)
-  add_library(${target}_main OBJECT ${CMAKE_SOURCE_DIR}/lessons/${SPH_${n}_DIR}/main.cpp)
-  sph_precompiled(${target}_main)
-  if(DEFINED SPH_${n}_steps AND NOT SPH_${n}_steps)
-    target_link_libraries(${target}_main PUBLIC sph_lesson_main ${solver} sph_plot PRIVATE sph_lesson${n}_headers)
-  else()
-    target_link_libraries(${target}_main PUBLIC sph_lesson_main ${course} PRIVATE sph_lesson${n}_headers)
-  endif()
-  sph_lesson_program(${target} ${n} ${target}_main ${plain} ${ARGN})
-endfunction()
-function(sph_lesson_program program n main plain)
+# sph_lesson(program n suffix functions...): lesson n's program
+# (lessons/01_kernel/main.cpp -> build/bin/lesson01_kernel), its main
+# compiled once per suffix (lesson01_kernelSUFFIX_main) against the course
+# copy of that suffix, and linked with the functions given (one object
+# library per lesson, in order): a lesson whose manifest says steps = false
+# links its own functions and the earlier lessons', the solver and the
+# plotter; every other lesson the course, the steps and every lesson's.
+function(sph_lesson program n suffix)
   set(functions ${ARGN})
+  set(main lesson${SPH_${n}_DIR}${suffix}_main)
+  set(plain sph_plain_steps${suffix})
+  set(alone FALSE)
   if(DEFINED SPH_${n}_steps AND NOT SPH_${n}_steps)
+    set(alone TRUE)
     list(FIND SPH_LESSONS ${n} at)
     math(EXPR count "${at} + 1")
     list(SUBLIST functions 0 ${count} functions)
     set(plain "")
   endif()
+  if(NOT TARGET ${main})
+    add_library(${main} OBJECT ${CMAKE_SOURCE_DIR}/lessons/${SPH_${n}_DIR}/main.cpp)
+    sph_precompiled(${main})
+    if(alone)
+      target_link_libraries(${main} PUBLIC sph_lesson_main sph_solver${suffix} sph_plot PRIVATE sph_lesson${n}_headers)
+    else()
+      target_link_libraries(${main} PUBLIC sph_lesson_main sph_course${suffix} PRIVATE sph_lesson${n}_headers)
+    endif()
+  endif()
   add_executable(${program})
   target_link_libraries(${program} PRIVATE ${main} ${plain} ${functions})
 endfunction()
 foreach(n IN LISTS SPH_LESSONS)
-  sph_lesson(lesson${SPH_${n}_DIR} ${n} sph_solver sph_course sph_plain_steps ${SPH_FUNCTIONS})
+  sph_lesson(lesson${SPH_${n}_DIR} ${n} "" ${SPH_FUNCTIONS})
 endforeach()
 
 # sph_changed_copy(copy file from to times [from to times ...]): writes

@@ -24,15 +24,15 @@ target_compile_definitions(test_support PUBLIC SPH_APNGDIS="${SPH_APNGDIS}"
 # pass on (a ';' splits it) would select no case and pass: it fails instead.
 set(no_case_ran "test cases: 0 ")
 
-# sph_lesson_test(target n course plain program functions...): lesson n's
-# suite, linked with the course library, the steps and the functions given,
-# checking `program`. The program's path and the figures the manifest names
+# sph_lesson_test(target n suffix program functions...): lesson n's suite,
+# linked with the course copy of that suffix (cmake/lessons.cmake) and the
+# functions given, checking `program`. The program's path and the figures the manifest names
 # come in a file of their own (figure_check.hpp), so that a perturbed
 # suite links the main build's object of the suite itself.
-function(sph_lesson_test target n course plain program)
+function(sph_lesson_test target n suffix program)
   add_executable(${target} test_${SPH_${n}_DIR}.cpp)
   sph_precompiled(${target})
-  target_link_libraries(${target} PRIVATE test_support ${course} ${plain} ${ARGN})
+  target_link_libraries(${target} PRIVATE test_support sph_course${suffix} sph_plain_steps${suffix} ${ARGN})
   add_dependencies(${target} ${program})
   set(facts ${CMAKE_CURRENT_BINARY_DIR}/lesson_programs/${target}.cpp)
   file(GENERATE OUTPUT ${facts} CONTENT "// Written by the build (tests/CMakeLists.txt): the program ${target} checks.
@@ -49,7 +49,7 @@ const char* const lesson_figures = \"${SPH_${n}_figures}\";
   set_source_files_properties(${facts} TARGET_DIRECTORY ${target} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endfunction()
 foreach(n IN LISTS SPH_LESSONS)
-  sph_lesson_test(test_lesson${n} ${n} sph_course sph_plain_steps lesson${SPH_${n}_DIR} ${SPH_FUNCTIONS})
+  sph_lesson_test(test_lesson${n} ${n} "" lesson${SPH_${n}_DIR} ${SPH_FUNCTIONS})
   doctest_discover_tests(test_lesson${n} TEST_PREFIX "lesson${n}: "
     PROPERTIES LABELS lesson${n} ENVIRONMENT "SPH_EXPECT_BACKEND=${SPH_RENDERER}" FAIL_REGULAR_EXPRESSION "${no_case_ran}")
 endforeach()
@@ -110,7 +110,7 @@ if(SPH_OTHER_RENDERER AND SPH_OTHER_BACKEND_TESTS)
   set(other ${SPH_OTHER_RENDERER})
   foreach(n IN LISTS SPH_LESSONS)
     set(program lesson${SPH_${n}_DIR})
-    sph_lesson_program(${program}_${other} ${n} ${program}_main sph_plain_steps ${SPH_FUNCTIONS})
+    sph_lesson(${program}_${other} ${n} "" ${SPH_FUNCTIONS})
     set_target_properties(${program}_${other} PROPERTIES SPH_OTHER_BACKEND ON)
     add_dependencies(test_lesson${n} ${program}_${other})
     set(test "${other}: lesson${n}: figures match the committed expected figures")
