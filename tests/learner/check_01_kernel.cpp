@@ -5,6 +5,7 @@
 // finite difference of W itself. (The project's own checks are
 // tests/test_01_kernel.cpp.)
 #include <cmath>
+#include <random>
 
 #include "judge.hpp"
 #include "simpson.hpp"
@@ -63,6 +64,37 @@ int main(int argc, char** argv) {
                               "W = " + show(want) + "  (2/(3h) (2 - q)^3 / 4)", "", "the branch is (1/4)(2 - q)^3, times 2/(3h)"});
              }
          }},
+        {"W against eq. (10) at random points of q", [] {
+             // Points a learner cannot aim at: a value right at a few
+             // chosen q and wrong in a band between them fails here. 20000
+             // points on [0, 2.5) put about 8 in any band of width 1e-3.
+             // Two roundings of a few terms: 1e-13 of the peak.
+             std::mt19937_64 random(sph::judge::seed());
+             std::uniform_real_distribution<double> uniform(0.0, 2.5);
+             for (int k = 0; k < 20000; ++k) {
+                 const double h = hs[k % 3], q = uniform(random), r = q * h;   // (r < 0: the next check)
+                 const double want = q < 1.0   ? 2.0 / (3.0 * h) * (1.0 - 1.5 * q * q + 0.75 * q * q * q)
+                                     : q < 2.0 ? 2.0 / (3.0 * h) * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q)
+                                               : 0.0;
+                 expect_near("W", W(r, h), want, 1e-13 * 2.0 / (3.0 * h),
+                             {std::string("W(r, h) does not follow eq. (10) at q = ") + show(q, 10) +
+                                  (q < 1.0 ? ", on its first branch" : q < 2.0 ? ", on its second branch" : ", beyond its reach 2h"),
+                              at(r, h) + "; " + sph::judge::seed_line(),
+                              "", "", "each branch of eq. (10) holds on the whole of its range of q, not only at the points checked above"});
+             }
+         }},
+        {"W is even: W(-r, h) = W(r, h)", [] {
+             std::mt19937_64 random(sph::judge::seed() + 1);
+             std::uniform_real_distribution<double> uniform(0.0, 2.5);
+             for (const double h : hs)
+                 for (int k = 1; k < 2000; ++k) {
+                     const double r = (k < 40 ? 0.05 * k : uniform(random)) * h;
+                     expect_near("W(-r, h)", W(-r, h), W(r, h), 1e-15 * 2.0 / (3.0 * h),
+                                 {"W(-r, h) differs from W(r, h): the kernel sees only the distance, q = |r| / h", at(-r, h),
+                                  "W(-r, h) = W(r, h) = " + show(W(r, h)), "",
+                                  "q = |r| / h, with the absolute value: for r < 0, r / h is negative and no branch of eq. (10) is meant for it"});
+                 }
+         }},
         {"W is zero from 2h on", [] {
              // W is exactly 0 there; 1e-15 of the peak allows a form that
              // rounds to a tiny number instead.
@@ -72,15 +104,6 @@ int main(int argc, char** argv) {
                          expect_near("W", W(r, h), 0.0, 1e-15 / h,
                                      {"W(r, h) is not zero at 2h and beyond: the kernel reaches only 2h", at(r, h), "", "",
                                       "eq. (10): W = 0 for q >= 2"});
-         }},
-        {"W is even: W(-r, h) = W(r, h)", [] {
-             for (const double h : hs)
-                 for (int k = 1; k < 40; ++k) {
-                     const double r = 0.05 * k * h;
-                     expect_near("W(-r, h)", W(-r, h), W(r, h), 1e-15 * 2.0 / (3.0 * h),
-                                 {"W(-r, h) differs from W(r, h): the kernel sees only the distance", at(-r, h),
-                                  "W(-r, h) = W(r, h) = " + show(W(r, h)), "", "q = |r| / h, with the absolute value"});
-                 }
          }},
         {"W is continuous at q = 1 and q = 2, and never negative", [] {
              // Across 2e-13 h the value may change by slope x step, so 1e-12
@@ -97,11 +120,14 @@ int main(int argc, char** argv) {
              }
          }},
         {"W integrates to one", [] {
-             // Simpson's rule is exact on each cubic piece: round-off only, 1e-12.
+             // Simpson's rule is exact on each cubic piece, and on 2000
+             // intervals a piece it sees a departure of W anywhere: a bump of
+             // 1e-4 of the peak over 1e-3 h moves the integral by 1e-7, far
+             // above the round-off of the sum, 1e-12.
              for (const double h : hs) {
                  double integral = 0.0;
                  for (int piece = -2; piece < 2; ++piece)
-                     integral += simpson([h](double r) { return W(r, h); }, piece * h, (piece + 1) * h, 2);
+                     integral += simpson([h](double r) { return W(r, h); }, piece * h, (piece + 1) * h, 2000);
                  expect_near("the integral of W over r", integral, 1.0, 1e-12,
                              {"W(r, h) does not integrate to one: a particle's mass would not be what it is", "h = " + show(h), "", "",
                               "the factor 2/(3h) and the branches of eq. (10) together make the integral one"});
@@ -113,6 +139,10 @@ int main(int argc, char** argv) {
                              {"dW(0, h) is not zero: W has its peak at r = 0", at(0.0, h), "", "", "at q = 0 the first branch's slope is 0"});
                  for (int k = 1; k < 40; ++k) {
                      const double r = 0.05 * k * h;
+                     if (std::abs(dW(-r, h) - dW(r, h)) <= 1e-14 / (h * h) && dW(r, h) != 0.0)
+                         fail({"dW(r, h) is even where it must be odd: the factor sign(r) of dq/dr = sign(r) / h is missing", at(-r, h),
+                               "dW(-r, h) = " + show(-dW(r, h)) + "  (-dW(r, h))", "dW(-r, h) = " + show(dW(-r, h)) + ", the same as dW(r, h)",
+                               "W falls on both sides of r = 0, so its slope is negative for r > 0 and positive for r < 0"});
                      expect_near("dW(-r, h)", dW(-r, h), -dW(r, h), 1e-14 / (h * h),
                                  {"dW(-r, h) is not -dW(r, h): the derivative of an even function is odd", at(-r, h), "", "",
                                   "dW/dr = dW/dq dq/dr, and dq/dr = sign(r) / h"});
@@ -123,12 +153,31 @@ int main(int argc, char** argv) {
              // (W(r + d) - W(r - d)) / 2d is off by d^2 W'''/6 ~ 1e-12 / h^2
              // at d = 1e-6 h, plus round-off ~1e-16 / d ~ 1e-10 / h^2: 1e-8 /
              // h^2 covers both; a slip in a coefficient of dW is 1e-3 / h^2 or more.
+             // Each point at a random place in its 1/260 of the range: dense,
+             // and not where a learner could aim.
+             std::mt19937_64 random(sph::judge::seed() + 2);
+             std::uniform_real_distribution<double> uniform(0.0, 1.0);
              for (const double h : hs)
                  for (int k = -259; k <= 259; ++k) {
-                     const double r = 2.6 * h * k / 260 + 1e-3 * h, d = 1e-6 * h;   // off the joins at q = 1 and 2
-                     const double fd = (W(r + d, h) - W(r - d, h)) / (2.0 * d);
-                     expect_near("dW", dW(r, h), fd, 1e-8 / (h * h),
-                                 {"dW(r, h) is not the derivative of your W(r, h)", at(r, h),
+                     const double d = 1e-6 * h;
+                     double r = 2.6 * h * (k + uniform(random)) / 260;
+                     for (const double join : {1.0, 2.0})   // off the joins at q = 1 and 2, where W has no second derivative
+                         if (std::abs(std::abs(r) / h - join) < 1e-5) r += 2e-5 * h;
+                     const double fd = (W(r + d, h) - W(r - d, h)) / (2.0 * d), got = dW(r, h);
+                     // The usual slips, each a factor of the whole derivative.
+                     const bool off = std::abs(got - fd) > 1e-8 / (h * h);
+                     const auto is = [&](double factor) { return off && std::abs(got - factor * fd) <= 1e-8 / (h * h); };
+                     if (h != 1.0 && is(-1.0))
+                         fail({"dW(r, h) has the wrong sign: W falls as |r| grows, so dW < 0 for r > 0", at(r, h),
+                               "dW = " + show(fd), "dW = " + show(got), "differentiate each branch in q, then multiply by dq/dr = sign(r) / h"});
+                     if (h != 1.0 && is(h))
+                         fail({"dW(r, h) is dW/dq: the factor dq/dr = 1/h is missing", at(r, h), "dW = " + show(fd) + "  (dW/dq / h)",
+                               "dW = " + show(got) + ", h times that", "dW/dr = dW/dq dq/dr, and q = |r| / h"});
+                     if (h != 1.0 && is(1.0 / h))
+                         fail({"dW(r, h) is divided by h once too often: dW/dr = dW/dq / h, with W's own 1/h inside dW/dq", at(r, h),
+                               "dW = " + show(fd), "dW = " + show(got) + ", 1/h times that", "W carries 2/(3h) and dq/dr another 1/h: 1/h^2 in all"});
+                     expect_near("dW", got, fd, 1e-8 / (h * h),
+                                 {"dW(r, h) is not the derivative of your W(r, h)", at(r, h) + "; " + sph::judge::seed_line(),
                                   "dW = " + show(fd) + "  ((W(r + d) - W(r - d)) / 2d, d = 1e-6 h)", "",
                                   "differentiate each branch in q, then multiply by dq/dr = sign(r) / h"});
                  }

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <random>
 #include <exception>
 #include <iostream>
 
@@ -15,10 +17,29 @@ namespace {
 double worst_margin = 0.0;   // of the check running now
 }  // namespace
 
-std::string show(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.6g", value);
+std::string show(double value, int digits) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.*g", digits, value);
     return text;
+}
+
+int digits_to_tell(double a, double b) {
+    int digits = 6;
+    while (digits < 17 && a != b && show(a, digits) == show(b, digits)) ++digits;
+    return digits;
+}
+
+unsigned seed() {
+    static const unsigned value = [] {
+        if (const char* s = std::getenv("SPH_JUDGE_SEED"); s && *s) return unsigned(std::strtoul(s, nullptr, 10));
+        return unsigned(std::random_device{}());
+    }();
+    return value;
+}
+
+std::string seed_line() {
+    return "points drawn at random, seed " + std::to_string(seed()) + " (SPH_JUDGE_SEED=" + std::to_string(seed()) +
+           " repeats them)";
 }
 
 void margin(double error_over_tolerance) {
@@ -29,8 +50,9 @@ void expect_near(const std::string& name, double got, double want, double tolera
     const double error = std::abs(got - want);
     margin(error / tolerance);
     if (error <= tolerance) return;
-    if (w.expected.empty()) w.expected = name + " = " + show(want);
-    if (w.got.empty()) w.got = name + " = " + show(got);
+    const int digits = digits_to_tell(got, want);
+    if (w.expected.empty()) w.expected = name + " = " + show(want, digits);
+    if (w.got.empty()) w.got = name + " = " + show(got, digits);
     fail(std::move(w));
 }
 

@@ -48,8 +48,19 @@ struct Failed {
 
 [[noreturn]] inline void fail(Wrong w) { throw Failed{std::move(w)}; }
 
-// A number written short, as the messages show it: 6 significant figures.
-std::string show(double value);
+// A number written short, as the messages show it: 6 significant figures,
+// or `digits`.
+std::string show(double value, int digits = 6);
+// How many significant figures tell a from b apart when they differ (at
+// least 6, at most 17): a right value must not look wrong beside the
+// expected one, nor a wrong one look right.
+int digits_to_tell(double a, double b);
+
+// The seed of the checks that sample at random (a new one each run, so
+// that no learner's code can be fitted to the points), or the one in the
+// environment's SPH_JUDGE_SEED; its line in a message says how to repeat it.
+unsigned seed();
+std::string seed_line();
 
 // Records how close a check came: |error| / tolerance (below 1 passes).
 void margin(double error_over_tolerance);
