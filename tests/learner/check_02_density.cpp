@@ -31,13 +31,20 @@ double W_test(double r, double h) {
     return q < 2.0 ? (1.0 - 0.5 * q) * (1.0 - 0.5 * q) / h : 0.0;
 }
 
-// The worksheet's tube on 60 equal-mass particles (two spacings, so two h),
-// h = 1.3 spacings, the boundary particles at a density of their own (7),
-// and the real ones moved a little so that no two pairs are alike.
+// The worksheet's tube on 60 particles, h = 1.3 spacings, the boundary
+// particles at a density of their own (7), the real ones moved a little so
+// that no two pairs are alike, and every particle given a mass and an h of
+// its own: a sum that takes m_i for m_j, or h_j or the pair's mean h for
+// h_i, then differs from the right one at every particle, not only where the
+// worksheet's masses change.
 sph::Particles particles() {
     const sph::Model model{.h_over_dx = 1.3, .boundary = sph::Boundary::fixed};
     sph::Particles p = sph::make_particles(sph::lattice(sph::regions(sph::worksheet_tube), 60, sph::Layout::equal_mass), model);
     for (sph::Index i = p.first; i < p.last; ++i) p.x[i] += 0.1 * (p.h[i] / 1.3) * std::sin(12.9898 * double(i));
+    for (sph::Index i = 0; i < p.size(); ++i) {
+        p.m[i] *= 1.0 + 0.3 * std::sin(7.3 * double(i));
+        p.h[i] *= 1.0 + 0.15 * std::cos(3.7 * double(i));
+    }
     for (sph::Index i = 0; i < p.size(); ++i)
         if (!p.is_real(i)) p.rho[i] = 7.0;
     return p;
@@ -77,16 +84,18 @@ void check_sums(bool twice) {
     const auto m_i = [&](sph::Index i, sph::Index) { return p.m[i]; };
     const auto h_i = [&](sph::Index i, sph::Index) { return p.h[i]; };
     const auto h_j = [&](sph::Index, sph::Index j) { return p.h[j]; };
+    const auto h_ij = [&](sph::Index i, sph::Index j) { return 0.5 * (p.h[i] + p.h[j]); };
     for (sph::Index i = p.first; i < p.last; ++i) {
         // A sum of about ten positive terms: round-off, 1e-12 of it.
         const double want = sum_for(p, i, m_j, h_i), got = p.rho[i];
         sph::judge::margin(std::abs(got - want) / (1e-12 * want));
         if (near(got, want)) continue;
         const std::string inputs = "particle " + std::to_string(i - p.first) + " of 60 (x = " + show(p.x[i]) + ", h = " +
-                                   show(p.h[i]) + ", m = " + show(p.m[i]) + "), with a kernel of the checks' own" +
-                                   (twice ? ", the sum made twice" : "");
-        sph::judge::Wrong w{"", inputs, "rho = " + show(want) + "  (sum_j m_j W(x_i - x_j, h_i), j = i included)",
-                            "rho = " + show(got), ""};
+                                   show(p.h[i]) + ", m = " + show(p.m[i]) + "; every particle has a mass and an h of its own)" +
+                                   ", with a kernel of the checks' own" + (twice ? ", the sum made twice" : "");
+        const int digits = sph::judge::digits_to_tell(got, want);
+        sph::judge::Wrong w{"", inputs, "rho = " + show(want, digits) + "  (sum_j m_j W(x_i - x_j, h_i), j = i included)",
+                            "rho = " + show(got, digits), ""};
         if (near(got, want + before[i]) || near(got, 2.0 * want + before[i]) || near(got, 2.0 * want)) {
             w.what = "summation_density adds to the density the particle had: each sum starts afresh";
             w.hint = "set rho_i to its own term m_i W(0, h_i) first (or to zero), then add the neighbours";
@@ -96,6 +105,10 @@ void check_sums(bool twice) {
         } else if (near(got, sum_for(p, i, m_j, h_j))) {
             w.what = "rho_i takes W(x_i - x_j, h_j): each particle's sum uses its own h, h_i";
             w.hint = "for the pair (i, j): rho_i += m_j W(x_ij, h_i) and rho_j += m_i W(x_ij, h_j)";
+        } else if (near(got, sum_for(p, i, m_j, h_ij))) {
+            w.what = "rho_i takes the pair's mean h, (h_i + h_j) / 2: the density sum takes each particle's own h, h_i";
+            w.hint = "with one h for all the two agree; from lesson 06 on each particle's h follows its own density, "
+                     "h_i = eta m_i / rho_i, and that needs rho_i summed at h_i: rho_i += m_j W(x_ij, h_i)";
         } else if (near(got, sum_for(p, i, m_i, h_i))) {
             w.what = "rho_i adds its own mass for each neighbour: it adds the neighbour's, m_j";
             w.hint = "for the pair (i, j): rho_i += m_j W(x_ij, h_i) and rho_j += m_i W(x_ij, h_j)";
