@@ -92,9 +92,12 @@ int main(int argc, char** argv) {
              const double bracket = 1.0 / (1.0 * 1.0) + 0.5 / (0.8 * 0.8);
              const double F = (bracket + t.Pi) * dW;
              const double want_i = 0.1 - 0.003 * F, want_j = -0.2 + 0.002 * F;
-             sph::judge::Wrong w{"", t.inputs(), "a_i = " + show(want_i) + ", a_j = " + show(want_j) +
+             const int digits = std::max(sph::judge::digits_to_tell(p.a[0], want_i), sph::judge::digits_to_tell(p.a[1], want_j));
+             sph::judge::Wrong w{"", t.inputs(), "a_i = " + show(want_i, digits) + ", a_j = " + show(want_j, digits) +
                                                      "  (a_i -= m_j F_ij, a_j += m_i F_ij, F_ij = (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) dW_ij)",
-                                 "a_i = " + show(p.a[0]) + ", a_j = " + show(p.a[1]), ""};
+                                 "a_i = " + show(p.a[0], digits) + ", a_j = " + show(p.a[1], digits), ""};
+             // The bracket of eq. (8) as the usual slips write it.
+             const auto with_bracket = [&](double b) { return near(p.a[0], 0.1 - 0.003 * (b + t.Pi) * dW); };
              sph::judge::margin(std::max(std::abs(p.a[0] - want_i) / (1e-13 * std::abs(want_i)),
                                          std::abs(p.a[1] - want_j) / (1e-13 * std::abs(want_j))));
              if (near(p.a[0], want_i) && near(p.a[1], want_j)) return;
@@ -111,6 +114,13 @@ int main(int argc, char** argv) {
              } else if (near(p.a[0], 0.1 - 0.002 * F) || near(p.a[1], -0.2 + 0.003 * F)) {
                  w.what = "a_i takes its own mass: eq. (8) sums the neighbour's, a_i -= m_j F_ij and a_j += m_i F_ij";
                  w.hint = "each particle is pushed by the other's mass";
+             } else if (with_bracket(2.0 * 1.0 / (1.0 * 1.0)) || with_bracket(2.0 * 0.5 / (0.8 * 0.8))) {
+                 w.what = std::string("the bracket of eq. (8) takes ") + (with_bracket(2.0) ? "P_i/rho_i^2" : "P_j/rho_j^2") +
+                          " twice: it has one term of each particle, P_i/rho_i^2 + P_j/rho_j^2";
+                 w.hint = "each particle's pressure over its own density squared: p.P[i] / (p.rho[i] * p.rho[i]) + p.P[j] / (p.rho[j] * p.rho[j])";
+             } else if (with_bracket(1.0 / 1.0 + 0.5 / 0.8)) {
+                 w.what = "the bracket of eq. (8) takes P/rho: each term is P over rho squared, P_i/rho_i^2 + P_j/rho_j^2";
+                 w.hint = "P_i / (rho_i * rho_i): the symmetric form of the pressure gradient divides by rho twice";
              } else if (near(p.a[0], 0.1 - 0.003 * bracket * dW)) {
                  w.what = "Pi_ij is missing from the bracket of eq. (8)";
                  w.hint = "F_ij = (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) dW_ij: lesson 04's viscosity comes in as Pi_ij";
@@ -176,9 +186,11 @@ int main(int argc, char** argv) {
              // Four real particles between two boundary particles, and a
              // stand-in for the sums; dt = 0.01. Exact arithmetic on small
              // numbers: 1e-14 of each.
+             // (The boundary particles have a velocity of their own, so that
+             // an update that moves them shows.)
              sph::Particles p = sph::judge::blank(6, 1, 5);
              p.x << -0.1, 0.0, 0.1, 0.2, 0.3, 0.4;
-             p.v << 0.0, 0.5, -0.3, 0.2, 0.1, 0.0;
+             p.v << 0.25, 0.5, -0.3, 0.2, 0.1, -0.15;
              p.eps << 1.0, 2.0, 2.5, 1.5, 1.8, 1.0;
              p.h.setConstant(0.1);
              const sph::Particles start = p;
@@ -186,7 +198,7 @@ int main(int argc, char** argv) {
              sph::judge::StandIn stand_in;
              sph::plain::symplectic_euler(p, dt, stand_in.sums());
              const std::string inputs = "four particles at x = 0, 0.1, 0.2, 0.3 with v = 0.5, -0.3, 0.2, 0.1 between two boundary "
-                                        "particles, dt = 0.01, and sums that give a = 2 + sin(5x), deps = 1 + 3x^2";
+                                        "particles with v = 0.25 and -0.15, dt = 0.01, and sums that give a = 2 + sin(5x), deps = 1 + 3x^2";
              if (stand_in.forces_calls.size() != 1 || stand_in.density_x.size() != 1)
                  fail({"symplectic_euler calls sums.forces " + std::to_string(stand_in.forces_calls.size()) + " and sums.density " +
                            std::to_string(stand_in.density_x.size()) + " times: once each, forces first",

@@ -58,6 +58,23 @@ int main(int argc, char** argv) {
                      for (const double h : {0.002, 0.01}) {
                          const double want = formula(visc, x, u, h, 1.2, 0.8);
                          const double got = sph::plain::Pi_ij(visc, x, u, h, 1.2, 0.8);
+                         // The usual slips in the formula, each recognised by its value.
+                         const double mu = h * u * x / (x * x + visc.eta2_over_h2 * h * h), rho = 0.8, c = 1.2;
+                         const auto is = [&](double slip) { return std::abs(got - want) > 1e-13 * std::abs(want) &&
+                                                                   std::abs(got - slip) <= 1e-13 * std::abs(slip); };
+                         const std::string in = inputs(visc, x, u, h, c, rho);
+                         const int digits = sph::judge::digits_to_tell(got, want);
+                         const std::string expected = "Pi_ij = " + show(want, digits) + "  ((-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij)";
+                         if (is((-visc.alpha * c * mu + visc.beta * mu) / rho))
+                             fail({"Pi_ij's second term is beta mu_ij: Monaghan's is beta mu_ij^2", in, expected, "Pi_ij = " + show(got, digits),
+                                   "the quadratic term, beta mu_ij^2, is the one that stops particles passing through each other in strong shocks"});
+                         if (is((visc.alpha * c * mu + visc.beta * mu * mu) / rho))
+                             fail({"Pi_ij's alpha term has the wrong sign: for an approaching pair mu_ij < 0, and -alpha c_ij mu_ij > 0",
+                                   in, expected, "Pi_ij = " + show(got, digits),
+                                   "Pi_ij must be positive for approaching pairs (it pushes them apart): -alpha c_ij mu_ij + beta mu_ij^2"});
+                         if (is(-visc.alpha * c * mu + visc.beta * mu * mu))
+                             fail({"Pi_ij is not divided by rho_ij: both terms are over the pair's mean density", in, expected,
+                                   "Pi_ij = " + show(got, digits), "(-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij"});
                          expect_near("Pi_ij", got, want, 1e-13 * std::abs(want),
                                      {"Pi_ij does not follow Monaghan's formula for an approaching pair",
                                       inputs(visc, x, u, h, 1.2, 0.8),

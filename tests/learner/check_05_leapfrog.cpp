@@ -44,15 +44,15 @@ const std::string time_step_inputs =
 sph::Particles for_step() {
     sph::Particles p = sph::judge::blank(6, 1, 5);
     p.x << -0.1, 0.0, 0.1, 0.2, 0.3, 0.4;
-    p.v << 0.0, 0.5, -0.3, 0.2, 0.1, 0.0;
-    p.a << 0.0, 0.4, -0.2, 0.1, 0.3, 0.0;
+    p.v << 0.25, 0.5, -0.3, 0.2, 0.1, -0.15;   // (the boundary particles' own, so that moving them shows)
+    p.a << 0.3, 0.4, -0.2, 0.1, 0.3, -0.1;
     p.eps << 1.0, 2.0, 2.5, 1.5, 1.8, 1.0;
     p.h.setConstant(0.1);
     return p;
 }
 const std::string step_inputs =
     "four particles at x = 0, 0.1, 0.2, 0.3 with v^{n-1/2} = 0.5, -0.3, 0.2, 0.1 and a^{n-1} = 0.4, -0.2, 0.1, 0.3, between two "
-    "boundary particles, dt = 0.01, and sums that give a = 2 + sin(5x), deps = 1 + 3x^2 at the positions they are called at";
+    "boundary particles with v = 0.25 and -0.15, dt = 0.01, and sums that give a = 2 + sin(5x), deps = 1 + 3x^2 at the positions they are called at";
 
 bool near(double a, double b) { return std::abs(a - b) <= 1e-12 * std::abs(b); }
 
@@ -71,6 +71,14 @@ int main(int argc, char** argv) {
              if (near(got, 0.25 * 0.03 / 2.0) || near(got, 0.25 * 0.02 / 1.0)) {
                  w.what = "the time step is the largest of the particles' bounds: eq. (4) takes the smallest, CFL h / max c_s";
                  w.hint = "the step must be short enough for every particle: dt = min over i of CFL h_i / c_s,i";
+             } else if (near(got, 0.02 / 1.5)) {
+                 w.what = "the time step leaves out the CFL factor: eq. (4) is CFL h / c_s, the smallest over the particles";
+                 w.hint = "multiply each bound h_i / c_s,i by cfl (0.25 here): the step must be a fraction of the sound crossing time";
+             } else if (near(got, 0.25 * 0.01 / 2.0)) {
+                 w.what = "the time step takes the smallest h over the largest c_s, CFL h_min / c_max: eq. (4) takes each particle's own "
+                          "h_i / c_s,i, and the smallest of those";
+                 w.hint = "with one h the two agree; here h differs, and h_min / c_max is shorter than any particle needs: "
+                          "dt = min over i of CFL h_i / c_s,i";
              } else if (near(got, 0.25 * 1e-4 / 10.0)) {
                  w.what = "the time step counts the boundary particles: eq. (4) takes the real ones";
                  w.hint = "loop over p.first <= i < p.last: the boundary particles do not move";
@@ -201,6 +209,20 @@ int main(int argc, char** argv) {
              // The gas beyond the ends pushes with P_L = 1 and P_R = 0.1795: the
              // stored v^{n+1/2} add up to (P_L - P_R) t, to round-off of 1000
              // terms of 1e-3: 1e-13.
+             // A run that starts with half a kick, v^{-1/2} = v^0 + dt/2 a^0,
+             // holds (P_L - P_R) dt_0 / 2 more: the worksheet starts at v^0.
+             {
+                 sph::Particles first = start;
+                 sph::update_density(first, model, sph::plain_steps());
+                 const double dt_0 = 0.25 * (first.h.segment(first.first, first.last - first.first) /
+                                             first.c_s.segment(first.first, first.last - first.first)).minCoeff();
+                 const double extra = sph::total_momentum(run.p, run.p.v) - (1.0 - 0.1795) * 0.2;
+                 if (std::abs(extra - (1.0 - 0.1795) * 0.5 * dt_0) < 0.01 * (1.0 - 0.1795) * 0.5 * dt_0)
+                     fail({"the run starts with half a kick, v^{-1/2} = v^0 + dt/2 a^0: the worksheet starts the leap-frog at v^{-1/2} = v^0",
+                           what, "momentum = " + show((1.0 - 0.1795) * 0.2, 10) + "  ((P_L - P_R) t)",
+                           "momentum = " + show(sph::total_momentum(run.p, run.p.v), 10) + ", (P_L - P_R) dt_0 / 2 more",
+                           "the first step's eq. (9) gives v^0 from v^{-1/2} = v^0 and a^{-1} = 0: nothing to add before it"});
+             }
              expect_near("the momentum", sph::total_momentum(run.p, run.p.v), (1.0 - 0.1795) * 0.2, 1e-13,
                          {"lesson 05's run does not keep its momentum: the boundary's push, (P_L - P_R) t", what, "", "",
                           "the kick adds dt a to every real particle's v, and the pair forces are equal and opposite"});
