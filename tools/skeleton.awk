@@ -21,7 +21,8 @@ BEGIN {
     print "// (the SPH_NOT_WRITTEN line below it says, when it runs, that you have not"
     print "// yet: delete it as you start). ./learn checks your functions, ./learn hint"
     print "// gives a hint, ./learn reset " lesson " starts the lesson again (keeping this"
-    print "// file as a backup). The reference is " source "."
+    print "// file as a backup); ./learn solution " lesson " shows the reference once the"
+    print "// lesson passes. What your functions are given: worksheet/card.md."
     print ""
     inside = 0
     gaps = 0
