@@ -16,8 +16,9 @@
 #   awk -v lesson=01 -v source=lessons/01_kernel/kernel.cpp -f tools/skeleton.awk lessons/01_kernel/kernel.cpp
 BEGIN {
     if (lesson == "" || source == "") { print "skeleton.awk: give -v lesson=NN -v source=FILE" > "/dev/stderr"; exit 2 }
-    print "// Your copy of " source ", made by ./learn from the lesson's own"
-    print "// file: each function's body is yours to write, where it says \"Your code\""
+    name = source; sub(/^.*\//, "", name)
+    print "// Your " name " of lesson " lesson ", made by ./learn: each function's body"
+    print "// is yours to write, where it says \"Your code\""
     print "// (the SPH_NOT_WRITTEN line below it says, when it runs, that you have not"
     print "// yet: delete it as you start). ./learn checks your functions, ./learn hint"
     print "// gives a hint, ./learn reset " lesson " starts the lesson again (keeping this"
