@@ -63,7 +63,8 @@ int main(int argc, char** argv) {
         auto& whole = smooth.add_panel("The whole tube", "x", "ρ");
         auto& zoom = smooth.add_panel("Near the interface", "x", "ρ");
         // The plateaus up close: the density over its side's value, where the
-        // lattice sum's bias shows (lesson 01's test: 1.00180 at h = 1.2 dx).
+        // lattice sum's bias shows (the worksheet notes give it; lesson 01's
+        // test holds the sum to them).
         auto& left = smooth.add_panel("The left plateau, closely", "x", "ρ / ρ_L");
         auto& right = smooth.add_panel("The right plateau, closely", "x", "ρ / ρ_R");
         const plot::Rgb colours[] = {plot::orange, plot::blue, plot::green};

@@ -1,8 +1,9 @@
 // Lesson 06: a smoothing length that follows the density. Lesson 05 keeps
 // h = 2 dx for ever; where the rarefaction thins the gas, each particle then
-// has fewer neighbours, and the error stops falling with N (an L1 floor near
-// 6e-3). Here h_i = eta m_i / rho_i, solved together with rho_i by
-// Newton-Raphson, with the grad-h terms in the forces (src/sph/smoothing_length.hpp,
+// has fewer neighbours, and the error stops falling with N (an L1 floor, which
+// the lesson's book page, worksheet/06_adaptive_h.md, quotes). Here
+// h_i = eta m_i / rho_i, solved together with rho_i by Newton-Raphson, with
+// the grad-h terms in the forces (src/sph/smoothing_length.hpp,
 // src/sph/forces.hpp), on equal-mass particles with eta = 1.
 //
 //   build/bin/lesson06_adaptive_h [FIGURES_DIR]

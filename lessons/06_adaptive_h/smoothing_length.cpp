@@ -4,9 +4,9 @@
 // becomes an equation for h: the density the sum gives at h must be the
 // density that h stands for, eta m / h. One Newton-Raphson step per sum; it
 // starts from the h of the step before, which is already close, and
-// converges quadratically (lesson 06: 1.24 sums a particle a step). Where a
-// Newton step would leave the interval that the signs of f have shown to
-// hold the root, it halves that interval instead.
+// converges quadratically (the lesson's book page quotes the sums a particle
+// takes a step). Where a Newton step would leave the interval that the signs
+// of f have shown to hold the root, it halves that interval instead.
 //
 // The factor Omega_i says how much of a change of rho_i the change of h_i
 // takes back; the forces divide each side's pressure term by it, which keeps

@@ -29,7 +29,8 @@
 constexpr int N = 1000;
 // The strong shock's run: its shocked gas is a thin shell (0.23 < x < 0.28),
 // and its sound speed, 37, makes its steps short: 500 particles put 25 in
-// the shell, in some 10000 steps.
+// the shell, in many steps (the lesson prints how many, and its book page
+// quotes them).
 constexpr int N_strong = 500;
 
 // Toro's test 3: P = 1000 against 0.01 at one density (so equal spacing is

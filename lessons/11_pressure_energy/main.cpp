@@ -1,10 +1,11 @@
 // Lesson 11: pressure-energy SPH (lessons/11_pressure_energy/pressure_energy.hpp).
 // On the worksheet's own lattice (equal spacing, so the masses jump 4:1 at
 // the contact) the default physics of the scenes, lesson 06's h with Price's
-// conductivity at 0.3, leaves a pressure blip of some 20 % at the contact:
-// the first light particle's density sum takes in a heavy neighbour. Summing
-// the pressure instead, with h from it and a conductivity that levels the
-// pressure, takes it to a few per cent.
+// conductivity at 0.3, leaves a pressure blip at the contact: the first
+// light particle's density sum takes in a heavy neighbour. Summing the
+// pressure instead, with h from it and a conductivity that levels the
+// pressure, takes most of it out (the lesson prints both blips, and its book
+// page, worksheet/11_pressure_energy.md, quotes them).
 //
 //   build/bin/lesson11_pressure_energy [FIGURES_DIR]
 //
@@ -47,7 +48,7 @@ int main(int argc, char** argv) {
             panel.x.max = x_hi;
             panel.legend = k == 0 ? plot::Corner::bottom_right : plot::Corner::top_left;
         }
-        fig.panels[0].y.min = 0.30;   // the default physics' blip reaches 0.33, p* is 0.43
+        fig.panels[0].y.min = 0.30;   // below the default physics' blip (the lesson prints it); p* is 0.43
         fig.panels[0].y.max = 0.50;
         plot::save_png(fig, figures / "lesson11_pressure_energy.png");
         std::printf("lesson11: worksheet lattice, N = %d, t = 0.2: pressure blip at the contact %.2f %% with the default "

@@ -22,7 +22,7 @@ inline double sound_speed(double gamma, double rho, double P) {
 // P and c_s of particles begin ... end - 1 from their rho and eps: the two
 // functions above, particle by particle. The compiler vectorises the loop,
 // with the exact square root. (Not Eigen's .sqrt(): for AVX-512 its default
-// "fast math" takes an estimate and two Newton steps, 1-2 bits short.)
+// "fast math" takes an estimate and two Newton steps, not correctly rounded.)
 inline void apply_equation_of_state(Particles& p, double gamma, Index begin, Index end) {
     const double* __restrict rho = p.rho.data();
     const double* __restrict eps = p.eps.data();

@@ -128,7 +128,7 @@ void compute_worksheet_forces(Particles& p, const Model& model, Pairs& pairs, co
 // (Omega_i P_i) times the other's q_j = (gamma - 1) eps_j, in the
 // density-energy one q = 1 (a product by 1 is exact: the same bits). As an
 // array rather than a switch, it does not double the loop's versions, and
-// the file's compile time with them (35 s with -O3, 15 s without).
+// the file's compile time with them.
 template <class K, bool grad_h, bool pdv, bool viscous, bool switched, bool conducting, bool levelling>
 [[gnu::flatten]] void general_pair_forces(const Particles& p, In v, In A, In q, In inv_h, Out F_k, Out heat_j, Out div_v_j, Out a,
                          Out deps, Out div_v_sum, Index k, Index begin, Index end, const Viscosity& visc, double alpha_u,

@@ -74,8 +74,8 @@ void zero(const SlopeSums& s, Particles& p, bool second_order) {
 // limiter: the central (g_L + g_R)/2 unless twice either side is gentler;
 // 0 where the two disagree in sign (at an extremum). Next to a jump, where
 // one side is flat, that leaves at most twice the flat side's slope. (Plain
-// minmod of g_L and g_R, the most cautious, smears more: on the worksheet at
-// N = 1000 its L1 is a tenth higher.) A side with no neighbour gives no slope.
+// minmod of g_L and g_R, the most cautious, smears more, and the worksheet's
+// L1 is higher with it.) A side with no neighbour gives no slope.
 // (One loop over the particles for the three quantities, each side's
 // 1/norm worked out once, and minmod_select in place of minmod's branches:
 // the loop vectorises. A slope is then num * (1/norm) rather than num / norm,

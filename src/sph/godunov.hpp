@@ -41,13 +41,13 @@
 // pressure of the wrong sign.
 //
 // Near vacuum (Model::godunov.sph_in_rarefactions, off unless asked for).
-// Where a pair's Riemann problem is two rarefactions and leaves P* below
-// both particles' pressures, the pair's work done at P* is that of gas
-// expanding into a lower pressure than its own, a free expansion: it heats
-// the gas where the exact flow is isentropic (Toro's test 2: the centre's
-// eps 148 % high at N = 800). With the option such a pair takes lesson 06's
-// force and heat, each particle's own P and its own P dV work; it conserves
-// momentum and energy as the Godunov pair does.
+// Where a pair's Riemann problem is two rarefactions and leaves P* below both
+// particles' pressures, the pair's work done at P* is that of gas expanding
+// into a lower pressure than its own, a free expansion: it heats the gas
+// where the exact flow is isentropic (Toro's test 2, whose centre ends too
+// hot: worksheet/10_godunov.md quotes by how much). With the option such a
+// pair takes lesson 06's force and heat, each particle's own P and its own
+// P dV work; it conserves momentum and energy as the Godunov pair does.
 #pragma once
 
 #include <cmath>

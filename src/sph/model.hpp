@@ -41,8 +41,8 @@ enum class TimeStep { sound, signal };
 // How eq. (11) carries eps over a step.
 //   euler:     eps^{n+1} = eps^n + dt deps^n, as printed (lesson 05): first
 //              order in time, and it feeds a particle-scale mode a little every
-//              step, which shows as noise in the rarefaction beyond N ~ 8000 at
-//              h = m/rho (lesson 10's section measures it);
+//              step, which shows as noise in the rarefaction at large N at
+//              h = m/rho (lesson 10's section measures where);
 //   trapezoid: the same, and once deps^{n+1} is known the step is corrected,
 //              eps^{n+1} += dt/2 (deps^{n+1} - deps^n): eps then advances by the
 //              mean of the two rates, second order in time like x and v.

@@ -42,7 +42,7 @@ constexpr Model grad_h_model() {
 // worksheet_accurate preset's: lesson 06's particles with h = m/rho from the
 // density sum, the switch, Price's conductivity at 0.5, and eps advanced by
 // the mean of the step's two rates (eq. (11) as printed stops converging
-// beyond N ~ 8000; worksheet/10_godunov.md).
+// at large N; worksheet/10_godunov.md measures where).
 constexpr Model accurate_model() {
     Model m = grad_h_model();
     m.smoothing = Smoothing::adaptive;
@@ -60,8 +60,8 @@ constexpr Model accurate_model() {
 //   particle sees two neighbours a side, and the grad-h terms keep the force
 //   conservative as h follows the density. At 2 the hot side of a strong
 //   shock pairs up.
-//   The conductivity at 0.3 smooths the pressure blip a contact leaves (Sod
-//   12.8 % -> 2.0 %) while it spreads the contact's density less than 1.0 does.
+//   The conductivity at 0.3 smooths the pressure blip a contact leaves
+//   while it spreads the contact's density less than 1.0 does.
 // (scenes/README.md, "The default physics", gives the measures.)
 constexpr Model scene_default_model() {
     Model m = grad_h_model();
@@ -88,8 +88,8 @@ constexpr Model godunov_default_model(Model m) {
 // Lesson 10's: Godunov SPH (sph/godunov.hpp) on lesson 06's particles, the
 // worksheet_godunov preset's. h comes from the density sum (lesson 06's
 // adaptive h, without the grad-h terms), as in accurate_model(), and the step
-// factor 0.15 (at CFL 0.25 the leap-frog's time error is a tenth of the L1
-// error at N = 1000).
+// factor 0.15 (at CFL 0.25 the leap-frog's time error shows in the L1 error
+// at N = 1000: worksheet/10_godunov.md quotes the run at 0.25 beside it).
 constexpr Model godunov_model() {
     Model m = godunov_default_model(grad_h_model());
     m.smoothing = Smoothing::adaptive;
@@ -100,9 +100,10 @@ constexpr Model godunov_model() {
 // Lesson 11's: the scene default (lesson 06's h, step and P dV energy, the
 // viscosity at alpha 1, beta 2) in the pressure-energy formulation, h from
 // the summed pressure, and the pressure-levelling conductivity at 0.2. The
-// spike of issue 25 found one window for alpha_u, 0.15-0.20, where the
-// worksheet's blip (<= 5 %, L1 <= 2.7e-3), the strong shock's blip and Sod's
-// L1 all meet their targets; 0.2 is its upper end (worksheet/11_pressure_energy.md).
+// spike of issue 25 found one narrow window for alpha_u where the worksheet's
+// blip (<= 5 %, L1 <= 2.7e-3), the strong shock's blip and Sod's L1 all meet
+// their targets; 0.2 is its upper end (worksheet/11_pressure_energy.md
+// gives the window).
 constexpr Model pressure_energy_model() {
     Model m = scene_default_model();
     m.formulation = Formulation::pressure_energy;

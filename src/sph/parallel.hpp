@@ -6,8 +6,8 @@
 // Each thread takes one contiguous piece of the particles, about the same
 // piece in every pass and every step (and about the half the pair loops give
 // it), and so finds its particles in its own core's cache. (A pass left on
-// one thread after a threaded one runs at half speed on this machine: half
-// of its arrays were last written by the other core.)
+// one thread after a threaded one runs slower on this machine: half of its
+// arrays were last written by the other core.)
 // A pass computes each particle from its own values, and the reductions
 // made from the pieces (a minimum, a count) do not depend on the order:
 // the results are the same, to the last bit, for any number of threads.
@@ -30,7 +30,8 @@
 namespace sph {
 
 // Below this many particles per thread, starting the threads costs more
-// than they save (a few microseconds against ~1 ns a particle).
+// than they save (a start costs as much as a pass over thousands of
+// particles).
 constexpr Index min_particles_per_thread = 4096;
 
 // Calls f(b, e) for pieces [b, e) that together make [begin, end): one call

@@ -24,17 +24,17 @@ namespace sph {
 
 // The Newton-Raphson tolerance: stop when the summed density and eta m / h
 // agree to this fraction. Newton converges quadratically and starts from the
-// last step's h: in lesson 06's run (N = 1000) that is 1.24 sums per particle
-// a step on average, at most 4, and no bisection. 1e-6 is far below the
-// errors measured (1e-4 and up) and far above round-off.
+// last step's h, so it takes few sums per particle a step (lesson 06 prints
+// the mean, the most and the bisections; its book page quotes them). 1e-6 is
+// far below the smallest error the course measures and far above round-off.
 constexpr double h_tolerance = 1e-6;
 
 // Lesson 11's tolerance for h from the summed pressure (|h P - eta x| below
 // it times eta x): tighter, because there the run is not converged at 1e-6.
-// Measured on Sod's tube (N = 800, pressure_energy_model()): L1 2.178e-3 and
-// a blip of 1.3 % at 1e-6, 2.112e-3 and 2.1-2.2 % at 1e-7, 1e-8, 1e-9 and
-// 1e-12 alike; the worksheet's run is the same at all five. Issue 25's
-// spike solved to 1e-9, and so does the lesson.
+// On Sod's tube (N = 800, pressure_energy_model()) the L1 and the blip move
+// between 1e-6 and 1e-7, and then not at all down to 1e-12; the worksheet's
+// run is the same at every one of these. Issue 25's spike solved to 1e-9,
+// and so does the lesson.
 constexpr double pressure_h_tolerance = 1e-9;
 
 struct SmoothingStats {
