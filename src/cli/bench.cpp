@@ -43,10 +43,10 @@ struct Variant {
 // What lessons 06-09's variants share, on top of the worksheet scene:
 // lesson 06's model (equal-mass particles and h = 1 x m/rho, lesson 06 says
 // why, with the signal-speed step and the P dV energy); then the smoothing
-// of each. And eps
-// advanced by the mean of the step's two rates: with eq. (11) as printed
-// (the lessons' own runs) every one of these stops converging between N = 2000
-// and 8000 and then gets worse (worksheet/10_godunov.md measures why).
+// of each. And eps advanced by the mean of the step's two rates: with
+// eq. (11) as printed (the lessons' own runs) every one of these stops
+// converging at some N and then gets worse (worksheet/10_godunov.md
+// measures where, and why).
 void lesson06_setting(sph::Scene& sc, sph::Smoothing smoothing) {
     sc.layout = sph::Layout::equal_mass;
     const double dt_min = sc.model.dt_min;   // the scene's guard
@@ -85,8 +85,9 @@ const std::vector<Variant> variants = {
      },
      plot::Rgb{140, 86, 75}, "worksheet", 16000, Shape::triangle_up},
     // Lesson 10: each pair's Riemann problem in place of the viscosity, the
-    // exact solver and HLLC. The exact solver costs more than ten times a
-    // step of SPH, so it stops at 8000.
+    // exact solver and HLLC. The exact solver costs many times a step of SPH
+    // (figures/speed_vs_error.md gives the cost per particle-step), so it
+    // stops at 8000.
     {"Godunov SPH, exact solver (worksheet_godunov)", [](sph::Scene&) {}, plot::Rgb{0, 0, 140}, "worksheet_godunov", 8000,
      Shape::diamond},
     {"Godunov SPH, HLLC solver",
@@ -128,8 +129,8 @@ double ns_per_particle_step(double seconds, long steps, int n) { return 1e9 * se
 
 // Runs one variant at one N often enough for a stable median: at least three
 // times, and until two seconds have been spent (at most fifteen times); a run
-// of more than 30 s only once (its spread then reads 0), which keeps the
-// full report near half an hour.
+// of more than 30 s only once (its spread then reads 0), which bounds the
+// full report's time (the README gives it beside the command).
 Row measure(const Variant& v, int N) {
     sph::Scene sc = sph::load_scene(v.preset, {.n = N});
     v.change(sc);
@@ -266,7 +267,7 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
     }
     const long rss_after = peak_rss_kib();
 
-    // Throughput where the target is set: N = 1e5, h = 2 dx, 474 steps (t = 0.002).
+    // Throughput where the target is set: N = 1e5, h = 2 dx, to t = 0.002.
     sph::Scene big = sph::load_scene("worksheet", {.n = 100000, .t_end = 0.002});
     std::ostringstream summary;
     for (int threads : {1, 2}) {

@@ -24,12 +24,12 @@ struct Reference {
 // such a CSV (no x or rho column, fewer than two rows, x not increasing).
 Reference load_reference(const std::string& file, const std::string& flag = "--reference");
 
-// A reference thinned for drawing: a line of a million rows on a panel
-// 700 pixels wide costs the renderer over 600 MB and shows no more than one
-// of a few thousand. Past `most` rows, each of `bins` equal stretches of x
-// keeps its first and last row and, for every quantity, its least and
-// greatest, so that the line's envelope is drawn as it is; up to `most`
-// rows (the course's reference has 6400) nothing changes.
+// A reference thinned for drawing: a line of a million rows on a panel 700
+// pixels wide costs the renderer a great deal of memory and shows no more
+// than one of a few thousand. Past `most` rows, each of `bins` equal
+// stretches of x keeps its first and last row and, for every quantity, its
+// least and greatest, so that the line's envelope is drawn as it is; up to
+// `most` rows (the course's reference has 6400) nothing changes.
 Reference drawn(const Reference& r, std::size_t most = sph::reference_drawn_whole,
                 std::size_t bins = sph::reference_drawn_stretches);
 

@@ -71,9 +71,9 @@ void check_finite(const sph::Run& r, const sph::ExactRiemann* exact) {
 // What a run will write, known before it starts: its files and an
 // estimate of their bytes, on the high side: a CSV row as 11 values of 16
 // bytes (%.9g and its comma: 9 digits, a sign, a point and an exponent;
-// the presets' rows are 76 to 127 bytes), a figure or the space-time image
-// as 1 MiB and the animation as 4 MiB (the course's largest: 0.3 MB and
-// 1.0 MB).
+// the presets' rows are shorter), a figure or the space-time image as 1 MiB
+// and the animation as 4 MiB (each above the largest the course commits, in
+// figures/).
 struct OutputPlan {
     std::size_t files = 0;
     double bytes = 0;

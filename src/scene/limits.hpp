@@ -22,8 +22,8 @@ constexpr int max_particles = 1'000'000;
 // its particles has a kernel (2h: 2 to 4 spacings at the default and the
 // worksheet's h) that lies within it, and the run follows a handful of
 // particles instead of the gas (at a density ratio of 750 with equal-mass
-// particles, n = 100 gives one state a single particle, and a run of ten
-// million steps).
+// particles, n = 100 gives one state a single particle, and a run of a great
+// many steps).
 constexpr int min_particles_per_state = 8;
 
 // A key's range, [lo, hi] or (lo, hi]. A state's keys are written
@@ -86,7 +86,7 @@ constexpr InputLimits scene_file_limits{.max_bytes = std::uintmax_t(1) << 20, .m
                                         .max_line_length = std::size_t(1) << 20};
 // How deep a scene's keys and values may nest, counted before toml++ reads
 // the text (its own limit counts arrays and inline tables, not the parts of
-// a dotted key, and 40 000 of those overflow its stack): each part of a
+// a dotted key, and enough of those overflow its stack): each part of a
 // dotted key or a table's header is a level, and so is each array or inline
 // table. A scene's deepest is 2 (physics.alpha, left = { rho = 1 }).
 constexpr int max_nesting = 8;

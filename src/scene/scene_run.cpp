@@ -81,12 +81,12 @@ bool exact_is_finite(const ExactRiemann& e) {
 
 namespace {
 
-// The speed report's cost of a particle-step on one thread, in ns
-// (figures/speed_vs_error.md, the slow 2-core machine of README's speed
-// section): SPH 85-165 ns at h = 1-2 spacings, growing with the neighbours
-// (Wendland at h = 3 spacings: 245-305); Godunov SPH 755-780 with the exact
-// solver, 297-307 with HLLC. Rounded up: the estimate should not promise
-// a shorter run than it will be.
+// The cost of a particle-step on one thread, in ns, at or above the speed
+// report's (figures/speed_vs_error.md, column ns / particle-step, from the
+// slow 2-core machine of README's speed section): SPH's grows with the
+// neighbours, so with h in spacings; Godunov SPH's is larger, most with the
+// exact solver. Rounded up: the estimate should not promise a shorter run
+// than it will be.
 double ns_per_particle_step(const Model& m) {
     if (m.godunov_sph()) return m.godunov.solver == RiemannSolver::exact ? 800.0 : 300.0;
     return 150.0 * std::max(1.0, m.h_over_dx / 1.5);
