@@ -49,7 +49,7 @@ inline std::string compared(double got, double want, double difference, double a
 namespace sph::test {
 
 // Half a unit in the last of `figures` significant figures of `quoted`: how
-// far a value may be from the number printed for it (1.41e-3 to three
+// far a value may be from the number printed for it (1.23e-3 to three
 // figures: 5e-6).
 inline double half_unit(double quoted, int figures) {
     return 0.5 * std::pow(10.0, std::floor(std::log10(std::abs(quoted))) - (figures - 1));

@@ -11,21 +11,20 @@
 //
 //   the same rasteriser (the same GL_RENDERER and GL_VERSION, whichever back
 //     end made the context: OSMesa and EGL on Mesa 22.3.6's llvmpipe differ
-//     in under 0.01 % of a figure's pixels, by at most 4 levels): llvmpipe
-//     is deterministic, so what differs is the
-//     data. Round-off does not move a marker by a visible amount, but one
-//     whose centre sits exactly on a pixel edge can flip to the next pixel:
-//     measured against a build for the x86-64 baseline (no FMA, SSE2 instead
-//     of AVX-512), 14 of the 15 figures were identical and lesson02_boundaries
-//     differed in 0.034 % of its pixels by more than 32 levels. The M4 kernel
-//     made 1e-3 larger moves 0.047 % to 0.82 % of them in every lesson. So:
-//     32 levels, and at most 0.05 % of the pixels (tests/perturbations.cmake
-//     shows the checks failing).
+//     in a few pixels by a few levels): llvmpipe is deterministic, so what
+//     differs is the data. Round-off does not move a marker by a visible
+//     amount, but one whose centre sits exactly on a pixel edge can flip to
+//     the next pixel, by more than 32 levels: a build for the x86-64
+//     baseline (no FMA, SSE2 instead of AVX-512) differs from this one by
+//     such flips only, in fewer pixels than the fraction below, while the M4
+//     kernel made 1e-3 larger moves more than that fraction in every lesson.
+//     So: 32 levels, and at most 0.05 % of the pixels (tests/perturbations.cmake
+//     shows the checks failing; a failing check prints the fraction).
 //   another renderer (another Mesa, softpipe, a GPU): its anti-aliased edges
-//     differ. Measured with Mesa's softpipe against llvmpipe: with a channel
-//     tolerance of 48 levels at most 0.12 % of the pixels differ (0.86 % at
-//     tolerance 0), so 48 levels and 0.2 %; a real change in a lesson is
-//     larger than that, a small one may not be.
+//     differ, in many pixels, most of them by little. Mesa's softpipe against
+//     llvmpipe, counted at 48 levels, differs in fewer than 0.2 % of the
+//     pixels, so 48 levels and 0.2 %; a real change in a lesson is larger
+//     than that, a small one may not be.
 #pragma once
 
 #include <filesystem>

@@ -176,9 +176,9 @@ TEST_CASE("without viscosity the run stops cleanly and says why") {
     CHECK(run.stopped->find("crossed") != std::string::npos);
     CHECK(run.t < 0.01);
     CHECK_FALSE(sph::breakdown(run.p).has_value());   // the run ends in the last good state
-    // What the book says of it: particles 501 and 502 cross in step 8, and
-    // the last good state, after 7 steps (t = 0.0030), has L1 = 7.41e-4 on
-    // [-0.4, 0.4] (three figures: half a unit of the last, 5e-7).
+    // Where and when it breaks (the pair that crosses, the step), and the L1
+    // on [-0.4, 0.4] of the last good state, as the lesson's run gives them:
+    // a project guard (the L1 to three figures: half a unit of the last, 5e-7).
     CHECK(run.steps == 7);
     CHECK(run.stopped->find("step 8") != std::string::npos);
     CHECK(run.stopped->find("particles 501 and 502") != std::string::npos);
@@ -550,7 +550,7 @@ TEST_CASE("every field of Model, switched on one at a time from the worksheet's 
     // (fast path against the lessons' plain sums, the tolerances of the
     // tests above: 1e-13, and 1e-12 for Godunov SPH, whose exact solver
     // stops its Newton loop at 1e-12) and a short run, fast steps against
-    // plain steps, to t = 0.01 (8-18 steps).
+    // plain steps, to t = 0.01 (a few steps at N = 300).
     const sph::Model worksheet = sph::worksheet_model();
     const auto worksheet_values = field_values(worksheet);
     std::map<std::string, std::set<std::string>> seen;   // the values each field took
@@ -581,15 +581,17 @@ TEST_CASE("every field of Model, switched on one at a time from the worksheet's 
         // The whole step: density and h, forces, the switch, the time step,
         // the energy update and the guards. Each step's parts agree as
         // above, and lesson 06's solve to 1e-12 (tests/test_06_adaptive_h.cpp);
-        // the dozen steps add dt times those differences: 1e-12 of each
-        // quantity's largest value (the runs measured agree to 2e-15).
+        // the few steps add dt times those differences: 1e-12 of each
+        // quantity's largest value (the closing message prints how close the
+        // runs come, as a fraction of their tolerance).
         // Lesson 11's pressure-levelling conductivity switches: its eps
         // term only where eps_i - eps_j and P_i - P_j agree in sign, with
         // the signal speed sqrt(|P_i - P_j| / rho_ij), and all of it off
         // between approaching particles. Where P is level a round-off
         // difference d in P_i - P_j flips the first and moves the pair's
-        // heat by ~sqrt(d), not ~d: its runs agree to 2.0e-12 (measured;
-        // its forces at one state to 1e-13, as above); allowed 1e-11.
+        // heat by ~sqrt(d), not ~d, so its runs part further than the others'
+        // (the closing message prints the largest), though its forces at one
+        // state agree to 1e-13, as above; allowed 1e-11, ten times the others'.
         const double run_tolerance = model.conducts() && model.levels_pressure() ? 1e-11 : 1e-12;
         const sph::Particles start = sph::make_particles(sph::worksheet_tube, 300, model);
         const sph::Run fast = sph::run_leapfrog(start, model, {0.01}, {}, {}, sph::fast_steps());

@@ -87,9 +87,10 @@ TEST_CASE("with viscosity the run reaches t = 0.2") {
 TEST_CASE("total energy is conserved within 1.5e-3") {
     // The viscosity moves kinetic energy into heat; the sum stays. Symplectic
     // Euler with eq. (12) evaluated at v^n is first order, so the sum drifts
-    // in proportion to dt: measured 1.06e-3 of E0 at CFL 0.25, N = 1000. The
+    // in proportion to dt (at CFL 0.25, N = 1000 the book's lesson 04 page
+    // quotes the drift, and the last case here holds it to the book). The
     // bound, 1.5e-3, leaves room for round-off, not for a change of scheme (a
-    // wrong sign in (12) would change E by ~10 %).
+    // wrong sign in (12) would change E by far more).
     const auto& r = viscous_run();
     const double E0 = sph::total_energy(r.start, r.start.v);
     const double E = sph::total_energy(r.run.p, r.run.p.v);
@@ -98,10 +99,10 @@ TEST_CASE("total energy is conserved within 1.5e-3") {
 
 TEST_CASE("the shocked gas is smooth: density noise below 0.2 % of rho*R") {
     // Between the contact (0.1346) and the shock (0.2970), 0.16 <= x <= 0.28
-    // keeps 2 h = 0.004 and more from both. Measured: the largest deviation
-    // from the plateau's mean is 6.5e-4 of rho*R, and the mean is 1.2e-3
-    // below rho*R; without viscosity the run does not get here at all. The
-    // bounds are 0.2 % for the noise and 0.5 % for the mean.
+    // keeps 2 h = 0.004 and more from both. The bounds, 0.2 % for the noise
+    // and 0.5 % for the mean, hold the viscous run with room (the message
+    // below prints its mean and largest deviation); without viscosity the
+    // run does not get here at all.
     const auto& r = viscous_run();
     const auto exact = sph::exact_solution(sph::worksheet_tube, 1.4);
     const sph::Particles& end = r.run.p;

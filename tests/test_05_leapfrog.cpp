@@ -78,12 +78,13 @@ TEST_CASE("(4), (7), (13) the run lands exactly on each figure time") {
 }
 
 TEST_CASE("L1 density error at each figure time") {
-    // The book's table: 1.90e-3, 2.88e-3, 4.70e-3, 6.77e-3, to three figures
+    // The book's table (lesson 05's page), to the three figures it quotes
     // (half a unit of the last: 5e-6). The error grows with time because
     // fixed h does not follow the rarefaction (see the book). Round-off and
     // the compiler move these by far less (a build for the x86-64 baseline
-    // prints the same four figures); 10 % more viscosity moves the first by
-    // 2.5 %, the last by 0.8 %.
+    // prints the same four figures); 10 % more viscosity (the viscosity
+    // perturbation, whose copy of this case must fail) moves each by many
+    // times that.
     const double book[] = {1.90e-3, 2.88e-3, 4.70e-3, 6.77e-3};
     const auto& r = worksheet_run();
     REQUIRE(r.snapshots.size() == 4);
@@ -97,9 +98,9 @@ TEST_CASE("L1 density error at each figure time") {
 TEST_CASE("t = 0.2: the plateaus match rho*L, rho*R, p*, u*") {
     // Windows clear of the waves by more than 2h = 0.004: left star state
     // -0.03..0.11 (tail -0.075, contact 0.135), right 0.16..0.28 (shock 0.297).
-    // Measured largest deviations: rho*L 0.54 %, rho*R 0.20 %, p* 0.78 % (left)
-    // and 0.27 % (right), u* 0.22 %. Tolerances: 1 % on the left, where the
-    // fixed-h error of the rarefaction reaches, and 0.5 % on the right.
+    // Tolerances: 1 % on the left, where the fixed-h error of the rarefaction
+    // reaches, and 0.5 % on the right; the run's largest deviations lie
+    // inside both (a failing check prints its deviation).
     const auto& s = worksheet_run().snapshots.at(3);
     auto worst = [&](const sph::Array& q, double lo, double hi, double ref) {
         double w = 0.0;
@@ -116,7 +117,8 @@ TEST_CASE("t = 0.2: the plateaus match rho*L, rho*R, p*, u*") {
 
 TEST_CASE("t = 0.2: shock and contact within 2h of their exact positions") {
     // Located where the density falls through the mean of the states on
-    // either side. Measured: shock 4.4e-4 and contact 4.9e-4 from exact, h = 0.002.
+    // either side. Both lie well inside 2h (h = 0.002) of the exact positions
+    // (a failing check prints how far off).
     const auto& s = worksheet_run().snapshots.at(3);
     const auto w = exact().waves();
     const double h = s.p.h[s.p.first];
@@ -137,9 +139,10 @@ TEST_CASE("momentum: the boundary's push (P_L - P_R) t, to round-off") {
 }
 
 TEST_CASE("energy: conserved within 1e-4 of E0") {
-    // Leap-frog with eq. (9)'s estimate of v^n: measured drift 6.0e-5 of E0 at
-    // t = 0.2 (lesson 04's first-order integrator: 1.1e-3). The boundary does
-    // no work: its particles do not move.
+    // Leap-frog with eq. (9)'s estimate of v^n: its drift at t = 0.2, which the
+    // book's lesson 05 page quotes beside lesson 04's first-order integrator's,
+    // is well inside the bound. The boundary does no work: its particles do
+    // not move.
     const auto& r = worksheet_run();
     const double E0 = sph::total_energy(r.start, r.start.v);
     for (const auto& s : r.snapshots) CHECK(std::abs(sph::total_energy(s.p, s.v) - E0) / E0 < 1e-4);
@@ -154,11 +157,12 @@ TEST_CASE("(11) as printed is first order in time, and the trapezoid energy upda
     // CFL 0.2, 0.1 and 0.05, each against the same run at CFL 0.0125. An
     // error e(c) = K c^p measured against a reference with its own error
     // gives ratios (c_1^p - c_ref^p)/(c_2^p - c_ref^p) on halving: 2.14 and
-    // 2.33 for p = 1, 4.05 and 4.20 for p = 2. Measured: 2.16, 2.34 for (11);
-    // 3.38, 4.18 for the trapezoid (at CFL 0.2 not yet in its asymptotic
-    // range). Bounds: within 10 % of p = 1's two ratios for (11), of p = 2's
-    // second for the trapezoid and above 3 for its first; and at CFL 0.05
-    // the trapezoid's error at most a tenth of (11)'s (measured 0.08).
+    // 2.33 for p = 1, 4.05 and 4.20 for p = 2. (The message below prints the
+    // errors the ratios come from.) The trapezoid's first ratio falls short of
+    // p = 2's: at CFL 0.2 it is not yet in its asymptotic range. Bounds:
+    // within 10 % of p = 1's two ratios for (11), of p = 2's second for the
+    // trapezoid and above 3 for its first; and at CFL 0.05 the trapezoid's
+    // error at most a tenth of (11)'s.
     const sph::GasState gas{1.0, 0.0, 1.0};
     auto run = [&](sph::EnergyUpdate update, double cfl) {
         sph::Model m;

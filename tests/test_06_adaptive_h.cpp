@@ -65,7 +65,7 @@ TEST_CASE("Omega_i agrees with a finite difference of the density sum") {
         REQUIRE_RELATIVE(p.Omega[i], Omega_fd, 1e-5);
         if (std::abs(p.Omega[i] - 1.0) > 0.01) ++varied;
     }
-    CHECK(varied >= 2);   // the test sees particles where Omega is not 1 (measured: 3, at the membrane)
+    CHECK(varied >= 2);   // the test sees particles where Omega is not 1 (at the membrane)
 }
 
 TEST_CASE("from a start 30 times too large or too small, the solve finds the same root") {
@@ -76,8 +76,8 @@ TEST_CASE("from a start 30 times too large or too small, the solve finds the sam
         const auto stats = plain_solve(p);
         MESSAGE("h x " << factor << ": " << stats.sums << " density sums for " << p.real_count() << " particles, "
                        << stats.most_iterations << " iterations at most, " << stats.bisections << " bisection steps");
-        // From 30 times too large, Newton's steps leave the bracket (measured:
-        // 1603 bisection steps for 400 particles), so the fallback is exercised.
+        // From 30 times too large, Newton's steps leave the bracket (the message
+        // above prints how many bisection steps), so the fallback is exercised.
         if (factor > 1.0) CHECK(stats.bisections > 0);
         // Each solve stops within h_tolerance = 1e-6 of the root in rho, so
         // within about 1e-6 / Omega in h; two solves from different starts
@@ -111,8 +111,8 @@ TEST_CASE("the fast solve (first sums in the pair loops) finds the lesson's h, r
 }
 
 TEST_CASE("h = m/rho with grad-h terms converges where fixed h stalls, and conserves energy") {
-    // Measured at N = 500: 7.85e-3 with fixed h, 2.72e-3 with grad-h. The
-    // claim checked: at least twice as accurate, and below 3e-3.
+    // At N = 500 (the book's lesson 06 page quotes both errors). The claim
+    // checked: at least twice as accurate, and below 3e-3.
     const auto exact = sph::exact_solution(sph::worksheet_tube, 1.4);
     const sph::Run fixed = sph::run_worksheet_tube(sph::worksheet_model(), 500, sph::Layout::equal_spacing);
     const sph::Run run = sph::run_worksheet_tube(sph::grad_h_model(), 500, sph::Layout::equal_mass);
@@ -121,15 +121,16 @@ TEST_CASE("h = m/rho with grad-h terms converges where fixed h stalls, and conse
     CHECK(e < 3e-3);
     CHECK(e < 0.5 * e_fixed);
     // The grad-h force and its P dV energy conserve total energy but for the
-    // leap-frog's time error: lesson 06 prints 1.2e-5 of E0 at N = 1000;
-    // bound 1e-4.
+    // leap-frog's time error (lesson 06 prints it at N = 1000, and its book
+    // page quotes it); bound 1e-4.
     const sph::Particles start =
         sph::make_particles(sph::equal_mass_lattice(sph::regions(sph::worksheet_tube), 500), sph::grad_h_model());
     const double E0 = sph::total_energy(start, start.v);
     CHECK(std::abs(sph::total_energy(run.p, run.v) - E0) < 1e-4 * E0);
     // The run counts the solve's work (Run::h_work): at least one density sum
     // a particle a step, and, Newton starting from the step before's h, under
-    // two on average (lesson 06 prints 1.24 at N = 1000); fixed h makes none.
+    // two on average (lesson 06 prints the mean at N = 1000, and its book page
+    // quotes it); fixed h makes none.
     const double per_step = double(run.h_work.sums) / (double(run.p.real_count()) * double(run.steps));
     CHECK(per_step >= 1.0);
     CHECK(per_step < 2.0);

@@ -55,8 +55,8 @@ TEST_CASE("heat flows from the hot side to the cold one, and the total is kept")
 
 TEST_CASE("the pressure blip at the contact, without and with conductivity, and L1 hardly moves") {
     // The claim: without, over 3 % (the effect is there to remove); with,
-    // under 2 %, and at least five times smaller. The book's table, to the
-    // figures it quotes: blips 4.8 % and 0.50 %, L1 1.41e-3 and 1.42e-3.
+    // under 2 %, and at least five times smaller. Then the book's table
+    // (lesson 07's page), to the figures it quotes: both blips and both L1.
     sph::Model conducting = sph::grad_h_model();
     conducting.conductivity = sph::price_conductivity;
     const sph::Run before = sph::run_worksheet_tube(sph::grad_h_model(), 1000, sph::Layout::equal_mass);

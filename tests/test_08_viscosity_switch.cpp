@@ -94,9 +94,9 @@ TEST_CASE("in the run, alpha_i is high at the shock and alpha_min on the plateau
         if (x > -0.05 && x < 0.1) plateau = std::max(plateau, a);
     }
     // The claim: high at the shock, alpha_min on the plateau, and a smaller
-    // error. The book's numbers, to the figures it quotes: alpha_i 0.42 at
-    // the shock and at most 0.102 on the plateau; L1 1.41e-3 with alpha = 1
-    // and 1.26e-3 with the switch.
+    // error. Then the book's numbers (lesson 08's page), to the figures it
+    // quotes: alpha_i at the shock and its largest on the plateau; L1 with
+    // alpha = 1 and with the switch.
     CHECK(at_shock > 0.3);
     CHECK(plateau < 0.11);
     const double L1_plain = sph::l1_density_error(plain.p, exact, plain.t, -0.4, 0.4);

@@ -43,10 +43,10 @@ TEST_CASE("dW and dW/dh agree with finite differences, for both kernels") {
 
 TEST_CASE("lattice bias: M4 exact at whole h/dx, Wendland C2 biased high and falling with h/dx") {
     for (double h : {1.0, 2.0, 3.0, 4.0}) CHECK(std::abs(sph::lattice_sum<sph::M4>(h) - 1.0) < 1e-14);
-    // The notes' +0.18 % at 1.2 dx (lesson 01: 1.00180, to five decimals).
+    // The notes' +0.18 % at 1.2 dx (lesson 01 checks the same sum to five decimals).
     CHECK_ABSOLUTE(sph::lattice_sum<sph::M4>(1.2) - 1.0, 1.80e-3, 5e-6);
-    // Wendland: +9.766e-4 at 2 and +1.929e-4 at 3, to the four figures the
-    // book quotes (half a unit of the last), and smaller again at 4.
+    // Wendland at 2 and at 3, to four figures (half a unit of the last; the
+    // book's lesson 09 page quotes them rounded), and smaller again at 4.
     CHECK_ABSOLUTE(sph::lattice_sum<sph::WendlandC2>(2.0) - 1.0, 9.766e-4, 5e-8);
     CHECK_ABSOLUTE(sph::lattice_sum<sph::WendlandC2>(3.0) - 1.0, 1.929e-4, 5e-8);
     CHECK(sph::lattice_sum<sph::WendlandC2>(4.0) - 1.0 > 0.0);
@@ -54,9 +54,9 @@ TEST_CASE("lattice bias: M4 exact at whole h/dx, Wendland C2 biased high and fal
 }
 
 TEST_CASE("runs with Wendland C2 and M4 at their own h: the errors the book quotes") {
-    // The book, at N = 1000 (lesson 06's run with each kernel): L1 3.87e-3
-    // with Wendland C2 at h = 3 m/rho, 1.41e-3 with M4 at h = m/rho, to
-    // three figures; and M4 the more accurate.
+    // The book (lesson 09's page), at N = 1000 (lesson 06's run with each
+    // kernel): L1 with Wendland C2 at h = 3 m/rho and with M4 at h = m/rho,
+    // to three figures; and M4 the more accurate.
     sph::Model wendland = sph::grad_h_model();
     wendland.kernel = sph::Kernel::wendland_c2;
     wendland.h_over_dx = 3.0;   // in place of lesson 06's 1
@@ -71,11 +71,12 @@ TEST_CASE("runs with Wendland C2 and M4 at their own h: the errors the book quot
 }
 
 TEST_CASE("worksheet_accurate: the book's numbers, and at least as accurate as the preset it replaced") {
-    // The book's table: L1 8.70e-4 at N = 1000 and 2.39e-4 at 4000, blip
-    // 0.60 %, each to the figures quoted. The targets (issue 13): below the
-    // preset before the trapezoid update, 9.31e-4 and 2.74e-4; and an order
-    // of convergence of at least 0.8 from 1000 to 4000 (measured 0.93; with
-    // eq. (11) as printed in its place, 9.50e-4 and 4.98e-4, order 0.47).
+    // The book's table (lesson 09's page): L1 at N = 1000 and 4000 and the
+    // blip, each to the figures quoted. The targets (issue 13): below the
+    // preset before the trapezoid update, 9.31e-4 and 2.74e-4 (the table's
+    // row above it); and an order of convergence of at least 0.8 from 1000 to
+    // 4000, which eq. (11) as printed in the trapezoid's place falls far short
+    // of (lesson 10's page quotes the order the preset reaches).
     const auto exact = sph::exact_solution(sph::worksheet_tube, 1.4);
     const sph::Run a = sph::run_worksheet_tube(sph::accurate_model(), 1000, sph::Layout::equal_mass);
     const sph::Run b = sph::run_worksheet_tube(sph::accurate_model(), 4000, sph::Layout::equal_mass);

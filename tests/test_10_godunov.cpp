@@ -84,7 +84,7 @@ TEST_CASE("the exact solver's p* on Toro's tests 1-5, to the figures Toro prints
         int iterations = 0;
         const sph::Star s = sph::exact_star(1.4, t.L, t.R, &iterations);
         CHECK_QUOTED(s.p, t.p_star, t.figures);
-        CHECK(iterations <= 10);   // Newton from the two-rarefaction guess: 1 to 6 here
+        CHECK(iterations <= 10);   // Newton from the two-rarefaction guess: a few here
         // The same p* and u* as lesson 03's solver, which uses this one.
         const sph::ExactRiemann whole(1.4, t.L, t.R);
         CHECK(s.p == whole.p_star());
@@ -93,14 +93,16 @@ TEST_CASE("the exact solver's p* on Toro's tests 1-5, to the figures Toro prints
 }
 
 TEST_CASE("the approximate solvers' p* on Toro's tests 1-5, against the exact one, within their stated bounds") {
-    // HLLC's p* comes from its wave-speed estimates, and is low by 8 % (test
-    // 1), 14 % (tests 3, 4) and 27 % (test 5); where two rarefactions nearly
-    // open a vacuum (test 2, p* = 0.0019) it gives 0. Bound: 30 %, and 0.002
+    // HLLC's p* comes from its wave-speed estimates, and is low on every test
+    // with a shock, most on test 5; where two rarefactions nearly open a
+    // vacuum (test 2, p* = 0.0019) it gives 0. Bound: 30 %, and 0.002
     // absolute on test 2. The two-rarefaction formula is exact for test 2
-    // (both waves rarefactions: 1e-12, round-off in the powers), 1.2 % high
-    // on test 1 (one shock, weak), and knows nothing of strong shocks: 37 % to
-    // 98 % high on tests 3-5. Bounds: 2 % on test 1, a factor 2 on 3-5. A
-    // sign or a factor wrong in either formula moves p* by more than these.
+    // (both waves rarefactions: 1e-12, round-off in the powers), a little high
+    // on test 1 (one shock, weak), and knows nothing of strong shocks: far
+    // too high on tests 3-5, though less than twice. Bounds: 2 % on test 1, a
+    // factor 2 on 3-5. (The book's lesson 10 page quotes each solver's p* and
+    // its error; a failing check prints both values.) A sign or a factor
+    // wrong in either formula moves p* by more than these.
     for (int k = 0; k < 5; ++k) {
         CAPTURE(k + 1);
         const ToroTest& t = toro[k];
@@ -145,8 +147,8 @@ TEST_CASE("(8), (12) Godunov form: the fast path equals the lesson's plain sums,
     // the exact solver's Newton iteration may then stop one step apart,
     // both far below 1e-12 once it has converged). With sph_in_rarefactions
     // the disturbed state has pairs of both kinds: the option must move a,
-    // by 1e-2 of its largest value or more (it moves it by 3.7e-2 to 8.3e-2
-    // here), or this would not test its branch.
+    // by 1e-2 of its largest value or more (the message below prints by how
+    // much), or this would not test its branch.
     double worst = 0.0, least_moved = 1e300, most_moved = 0.0;
     for (const sph::Model& model : every_godunov_model(sph::Boundary::fixed)) {
         CAPTURE(describe(model));
@@ -216,8 +218,8 @@ TEST_CASE("(8) Godunov form: where P and v are the same everywhere, it is lesson
 
 TEST_CASE("Godunov SPH keeps a uniform moving state uniform, on a ring") {
     // Equal particles in equal gas (periodic ends): every pair's P* is P and
-    // v* is v, the forces cancel, and the state after 79 steps is the state
-    // at the start: rho, v and eps to 1e-12 of their values.
+    // v* is v, the forces cancel, and the state after its steps to t = 0.1
+    // is the state at the start: rho, v and eps to 1e-12 of their values.
     sph::Model model = sph::godunov_model();
     model.boundary = sph::Boundary::periodic;
     const sph::GasState gas{0.8, 0.5, 1.7};
@@ -236,7 +238,7 @@ TEST_CASE("the runs the book quotes: the worksheet, first and second order, and 
     // The book's numbers to the figures it prints them (lesson 10's output),
     // and the targets: a contact blip under 2 % on the worksheet, under 10 %
     // of p* on the strong shock (N = 500, as the lesson runs it), where
-    // lesson 06's SPH has 77 %.
+    // lesson 06's SPH leaves a far larger one (the same table of the book).
     const auto exact = sph::exact_solution(sph::worksheet_tube, 1.4);
     const sph::Run second = sph::run_worksheet_tube(sph::godunov_model(), 1000, sph::Layout::equal_mass);
     sph::Model first_order = sph::godunov_model();

@@ -123,11 +123,11 @@ TEST_CASE("a contact in pressure balance on the 4:1 lattice stays level with the
     // contact at rest, P = 1 on both sides, masses 4:1 (N = 400, to t = 0.05,
     // both with lesson 06's h and the viscosity, no conductivity). The
     // density-energy form's first light particle sums a heavy neighbour into
-    // its density, so its P = (gamma - 1) rho eps jumps: measured 0.385 at
-    // t = 0.05; it must stay above 0.1. The summed pressure is level by
+    // its density, so its P = (gamma - 1) rho eps jumps (the message prints
+    // by how much); it must stay above 0.1. The summed pressure is level by
     // construction (on the lattice h = x/P = dx and sum_j dx W_ij = 1):
-    // measured 2.2e-14; allowed 1e-12 (round-off over the run's steps, 45
-    // times what was measured), which a blip of any physical size exceeds.
+    // allowed 1e-12, round-off over the run's steps with room (the message
+    // prints the departure), which a blip of any physical size exceeds.
     sph::Model pe = sph::pressure_energy_model();
     pe.conductivity.alpha_u = 0.0;
     sph::Model de = pe;
@@ -149,16 +149,17 @@ TEST_CASE("energy is conserved over the worksheet's run, and the blip is well un
     // Which kind of check: any correct implementation, with bounds from what
     // the scheme is for. The worksheet's lattice (4:1 masses), N = 1000, to
     // t = 0.2, the lessons' measures (sph/errors.hpp: the blip within 0.03 of
-    // the contact, L1 on [-0.4, 0.4]). Blip: issue 25's target, 5 %
-    // (measured 4.73 %; the default physics' 23.33 %, which it must be under
-    // a quarter of). L1: measured 1.618e-3 (the default physics' 1.296e-3:
-    // the formulation spreads the contact's density a little more); allowed
-    // 1.7e-3, 5 % over: the spike found L1 steps up by 7 % when the first
-    // light particle ends on the other side of the exact contact (alpha_u
-    // 0.22 against 0.20), which this bound catches. Total energy: the pair
-    // terms conserve it, the leap-frog's time error does not quite: measured
-    // 1.35e-5 of the total; allowed 1e-4 (the spike measured at most 5e-5 on
-    // every tube but LeBlanc's: twice that).
+    // the contact, L1 on [-0.4, 0.4]). Blip: issue 25's target, 5 %, and
+    // under a quarter of the default physics' (the next case holds both
+    // blips to the book). L1: a little above the default physics' (the
+    // formulation spreads the contact's density a little more); allowed
+    // 1.7e-3, just above the value the book quotes: the spike found L1 steps
+    // up by more than that margin when the first light particle ends on the
+    // other side of the exact contact (alpha_u 0.22 against 0.20), which this
+    // bound catches. Total energy: the pair terms conserve it, the
+    // leap-frog's time error does not quite (the message prints the drift);
+    // allowed 1e-4, above what the spike found on every tube but LeBlanc's
+    // (figures/hard_cases.md's energy column has the presets' at their N).
     const sph::Model model = sph::pressure_energy_model();
     sph::Particles first = sph::make_particles(sph::lattice(sph::regions(sph::worksheet_tube), 1000,
                                                             sph::Layout::equal_spacing), model);
@@ -180,8 +181,8 @@ TEST_CASE("energy is conserved over the worksheet's run, and the blip is well un
 
 TEST_CASE("the numbers lesson 11 prints and the book quotes") {
     // Which kind of check: a project check (this implementation's numbers,
-    // to the figures printed): blips 23.33 % and 4.73 %, L1 1.296e-3 and
-    // 1.618e-3 (worksheet/11_pressure_energy.md).
+    // to the figures printed): both blips and both L1, as the book's lesson
+    // 11 page (worksheet/11_pressure_energy.md) quotes them.
     const auto exact = sph::exact_solution(sph::worksheet_tube, 1.4);
     const sph::Run before = sph::run_worksheet_tube(sph::scene_default_model(), 1000, sph::Layout::equal_spacing);
     const sph::Run after = sph::run_worksheet_tube(sph::pressure_energy_model(), 1000, sph::Layout::equal_spacing);

@@ -5,7 +5,7 @@
 // the number as the book writes it, the command the book gives for it, and a
 // pattern that finds the number in what the command prints. The printed value
 // must round to the quoted one: it may differ by at most half a unit in the
-// last figure the book quotes (8.70e-4 allows 8.695e-4 to 8.705e-4; a step
+// last figure the book quotes (1.23e-4 allows 1.225e-4 to 1.235e-4; a step
 // count, none). A command runs once for all of its quotes.
 //
 // Left out, for their cost (minutes each): the runs at N = 8000 and above
@@ -73,8 +73,8 @@ std::string spaces_made_one(const std::string& text) {
     return out;
 }
 
-// Half a unit in the last figure of a number as written: "8.70e-4" -> 5e-7,
-// "0.60" -> 0.005, "1553" -> 0.5 (a count must match exactly).
+// Half a unit in the last figure of a number as written: "1.23e-4" -> 5e-7,
+// "0.12" -> 0.005, "1234" -> 0.5 (a count must match exactly).
 double half_unit(const std::string& quoted) {
     const auto e = quoted.find_first_of("eE");
     const std::string mantissa = quoted.substr(0, e);
@@ -241,7 +241,7 @@ TEST_CASE("lesson 10: its tables") {
 TEST_CASE("lesson 10: the strong shock's density spike, from the run's CSV") {
     // The book's command writes the run of lesson 10's table as a CSV; the
     // spike is the densest particle, the plateau the mean over 0.240 <= x <=
-    // 0.245 (between the spike and the shock at 0.2817), the coldest ε the
+    // 0.245 (between the spike and the shock), the coldest ε the
     // least within 0.003 of the exact contact.
     const std::string book = slurp(fs::path(SPH_SOURCE_DIR) / "worksheet" / "10_godunov.md");
     const std::string command = "sph run strong_shock --n 500 --set 'domain=[-0.5, 0.5]' --set 'physics={scheme=\"gsph\", "
@@ -526,7 +526,7 @@ TEST_CASE("lesson 10: near vacuum without and with sph_in_rarefactions, from the
 }
 
 TEST_CASE("the book's speed section quotes the committed report (sph bench --out figures), and the README points to it") {
-    // A project guard (no run: the full report takes about twenty minutes).
+    // A project guard (no run: the full report takes too long for a test).
     // The section's table of rows must be the report's rows, character for
     // character: N = 1000 and the largest N of each of the eleven variants.
     // Its summary table quotes the report's summary: every quoted phrase

@@ -168,11 +168,11 @@ TEST_CASE("sph run --reference: another run drawn on the figure, under the parti
 
 TEST_CASE("sph run --reference of more rows than a figure shows: thinned for drawing, its extremes kept") {
     // 100 000 rows of rho = 1 over Sod's tube, and the same with one row at
-    // rho = 2: drawn from a few thousand rows (it cost the renderer 0.8 GB at
-    // a million), the spike must still be there: a column of the density
-    // panel with orange in over 50 of its pixels (the peak rises about 150
-    // on its axis of 1 to 2), where the flat line and the legend's sample,
-    // 4 pixels wide, give no column more than 20.
+    // rho = 2: drawn from a few thousand rows (a million cost the renderer a
+    // great deal of memory), the spike must still be there: a column of the
+    // density panel with orange in over 50 of its pixels (the peak rises
+    // about 150 on its axis of 1 to 2), where the flat line and the legend's
+    // sample, 4 pixels wide, give no column more than 20.
     for (const bool spike : {false, true}) {
         std::ofstream out(work_dir() / (spike ? "ref_spike.csv" : "ref_flat.csv"));
         out << "x,rho\n";
@@ -373,10 +373,10 @@ TEST_CASE("sph bench writes into the build tree unless told to write figures/") 
 }
 
 TEST_CASE("the estimate of a run's steps, made at load, is within a factor of 2 of the steps it takes, for every preset") {
-    // At N = 200, where the real steps are 0.76 to 1.43 times the estimate
-    // (at each preset's own N, 0.77 to 1.39: steps and estimate change alike
-    // with N). A factor of 2 is what the estimate promises (scenes/README.md):
-    // enough to tell minutes from hours.
+    // At N = 200 (the message prints each preset's ratio of real steps to the
+    // estimate; steps and estimate change alike with N, so the presets' own N
+    // give much the same ratios). A factor of 2 is what the estimate promises
+    // (scenes/README.md): enough to tell minutes from hours.
     int presets = 0;
     for (const auto& [name, description] : sph::list_presets()) {
         CAPTURE(name);

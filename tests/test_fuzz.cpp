@@ -249,7 +249,7 @@ std::vector<std::string> mutate_command(Random& rng, int max_steps) {
     if (chance(rng, 0.1)) args.insert(args.end(), {"--t-end", pick(rng, extremes)});
     if (chance(rng, 0.05)) args.insert(args.end(), {"--threads", pick(rng, std::vector<std::string>{"1", "2", "0", "-1", "300", "x"})});
     if (chance(rng, 0.2)) args.insert(args.end(), {"--csv", pick(rng, outputs)});
-    // A figure costs each child a renderer (0.1-0.3 s): fewer of them.
+    // A figure costs each child a renderer, far more than a case's run: fewer of them.
     if (chance(rng, 0.005)) args.insert(args.end(), {"--png", pick(rng, outputs)});
     if (chance(rng, 0.005))
         args.insert(args.end(), {"--out", pick(rng, std::vector<std::string>{"runs", "existing.csv", "folder", "fifo",

@@ -272,7 +272,7 @@ TEST_CASE("messages say what is wrong") {
     check_refused("run nowhere.toml", "nowhere.toml: no such scene file");
     file_with("big.toml", std::string(2 << 20, '#'));
     check_refused("run big.toml", "big.toml: over 1 MiB, too large for a scene file");
-    // Small times with their digits: lesson 03's run at N = 1e5 crosses at t ~ 3e-5.
+    // Small times with their digits: lesson 03's run at N = 1e5 crosses very early.
     const Result r = run_sph("run --n 100000 --set physics.alpha=0 --set physics.beta=0 --quiet");
     CHECK(r.status == 3);
     CHECK(r.err.find("at t = 3.") != std::string::npos);
@@ -291,8 +291,9 @@ TEST_CASE("messages say what is wrong") {
 // --- Issue 27: each repro of the report, as it was tried.
 
 TEST_CASE("issue 27 (1): keys nested past the limit are refused before toml++ reads them, never a crash") {
-    // 'a.' * 50000: toml++ recursed once a part until the stack ran out
-    // (SIGSEGV at 40 000, refused by toml++ itself at 30 000).
+    // 'a.' * 50000: toml++ recursed once a part until the stack ran out (of
+    // the counts the report tried, below, toml++ refused the smallest itself
+    // and crashed on the others).
     for (const int parts : {9, 30000, 40000, 50000}) {
         CAPTURE(parts);
         std::string key;
@@ -330,7 +331,7 @@ TEST_CASE("issue 27 (1): keys nested past the limit are refused before toml++ re
 }
 
 TEST_CASE("issue 27 (2): a state that carries no sound is refused at load, and no run ends 0 with a number that is not one") {
-    // The report's repro, and "auto", which NaN wave speeds shrank to [-0.0013, 0.00011].
+    // The report's repro, and "auto", which NaN wave speeds shrank to a sliver.
     check_refused("run worksheet --set 'right={rho=0.25, eps=0}' --t-end 0.01 --csv e.csv --png e.png",
                   "right.eps: must be in [1e-12, 1e+12], got 0: a gas with no pressure carries no sound");
     check_refused("run sod --set 'right={rho=0.125, P=0}' --set 'domain=\"auto\"'", "right.P: must be in [1e-12, 1e+12], got 0");
@@ -373,8 +374,9 @@ TEST_CASE("issue 27 (2): a state that carries no sound is refused at load, and n
 
 TEST_CASE("issue 27 (3): only regular files are read, and no more of them than the limits") {
     file_with("good.csv", "x,rho\n0,1\n1,1\n");
-    // A device (it grew to 4.2 GB), a FIFO (it blocked for ever: a regression
-    // would hang here, so timeout ends it), /proc's files of size 0.
+    // A device (read without end, its memory grew and grew), a FIFO (it
+    // blocked for ever: a regression would hang here, so timeout ends it),
+    // /proc's files of size 0.
     check_refused("compare /dev/zero good.csv", "compare /dev/zero: zero: is a device, not a regular file, so not a CSV file", false);
     fs::remove(work_dir() / "pipe.csv");
     REQUIRE(::mkfifo((work_dir() / "pipe.csv").c_str(), 0600) == 0);
@@ -441,8 +443,9 @@ TEST_CASE("issue 27 (3): the files a run writes and its length are known at load
     const Result yes = run_sph("run '" + files + "' --out many --yes --quiet --n 64 --set physics.max_steps=2");
     CHECK(yes.status == 3);
     CHECK(yes.err.find("step limit") != std::string::npos);
-    // Days of run (6.6 on the reporter's machine), and bytes (13 CSVs of 1e6
-    // rows and --csv's, at 176 bytes a row, and 16 figures: 2.31 GiB).
+    // Days of run (at the estimate's cost per particle-step), and bytes (13
+    // CSVs of 1e6 rows and --csv's, at 176 bytes a row, and 16 figures:
+    // 2.31 GiB).
     check_refused("run --n 1000000 --t-end 1e4",
                   "the run would take about 1e+07 steps of 1000000 particles (1e+13 particle-steps), about 23.1 days");
     check_refused("run --n 1000000 --set 'outputs=[0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07, 0.08, 0.09, 0.1, 0.11, 0.12]'",

@@ -125,8 +125,9 @@ TEST_CASE("eps at the centre of a near vacuum, and the gap of a paired lattice")
 }
 
 TEST_CASE("sph report --n 100: every preset with the four schemes, the default and Godunov SPH completing every one") {
-    // At n = 100 (the committed report, at each preset's own N, takes 12 s
-    // here and ten times that in the sanitizer build).
+    // At n = 100 (the committed report, at each preset's own N, takes far
+    // longer, the more so in the sanitizer build; figures/hard_cases.md has
+    // each run's wall time).
     const auto dir = std::filesystem::temp_directory_path() / "sph_test_report";
     std::filesystem::remove_all(dir);
     const std::string command = std::string(SPH_COMMAND) + " report --n 100 --out " + dir.string() + " > /dev/null";

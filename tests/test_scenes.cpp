@@ -83,10 +83,12 @@ TEST_SUITE("scenes") {
 // Each preset at n = 200 with the physics it loads with (every preset but
 // the two worksheet ones has no [physics] table: sph::scene_default_model).
 // The measures are those of the hard-case report (scene/measures.hpp).
-// Bounds: the value measured at n = 200 (beside each case) plus 25 % of it:
-// round-off and compilers move these by far less, a change of method by far
-// more (the shipped adaptive h = 2 m/rho gave a Sod blip of 13 %, the strong
-// shock's 190 %).
+// Bounds: the value measured at n = 200 when the bound was set, plus 25 % of
+// it (a failing check prints the run's measures; figures/hard_cases.md has
+// them at each preset's own N): round-off and compilers move these by far
+// less, a change of method by far more (the shipped adaptive h = 2 m/rho
+// gave Sod and the strong shock blips far past their bounds here;
+// scenes/README.md, "The default physics", quotes them).
 struct Bounds {
     double L1;                  // L1 over the middle 80 %, over the mean exact density
     double blip = NAN;          // the contact blip, where there is a contact
@@ -110,62 +112,63 @@ void check_bounds(const Outcome& o, const Bounds& b) {
     if (std::isfinite(b.blip)) CHECK(m.blip < b.blip);
     if (std::isfinite(b.shock)) CHECK(std::abs(m.shock_error) < b.shock);
     if (std::isfinite(b.eps_centre)) CHECK(std::abs(m.eps_overshoot) < b.eps_centre);
-    // No particles paired up: the smallest gap over the spacing, 0.99 or more
-    // in every case here. A paired lattice (the hot side of a strong shock
-    // at h = 2 m/rho) gives 0.3; the worksheet's own scheme pairs too (0.17:
-    // fixed h = 2 dx in gas compressed to 2 dx / 1.7), so it is not checked.
+    // No particles paired up: the smallest gap over the spacing, near 1 in
+    // every case here (the report's "smallest gap"). A paired lattice (the
+    // hot side of a strong shock at h = 2 m/rho) gives far less (scenes/
+    // README.md quotes it); the worksheet's own scheme pairs too (fixed
+    // h = 2 dx in the gas the shock compresses), so it is not checked.
     if (b.gap_checked) CHECK(m.min_gap > 0.5);
 }
 
-// Measured at n = 200: L1, blip, shock, eps at the centre.
-TEST_CASE("worksheet") {   // 1.795e-2, 14.9 %, +0.80 %; its own scheme
+// Each case's bounds, as in Bounds: L1, blip, shock, eps at the centre.
+TEST_CASE("worksheet") {   // its own scheme
     const auto o = run_preset("worksheet");
     check_contract(o);
     check_bounds(o, {.L1 = 0.0224, .blip = 0.186, .shock = 0.0100, .gap_checked = false});
 }
-TEST_CASE("sod") {   // 8.77e-3, 3.57 %, +0.44 %
+TEST_CASE("sod") {
     const auto o = run_preset("sod");
     check_contract(o);
     check_bounds(o, {.L1 = 0.0110, .blip = 0.0446, .shock = 0.0055});
 }
-TEST_CASE("strong_shock") {   // 9.66e-2, 13.1 %, +0.20 %
+TEST_CASE("strong_shock") {
     const auto o = run_preset("strong_shock");
     check_contract(o);
     check_bounds(o, {.L1 = 0.121, .blip = 0.164, .shock = 0.00246});
 }
-TEST_CASE("near_vacuum") {   // 3.99e-3; eps at the centre +2.35 %
+TEST_CASE("near_vacuum") {
     const auto o = run_preset("near_vacuum");
     check_contract(o);
     check_bounds(o, {.L1 = 0.0050, .eps_centre = 0.0294});
 }
-TEST_CASE("colliding_shocks") {   // 2.91e-2, 3.78 %, +1.08 %
+TEST_CASE("colliding_shocks") {
     const auto o = run_preset("colliding_shocks");
     check_contract(o);
     check_bounds(o, {.L1 = 0.0364, .blip = 0.0472, .shock = 0.0135});
 }
-TEST_CASE("worksheet_accurate") {   // 6.62e-3, 1.20 %, +0.55 %
+TEST_CASE("worksheet_accurate") {
     const auto o = run_preset("worksheet_accurate");
     check_contract(o);
     check_bounds(o, {.L1 = 0.0083, .blip = 0.0150, .shock = 0.0069});
 }
-TEST_CASE("colliding_flows") {   // 2.52e-2, shocks +1.27 %, wall heating +33 %
+TEST_CASE("colliding_flows") {   // the shocks, and the wall heating as eps at the centre
     const auto o = run_preset("colliding_flows");
     check_contract(o);
     check_bounds(o, {.L1 = 0.0315, .shock = 0.0159, .eps_centre = 0.412});
 }
-TEST_CASE("leblanc") {   // 6.17e-2, shock -14.6 % (it lags: at its own n = 500, -4.2 %)
+TEST_CASE("leblanc") {   // the shock lags, less at the preset's own n (figures/hard_cases.md)
     const auto o = run_preset("leblanc");
     check_contract(o);
     check_bounds(o, {.L1 = 0.0771, .shock = 0.183});
 }
-TEST_CASE("worksheet_godunov") {   // 6.74e-3, 1.20 %, +0.64 %
+TEST_CASE("worksheet_godunov") {
     const auto o = run_preset("worksheet_godunov");
     check_contract(o);
     check_bounds(o, {.L1 = 0.00842, .blip = 0.0149, .shock = 0.0080});
 }
-// Godunov SPH with its defaults on the hardest tube (the default SPH above:
-// 6.17e-2, shock -14.6 %).
-TEST_CASE("leblanc with physics.scheme = \"gsph\" and nothing else") {   // 2.65e-2, shock -4.65 %
+// Godunov SPH with its defaults on the hardest tube (against the default
+// SPH's case above).
+TEST_CASE("leblanc with physics.scheme = \"gsph\" and nothing else") {
     const auto o = run_preset("leblanc", {"physics={}", "physics.scheme=\"gsph\""});
     check_contract(o);
     check_bounds(o, {.L1 = 0.0332, .shock = 0.0582});
@@ -182,11 +185,11 @@ sph::Measures near_vacuum_gsph(bool sph_in_rarefactions) {
     check_contract(o);
     return measures_of(o);
 }
-// Measured at n = 200 (the suite's N, where it already shows): eps at the
-// centre +218.7 % without the option and +4.44 % with it; L1 7.38e-3 and
-// 6.83e-3. Bounds as the presets' above, the measured value and 25 % of it:
-// with the option |eps - eps*| / eps* under 5.55 % and L1 under 8.54e-3;
-// without it eps above the exact value by more than 164 %, so that the run
+// At n = 200 (the suite's N, where it already shows; the message prints both
+// runs' measures). Bounds as the presets' above, the value measured when they
+// were set and 25 % of it: with the option |eps - eps*| / eps* under 5.55 %
+// and L1 under 8.54e-3; without it eps above the exact value by more than
+// 164 % (the value measured less 25 % of it), so that the run
 // still shows what the option is for (were the scheme to stop heating here
 // by itself, this case would have to say why).
 TEST_CASE("near_vacuum with physics.scheme = \"gsph\": sph_in_rarefactions keeps the centre's eps near the exact value") {
@@ -198,7 +201,7 @@ TEST_CASE("near_vacuum with physics.scheme = \"gsph\": sph_in_rarefactions keeps
     CHECK(on.L1_window < 8.54e-3);
     CHECK(off.eps_overshoot > 1.64);
 }
-TEST_CASE("stationary_contact") {   // 1.41e-2, 7.78 %
+TEST_CASE("stationary_contact") {
     const auto o = run_preset("stationary_contact");
     check_contract(o);
     check_bounds(o, {.L1 = 0.0177, .blip = 0.0973});
@@ -207,9 +210,9 @@ TEST_CASE("stationary_contact") {   // 1.41e-2, 7.78 %
 // Lesson 11's pressure-energy SPH (sph::pressure_energy_model(), the report's
 // `pe` column) on the rows of issue 25, at n = 200: each preset with an empty
 // [physics] table and the keys in which that model differs from the default.
-// Bounds as the presets' above: the value measured (beside each) plus 25 %.
-// The stationary contact stays level by construction: its blip, 2.8e-11, is
-// the h solve's tolerance at work (h P = x to 1e-9); allowed 1e-9.
+// Bounds as the presets' above: the value measured when they were set plus
+// 25 %. The stationary contact stays level by construction: its blip is the
+// h solve's tolerance at work (h P = x to 1e-9), below it; allowed 1e-9.
 Outcome run_pressure_energy(const std::string& name) {
     std::vector<std::string> set = {"physics={}"};
     const sph::Model base = sph::scene_default_model(), pe = sph::pressure_energy_model();
@@ -218,27 +221,27 @@ Outcome run_pressure_energy(const std::string& name) {
     REQUIRE(set.size() == 4);   // formulation, conductivity and its form
     return run_preset(name, set);
 }
-TEST_CASE("worksheet, pressure-energy") {   // 1.128e-2, 10.9 %, +0.52 %
+TEST_CASE("worksheet, pressure-energy") {
     const auto o = run_pressure_energy("worksheet");
     check_contract(o);
     check_bounds(o, {.L1 = 0.0141, .blip = 0.137, .shock = 0.0065});
 }
-TEST_CASE("sod, pressure-energy") {   // 8.47e-3, 2.12 %, +0.67 %
+TEST_CASE("sod, pressure-energy") {
     const auto o = run_pressure_energy("sod");
     check_contract(o);
     check_bounds(o, {.L1 = 0.0106, .blip = 0.0265, .shock = 0.0084});
 }
-TEST_CASE("strong_shock, pressure-energy") {   // 0.1151, 8.47 %, +0.81 %
+TEST_CASE("strong_shock, pressure-energy") {
     const auto o = run_pressure_energy("strong_shock");
     check_contract(o);
     check_bounds(o, {.L1 = 0.144, .blip = 0.106, .shock = 0.0102});
 }
-TEST_CASE("stationary_contact, pressure-energy") {   // 2.50e-3, 2.8e-11
+TEST_CASE("stationary_contact, pressure-energy") {
     const auto o = run_pressure_energy("stationary_contact");
     check_contract(o);
     check_bounds(o, {.L1 = 0.00312, .blip = 1e-9});
 }
-TEST_CASE("leblanc, pressure-energy") {   // 4.75e-2, shock -8.77 %, eps behind it +10.7 %
+TEST_CASE("leblanc, pressure-energy") {   // and the eps behind the shock
     const auto o = run_pressure_energy("leblanc");
     check_contract(o);
     check_bounds(o, {.L1 = 0.0594, .shock = 0.110});
@@ -399,8 +402,9 @@ TEST_CASE("worksheet_accurate and worksheet_godunov are the models lesson 10 com
 
 TEST_CASE("the worksheet preset is lesson 05's model and run") {
     // The scene file says field by field what lesson 05's C++ says, and gives
-    // the same particles, steps and error: 475 steps and the L1 error the
-    // book quotes to four figures, 6.768e-3 (half a unit of the last: 5e-7).
+    // the same particles, steps and error: the steps and the L1 error that
+    // the book's lesson 10 table quotes for lesson 05, the L1 to its four
+    // figures (half a unit of the last: 5e-7).
     sph::Scene sc = sph::load_scene("worksheet");
     sph::Model lesson05 = sph::worksheet_model();
     lesson05.dt_min = sc.model.dt_min;   // the scenes' guard against a stalled run, which lesson 05 does without

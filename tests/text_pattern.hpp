@@ -2,8 +2,8 @@
 // the book says: POSIX extended regular expressions as glibc's regcomp and
 // regexec take them (man 7 regex), with "." and a bracket expression never
 // matching a line's end (REG_NEWLINE), so that a pattern stays on one line.
-// Not std::regex: every file that used it spent about 4 s compiling its
-// templates (10 s under the sanitizers), and three suites did; this is
+// Not std::regex: every file that used it spent a long time compiling its
+// templates (longer under the sanitizers), and three suites did; this is
 // compiled once, in test_support.
 #pragma once
 
