@@ -26,8 +26,8 @@ option(SPH_NATIVE "Compile for this machine's CPU (-march=native)" ON)
 if(SPH_NATIVE)
   add_compile_options(-march=native)
 endif()
-# GNU gold (part of binutils) links the build's many programs in about half
-# the CPU time of ld.bfd, to the same programs.
+# GNU gold (part of binutils) links the build's many programs in less CPU
+# time than ld.bfd, to the same programs.
 option(SPH_GOLD "Link with GNU gold where the toolchain has it" ON)
 if(SPH_GOLD)
   include(CheckLinkerFlag)
@@ -113,7 +113,7 @@ set(SPH_BENCH_DIR ${CMAKE_BINARY_DIR}/bench)
 # vectorise max(0, 2 - q) (rounding and NaN handling stay IEEE).
 set(SPH_SOLVER_FLAGS -fno-trapping-math)
 # Precompiled headers: Eigen's, which every file linking the solver reads,
-# are about half of a typical file's compile. One per set of flags they
+# are a large part of a typical file's compile. One per set of flags they
 # depend on, reused by every target (sph_precompiled): the solver's own,
 # since GCC 12 crashed on a header compiled without -fno-trapping-math.
 # GCC 12.0-12.2 does not carry a #pragma GCC diagnostic into a precompiled

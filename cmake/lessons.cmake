@@ -169,7 +169,7 @@ endfunction()
 # `cmake --build build --target figures` regenerates every figure in
 # figures/: the lessons', and for each preset scene its final state and its
 # space-time image; for the scenes whose motion the book shows, their
-# animation (not all: each is about a megabyte).
+# animation (not all: an animation is a large file to commit).
 set(SPH_ANIMATED_SCENES blast_waves leblanc)
 add_custom_target(figures)
 foreach(n IN LISTS SPH_LESSONS)

@@ -17,10 +17,11 @@
 
 # What a change reaches. Of a perturbed copy's files, those that include no
 # changed header (directly or not) compile to the main build's object, but
-# for -O1: they are linked from there instead of compiled again (this halves
-# the perturbed copies' compile time). Which files a file includes is read
-# from its #include "..." lines, resolved as the compiler does here (its own
-# folder, src/, the top folder); each file read is a configure dependency.
+# for -O1: they are linked from there instead of compiled again, so that a
+# perturbed copy compiles only what its change reaches. Which files a file
+# includes is read from its #include "..." lines, resolved as the compiler
+# does here (its own folder, src/, the top folder); each file read is a
+# configure dependency.
 #
 # sph_included_files(file out): `file` and every project file it includes,
 # directly or not; "?" where an include was not found (then every change
