@@ -201,7 +201,9 @@ std::map<std::string, std::string> awk_reading(const std::string& dir) {
     for (std::string line; std::getline(in, line);) {
         if (line.rfind("list(APPEND P_", 0) == 0) {
             const auto space = line.find(' ', 12);
-            values[line.substr(14, space - 14)] += ";" + line.substr(space + 1, line.size() - space - 2);
+            std::string& list = values[line.substr(14, space - 14)];
+            list += ';';
+            list.append(line, space + 1, line.size() - space - 2);
             continue;
         }
         REQUIRE_MESSAGE(line.rfind("set(P_", 0) == 0, "awk wrote: " << line);
@@ -226,7 +228,10 @@ std::map<std::string, std::string> awk_reading(const std::string& dir) {
 std::string flat(const toml::node& node) {
     if (const auto* a = node.as_array()) {
         std::string out;
-        for (std::size_t k = 0; k < a->size(); ++k) out += (k ? ";" : "") + flat(*a->get(k));
+        for (std::size_t k = 0; k < a->size(); ++k) {
+            if (k) out += ';';
+            out += flat(*a->get(k));
+        }
         return out;
     }
     if (node.is_boolean()) return *node.value<bool>() ? "true" : "false";
@@ -243,7 +248,8 @@ void toml_reading(const toml::table& t, const std::string& prefix, std::map<std:
             toml_reading(*sub, name + "_", values);
         } else if (const auto* a = node.as_array(); a && a->is_array_of_tables()) {
             for (std::size_t k = 0; k < a->size(); ++k) {
-                values[name] += (k ? ";" : "") + std::to_string(k + 1);
+                if (k) values[name] += ';';
+                values[name] += std::to_string(k + 1);
                 toml_reading(*a->get(k)->as_table(), name + "_" + std::to_string(k + 1) + "_", values);
             }
         } else {
