@@ -198,6 +198,7 @@ set(SPH_SOLVER_SOURCES
   src/sph/ghosts.cpp
   src/sph/integrate.cpp
   src/sph/leapfrog.cpp
+  src/sph/meshless.cpp
   src/sph/neighbours.cpp
   src/sph/particles.cpp
   src/sph/riemann.cpp

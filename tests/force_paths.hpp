@@ -3,12 +3,14 @@
 // is from conserving momentum and energy.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
 
 #include "course/plain_steps.hpp"
 #include "sph/forces.hpp"
+#include "sph/meshless.hpp"
 #include "sph/model.hpp"
 #include "sph/model_names.hpp"
 #include "sph/neighbours.hpp"
@@ -29,6 +31,9 @@ inline std::string describe(const Model& m, Layout layout) {
     if (m.scheme == Scheme::gsph)
         s << ", scheme = gsph, riemann = " << name(m.godunov.solver) << ", order = " << m.godunov.order
           << ", sph_in_rarefactions = " << (m.godunov.sph_in_rarefactions ? "true" : "false");
+    if (m.scheme == Scheme::mfm)
+        s << ", scheme = mfm, faces = " << name(m.meshless.faces) << ", riemann = " << name(m.godunov.solver)
+          << ", order = " << m.godunov.order << ", h_over_dx = " << m.h_over_dx << ", boundary = " << name(m.boundary);
     return s.str();
 }
 
@@ -49,6 +54,50 @@ inline ForcePaths run_both_force_paths(const Particles& p, const Model& model) {
     plain_forces(r.plain, model, pairs, r.plain.v);
     r.da = largest(r.fast.a - r.plain.a) / largest(r.plain.a);
     r.de = largest(r.fast.deps - r.plain.deps) / largest(r.plain.deps);
+    return r;
+}
+
+// Lesson 12: the parts of one meshless step (sph/meshless.hpp) by the
+// solver's loops and by the lesson's functions (plain_meshless_steps()), at
+// the same state: start made ready for the scheme (refresh_meshless), then
+// both paths' geometry (the kernel form's omega and 1/E), slopes, half step
+// and face rates, each from the same inputs; and the largest difference of
+// each, over its largest value (0 where both are zero).
+struct MeshlessPaths {
+    Particles p;                // the state both took
+    MeshlessWork fast, plain;
+    double geometry = 0, slopes = 0, half_step = 0, momentum = 0, energy = 0, volume = 0;
+};
+
+inline double relative_difference(const Array& a, const Array& b) {
+    const double scale = std::max(a.abs().maxCoeff(), b.abs().maxCoeff());
+    return scale > 0.0 ? (a - b).abs().maxCoeff() / scale : 0.0;
+}
+
+inline MeshlessPaths run_both_meshless_paths(const Particles& start, const Model& model, double dt) {
+    MeshlessPaths r;
+    r.p = start;
+    refresh_meshless(r.p, model, r.fast, fast_meshless_steps(), 0.0, true);
+    r.plain = r.fast;
+    const auto parts = [&](const MeshlessSteps& steps, MeshlessWork& w) {
+        if (model.kernel_faces()) steps.kernel_volumes(r.p, model, w.pairs, w.g);
+        steps.slopes(r.p, model, w);
+        steps.half_step(r.p, model, dt, w);
+        steps.face_fluxes(r.p, model, w);
+    };
+    parts(fast_meshless_steps(), r.fast);
+    parts(plain_meshless_steps(), r.plain);
+    const MeshlessWork &f = r.fast, &q = r.plain;
+    if (model.kernel_faces())
+        r.geometry = std::max(relative_difference(f.g.omega, q.g.omega), relative_difference(f.g.E_inv, q.g.E_inv));
+    r.slopes = std::max({relative_difference(f.s.rho, q.s.rho), relative_difference(f.s.v, q.s.v),
+                         relative_difference(f.s.P, q.s.P)});
+    r.half_step = std::max({relative_difference(f.q.rho, q.q.rho), relative_difference(f.q.v, q.q.v),
+                            relative_difference(f.q.P, q.q.P)});
+    const Index a = r.p.first, n = r.p.real_count();   // the rates of the real particles
+    r.momentum = relative_difference(f.f.dmom.segment(a, n), q.f.dmom.segment(a, n));
+    r.energy = relative_difference(f.f.dE.segment(a, n), q.f.dE.segment(a, n));
+    if (!model.kernel_faces()) r.volume = relative_difference(f.f.dV.segment(a, n), q.f.dV.segment(a, n));
     return r;
 }
 

@@ -414,7 +414,11 @@ bool named(sph::EnergyUpdate e) {
     return false;
 }
 bool named(sph::Scheme e) {
-    switch (e) { case sph::Scheme::sph: case sph::Scheme::gsph: return true; }
+    switch (e) { case sph::Scheme::sph: case sph::Scheme::gsph: case sph::Scheme::mfm: return true; }
+    return false;
+}
+bool named(sph::Faces e) {
+    switch (e) { case sph::Faces::nearest: case sph::Faces::kernel: return true; }
     return false;
 }
 bool named(sph::Formulation e) {
@@ -451,18 +455,20 @@ std::set<std::string> every_value() {
 template <class F>
 void for_each_field(const sph::Model& m, F f) {
     const auto& [h_over_dx, boundary, gamma, viscosity, time_step, cfl, energy_update, energy, smoothing, conductivity,
-                 viscosity_switch, kernel, scheme, godunov, formulation, max_steps, dt_min, threads] = m;
+                 viscosity_switch, kernel, scheme, godunov, formulation, meshless, max_steps, dt_min, threads] = m;
     const auto& [alpha, beta, eta2_over_h2] = viscosity;
     const auto& [alpha_u, form] = conductivity;
     const auto& [on, alpha_min, sigma] = viscosity_switch;
     const auto& [solver, order, sph_in_rarefactions] = godunov;
+    const auto& [faces] = meshless;
     SPH_FIELD_("", h_over_dx), SPH_FIELD_("", boundary), SPH_FIELD_("", gamma), SPH_FIELD_("viscosity.", alpha),
         SPH_FIELD_("viscosity.", beta), SPH_FIELD_("viscosity.", eta2_over_h2), SPH_FIELD_("", time_step),
         SPH_FIELD_("", cfl), SPH_FIELD_("", energy_update), SPH_FIELD_("", energy), SPH_FIELD_("", smoothing),
         SPH_FIELD_("conductivity.", alpha_u), SPH_FIELD_("conductivity.", form), SPH_FIELD_("viscosity_switch.", on),
         SPH_FIELD_("viscosity_switch.", alpha_min), SPH_FIELD_("viscosity_switch.", sigma), SPH_FIELD_("", kernel),
         SPH_FIELD_("", scheme), SPH_FIELD_("godunov.", solver), SPH_FIELD_("godunov.", order),
-        SPH_FIELD_("godunov.", sph_in_rarefactions), SPH_FIELD_("", formulation), SPH_FIELD_("", max_steps), SPH_FIELD_("", dt_min),
+        SPH_FIELD_("godunov.", sph_in_rarefactions), SPH_FIELD_("", formulation), SPH_FIELD_("meshless.", faces),
+        SPH_FIELD_("", max_steps), SPH_FIELD_("", dt_min),
         SPH_FIELD_("", threads);
 }
 #undef SPH_FIELD_
@@ -504,6 +510,7 @@ std::vector<Option> every_option() {
     using namespace sph;
     const auto switch_on = [](Model& m) { m.viscosity_switch.on = true; };
     const auto gsph = [](Model& m) { m.scheme = Scheme::gsph; };
+    const auto mfm = [](Model& m) { m.scheme = Scheme::mfm; };
     return {
         {"h = 1.5 dx", [](Model& m) { m.h_over_dx = 1.5; }},
         {"no boundary particles", [](Model& m) { m.boundary = Boundary::none; }},
@@ -533,6 +540,8 @@ std::vector<Option> every_option() {
         {"Godunov SPH, first order", [](Model& m) { m.godunov.order = 1; }, gsph},
         {"Godunov SPH, lesson 06's pair in two rarefactions",
          [](Model& m) { m.godunov.sph_in_rarefactions = true; }, gsph},
+        {"meshless finite mass (lesson 12)", mfm},
+        {"meshless finite mass, kernel faces", [](Model& m) { m.meshless.faces = Faces::kernel; }, mfm},
         {"pressure-energy (lesson 11)", [](Model& m) { m.formulation = Formulation::pressure_energy; }},
         {"pressure-energy with h from the pressure", [](Model& m) { m.formulation = Formulation::pressure_energy; },
          [](Model& m) { m.smoothing = Smoothing::grad_h; m.energy = EnergyEquation::pdv; }},
@@ -570,6 +579,24 @@ TEST_CASE("every field of Model, switched on one at a time from the worksheet's 
         REQUIRE(changed.size() == 1);
         for (const auto& [name, value] : after) seen[name].insert(value);
         CAPTURE(model.worksheet_forces_suffice());   // which loop the fast path ran
+        if (model.meshless_finite_mass()) {
+            // Lesson 12's scheme has its own step (sph/meshless.hpp): its
+            // parts at one state, and the same short run both ways, held as
+            // tests/test_12_meshless.cpp holds them (1e-12 of each quantity's
+            // largest value: the same terms summed in another order, and
+            // HLLC's, which both take, differ in the last bits only).
+            const sph::Particles start = sph::make_particles(sph::worksheet_tube, 300, model);
+            const auto parts = sph::test::run_both_meshless_paths(start, model, 1e-4);
+            for (const double d : {parts.geometry, parts.slopes, parts.half_step, parts.momentum, parts.energy, parts.volume})
+                REQUIRE(d <= 1e-12);
+            const sph::Run fast = sph::run_meshless(start, model, {0.01}, {}, {}, sph::fast_meshless_steps());
+            const sph::Run plain = sph::run_meshless(start, model, {0.01}, {}, {}, sph::plain_meshless_steps());
+            REQUIRE_FALSE(fast.stopped);
+            REQUIRE(fast.steps == plain.steps);
+            for (const auto field : {&sph::Particles::x, &sph::Particles::v, &sph::Particles::eps, &sph::Particles::rho})
+                REQUIRE(largest(fast.p.*field - plain.p.*field) <= 1e-12 * largest(plain.p.*field));
+            continue;
+        }
 
         const double force_tolerance = model.godunov_sph() ? 1e-12 : 1e-13;
         const auto paths = sph::test::run_both_force_paths(disturbed(model, sph::Layout::equal_spacing), model);

@@ -17,6 +17,7 @@
 #include "sph/errors.hpp"
 #include "sph/integrate.hpp"
 #include "sph/leapfrog.hpp"
+#include "sph/model_names.hpp"
 #include "sph/models.hpp"
 #include "sph/parallel.hpp"
 #include "scene/measures.hpp"
@@ -465,6 +466,8 @@ TEST_CASE("every named model, printed as TOML by model_toml, loads back as itsel
         {"accurate", sph::accurate_model()},           {"godunov", sph::godunov_model()},
         {"scene_default", sph::scene_default_model()}, {"godunov_default", sph::godunov_default_model(sph::scene_default_model())},
         {"pressure_energy", sph::pressure_energy_model()},
+        {"meshless", sph::meshless_model()},
+        {"meshless_default", sph::meshless_default_model(sph::scene_default_model())},
     };
     for (const auto& [label, model] : named) {
         CAPTURE(label);
@@ -479,8 +482,7 @@ TEST_CASE("every named model, printed as TOML by model_toml, loads back as itsel
         // mostly hold), and none of the other scheme's.
         for (const auto& k : sph::physics_keys()) {
             CAPTURE(k.key);
-            const bool of_scheme = k.scheme == sph::KeyScheme::both ||
-                                   (k.scheme == sph::KeyScheme::gsph) == (model.scheme == sph::Scheme::gsph);
+            const bool of_scheme = k.scheme.of(model.scheme);
             CHECK((lines.find("\n" + k.key + " = " + sph::toml_value(k, model) + "\n") != std::string::npos) == of_scheme);
         }
     }
@@ -491,9 +493,11 @@ TEST_CASE("each [physics] key sets its own field and no other key's") {
     // every name, a flipped boolean, another number in its range), the
     // loaded model has that value under that key and every other key's value
     // unchanged: two keys wired to one field, or a key to no field, fail.
-    const sph::Model base = sph::scene_default_model(), gsph_base = sph::godunov_default_model(base);
+    // A key that the default scheme refuses is set with the first scheme
+    // that takes it (gsph, then mfm), on top of that scheme's defaults.
     for (const auto& k : sph::physics_keys()) {
-        const sph::Model& start = k.scheme == sph::KeyScheme::gsph ? gsph_base : base;
+        const sph::Scheme scheme = k.scheme.sph ? sph::Scheme::sph : k.scheme.gsph ? sph::Scheme::gsph : sph::Scheme::mfm;
+        const sph::Model start = sph::scheme_default_model(scheme);
         std::vector<std::string> values;
         switch (k.type) {
             case sph::PhysicsKey::Type::choice:
@@ -522,7 +526,7 @@ TEST_CASE("each [physics] key sets its own field and no other key's") {
             CAPTURE(k.key);
             CAPTURE(value);
             std::vector<std::string> set = {"physics." + k.key + "=" + value};
-            if (k.scheme == sph::KeyScheme::gsph) set.insert(set.begin(), "physics.scheme=\"gsph\"");
+            if (scheme != sph::Scheme::sph) set.insert(set.begin(), std::string("physics.scheme=\"") + sph::name(scheme) + "\"");
             if (k.key == "alpha_min") set.push_back("physics.alpha=3.0");   // at most alpha with the switch on
             if (k.key == "alpha") set.push_back("physics.alpha_min=0.0");
             sph::Model m;
@@ -534,7 +538,8 @@ TEST_CASE("each [physics] key sets its own field and no other key's") {
             }
             CHECK(sph::toml_value(k, m) == value);
             sph::Model expected = start;
-            if (k.key == "scheme") expected = sph::godunov_default_model(base);   // its own defaults
+            if (k.key == "scheme") expected = sph::scheme_default_model(m.scheme);   // its own defaults
+            if (k.key == "faces" && m.kernel_faces()) expected.cfl = sph::kernel_faces_cfl;   // the kernel faces' step
             for (const auto& other : sph::physics_keys()) {
                 if (other.key == k.key || (k.key == "alpha_min" && other.key == "alpha")) continue;
                 if (k.key == "alpha" && other.key == "alpha_min") continue;

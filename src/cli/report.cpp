@@ -2,8 +2,10 @@
 // gets when its [physics] table is empty (sph::scene_default_model), once
 // with the worksheet's scheme (the worksheet preset's [physics]: fixed
 // h = 2 dx, eq. (4)'s step, eq. (12)'s energy, no conductivity) and once with
-// lesson 10's Godunov SPH and its defaults (physics = {scheme = "gsph"}), and once
-// with lesson 11's pressure-energy SPH (sph::pressure_energy_model()). Each run's
+// lesson 10's Godunov SPH and its defaults (physics = {scheme = "gsph"}), once
+// with lesson 11's pressure-energy SPH (sph::pressure_energy_model()), and once
+// with lesson 12's meshless finite mass and its defaults (physics = {scheme =
+// "mfm"}). Each run's
 // measures (scene/measures.hpp) go into a table, with ndspmhd's where we
 // measured them, and the final densities into one figure.
 #include "report.hpp"
@@ -25,6 +27,7 @@
 #include "scene/scene.hpp"
 #include "scene/scene_run.hpp"
 #include "sph/conserved.hpp"
+#include "sph/model_names.hpp"
 #include "sph/models.hpp"
 
 namespace sph_cli {
@@ -61,7 +64,9 @@ const char* const default_scheme = "default";
 const char* const worksheet_scheme = "worksheet";
 const char* const godunov_scheme = "gsph";
 const char* const pressure_energy_scheme = "pe";
-const std::vector<const char*> schemes = {default_scheme, worksheet_scheme, godunov_scheme, pressure_energy_scheme};
+const char* const meshless_scheme = "mfm";
+const std::vector<const char*> schemes = {default_scheme, worksheet_scheme, godunov_scheme, pressure_energy_scheme,
+                                          meshless_scheme};
 
 // Lesson 11's physics as --set lines on top of the default: each [physics]
 // key whose value in sph::pressure_energy_model() is not the default's.
@@ -80,24 +85,28 @@ bool sets_one_of(const std::string& set, const std::vector<std::string>& physics
 }
 
 // The default physics' scene: the preset with an empty [physics] table,
-// then the sets; or the same with physics.scheme = "gsph" (lesson 10), or
-// with lesson 11's pressure-energy keys (before the sets, which may change
-// them). A key of one scheme only (physics.alpha, physics.riemann, ...) goes
-// to that scheme's rows; the rest (physics.cfl, a state, ...) to both.
+// then the sets; or the same with physics.scheme = "gsph" (lesson 10) or
+// "mfm" (lesson 12), or with lesson 11's pressure-energy keys (before the
+// sets, which may change them). A key that belongs to some schemes only
+// (physics.alpha, physics.riemann, ...) goes to their rows; the rest
+// (physics.cfl, a state, ...) to every row.
 sph::Scene default_scene(const std::string& preset, const std::vector<std::string>& sets, std::optional<int> n,
-                         bool godunov = false, bool pressure_energy = false) {
+                         const char* scheme = default_scheme) {
     std::vector<std::string> set = {"physics={}"};
-    if (godunov) set.push_back("physics.scheme=\"gsph\"");
-    if (pressure_energy)
-        for (const auto& s : pressure_energy_sets()) set.push_back(s);
-    for (const auto& s : sets)
-        if (!sets_one_of(s, sph::physics_key_names(godunov ? sph::KeyScheme::sph : sph::KeyScheme::gsph))) set.push_back(s);
+    sph::Scheme s = sph::Scheme::sph;
+    if (scheme == godunov_scheme) s = sph::Scheme::gsph;
+    if (scheme == meshless_scheme) s = sph::Scheme::mfm;
+    if (s != sph::Scheme::sph) set.push_back(std::string("physics.scheme=\"") + sph::name(s) + "\"");
+    if (scheme == pressure_energy_scheme)
+        for (const auto& p : pressure_energy_sets()) set.push_back(p);
+    for (const auto& p : sets)
+        if (!sets_one_of(p, sph::physics_key_names_refused_by(s))) set.push_back(p);
     return sph::load_scene(preset, {.n = n, .set = set});
 }
 
 Row run_row(const std::string& preset, const char* scheme, const sph::Model& worksheet_model,
             const std::vector<std::string>& sets, std::optional<int> n) {
-    sph::Scene sc = default_scene(preset, sets, n, scheme == godunov_scheme, scheme == pressure_energy_scheme);
+    sph::Scene sc = default_scene(preset, sets, n, scheme == worksheet_scheme ? default_scheme : scheme);
     if (scheme == worksheet_scheme) {
         sph::Model m = worksheet_model;
         m.gamma = sc.model.gamma;
@@ -137,11 +146,8 @@ std::string percent(double v) { return std::isfinite(v) ? sph::printf_string("%+
 int report(const std::filesystem::path& out_dir, const std::vector<std::string>& sets, std::optional<int> n) {
     const sph::Model worksheet_model = sph::load_scene("worksheet", {}).model;
     // Every scene loads (a bad --set is refused here) before anything is created.
-    for (const auto& [preset, description] : sph::list_presets()) {
-        default_scene(preset, sets, n);
-        default_scene(preset, sets, n, true);
-        default_scene(preset, sets, n, false, true);
-    }
+    for (const auto& [preset, description] : sph::list_presets())
+        for (const char* scheme : schemes) default_scene(preset, sets, n, scheme == worksheet_scheme ? default_scheme : scheme);
     std::filesystem::create_directories(out_dir);
     std::vector<Row> rows;
     std::printf("%-20s %-9s %6s %7s %8s %10s %10s %8s %8s %8s %8s %10s %6s  %s\n", "preset", "scheme", "N", "steps",
@@ -212,8 +218,9 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
             << " s of runs on the machine that made it). Each preset at its own N, with the physics of a scene\n"
                "whose [physics] table is empty (`default`), with the worksheet's scheme (`worksheet`: fixed\n"
                "h = 2 dx, eq. (4)'s step, eq. (12)'s energy), with Godunov SPH (`gsph`: physics = {scheme =\n"
-               "\"gsph\"}, lesson 10) and with pressure-energy SPH (`pe`: lesson 11's, the default with\n"
-               "formulation = \"pressure_energy\" and the pressure-levelling conductivity at 0.2).\n"
+               "\"gsph\"}, lesson 10), with pressure-energy SPH (`pe`: lesson 11's, the default with\n"
+               "formulation = \"pressure_energy\" and the pressure-levelling conductivity at 0.2) and with\n"
+               "meshless finite mass (`mfm`: physics = {scheme = \"mfm\"}, lesson 12).\n"
                "L1: mean |rho - rho_exact| over the mean exact\n"
                "density. Shock position: the worst shock's error as a share of the distance it ran. Blip: the\n"
                "worst |P/p* - 1| within 6 spacings of the contact, where there is one; eps at centre: the\n"
@@ -225,34 +232,40 @@ int report(const std::filesystem::path& out_dir, const std::vector<std::string>&
                "end time); it is quoted, not rerun.\n";
     });
 
-    // The figure: each preset's final density, the four schemes and the exact
+    // The figure: each preset's final density, the five schemes and the exact
     // solution; a log axis where the density spans more than 100 times.
     const int panel_rows = int(rows.size() / schemes.size() + 1) / 2;
     plot::Figure fig(1800, 100 + 440 * panel_rows, 2);
-    fig.title = "The hard cases: final density, default physics, the worksheet's scheme, Godunov SPH, pressure-energy SPH";
+    fig.title = "The hard cases: final density, default physics, the worksheet's scheme, Godunov SPH, pressure-energy SPH, "
+                "meshless finite mass";
     fig.metadata = {{"Report", "sph report"}};
-    for (std::size_t k = 0; k + 3 < rows.size(); k += 4) {
+    for (std::size_t k = 0; k + schemes.size() - 1 < rows.size(); k += schemes.size()) {
         const Row& dflt = rows[k];
         const Row& ws = rows[k + 1];
         const Row& gsph = rows[k + 2];
         const Row& pe = rows[k + 3];
+        const Row& mfm = rows[k + 4];
         const sph::Scene sc = default_scene(dflt.preset, sets, n);
         // A scheme that broke down is named in the title (the table says when),
         // not drawn: its last good state belongs to another time.
         std::string title = dflt.preset + " at t = " + sph::printf_string("%.4g", sc.t_end);
         const auto name_of = [&](const Row* r) {
-            return r == &dflt ? "default physics" : r == &ws ? "worksheet's scheme" : r == &gsph ? "Godunov SPH"
-                                                                                                  : "pressure-energy SPH";
+            return r == &dflt  ? "default physics"
+                   : r == &ws  ? "worksheet's scheme"
+                   : r == &gsph ? "Godunov SPH"
+                   : r == &pe  ? "pressure-energy SPH"
+                               : "meshless finite mass";
         };
-        for (const Row* r : {&dflt, &ws, &gsph, &pe})
+        for (const Row* r : {&dflt, &ws, &gsph, &pe, &mfm})
             if (r->stopped) title += std::string(" (") + name_of(r) + " broke down)";
         auto& panel = fig.add_panel(title, "x", "ρ");
-        for (const Row* r : {&ws, &dflt, &gsph, &pe}) {
+        for (const Row* r : {&ws, &dflt, &gsph, &pe, &mfm}) {
             if (r->stopped) continue;
-            const plot::Rgb color = r == &dflt ? plot::blue : r == &ws ? plot::vermilion : r == &gsph ? plot::purple : plot::green;
+            const plot::Rgb color = r == &dflt ? plot::blue : r == &ws ? plot::vermilion : r == &gsph ? plot::purple
+                                    : r == &pe ? plot::green : plot::orange;
             // Where the schemes agree their points fall on one another: each
             // drawn smaller than the one before, so that all show.
-            const float size = r == &ws ? 6.5f : r == &dflt ? 5.0f : r == &gsph ? 3.5f : 2.0f;
+            const float size = r == &ws ? 7.0f : r == &dflt ? 5.5f : r == &gsph ? 4.0f : r == &pe ? 2.8f : 1.8f;
             panel.add(plot::markers(name_of(r), r->x, r->rho, color, size));
             panel.series.back().opacity = 0.6f;
         }

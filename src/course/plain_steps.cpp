@@ -13,6 +13,7 @@
 #include "lessons/09_wendland/wendland.hpp"
 #include "lessons/10_godunov/godunov.hpp"
 #include "lessons/11_pressure_energy/pressure_energy.hpp"
+#include "lessons/12_meshless/meshless.hpp"
 #include "sph/forces.hpp"
 #include "sph/godunov.hpp"
 #include "sph/leapfrog.hpp"
@@ -145,6 +146,49 @@ struct PlainSteps final : Steps {
 
 const Steps& plain_steps() {
     static const PlainSteps steps;
+    return steps;
+}
+
+namespace {
+
+// Lesson 12: the meshless step's parts, one lesson function each.
+struct PlainMeshless final : MeshlessSteps {
+    void kernel_volumes(const Particles& p, const Model& model, Pairs& pairs, KernelGeometry& g) const override {
+        plain::kernel_volumes(p, pair_list(pairs, p.x, p.h), kernel_of(model).W, g);   // (12.8)
+    }
+    void slopes(const Particles& p, const Model& model, MeshlessWork& w) const override {
+        if (model.godunov.order != 2) {   // first order: each particle's own state at its faces
+            for (Array* a : {&w.s.rho, &w.s.v, &w.s.P}) a->setZero(p.size());
+            return;
+        }
+        if (model.kernel_faces())
+            plain::kernel_gradients(p, pair_list(w.pairs, p.x, p.h), kernel_of(model).W, w.g, w.s);   // (12.9)
+        else
+            plain::nearest_slopes(p, w.s);   // (12.2)
+    }
+    void half_step(const Particles& p, const Model& model, double dt, MeshlessWork& w) const override {
+        plain::half_step(p, w.s, model.gamma, dt, w.q);   // (12.3)
+    }
+    void face_fluxes(const Particles& p, const Model& model, MeshlessWork& w) const override {
+        if (model.kernel_faces())
+            plain::kernel_face_rates(p, pair_list(w.pairs, p.x, p.h), kernel_of(model).W, w.g, w.q, w.s, model.godunov,
+                                     model.gamma, w.f);   // (12.10), (12.11)
+        else
+            plain::nearest_face_rates(p, w.q, w.s, model.godunov.solver, model.gamma, w.f);   // (12.4)-(12.6)
+    }
+    void update(Particles& p, const Model& model, double dt, const MeshlessWork& w) const override {
+        if (model.kernel_faces()) plain::kernel_update(p, w.f, dt);   // (12.5)
+        else plain::nearest_update(p, w.f, dt);                        // (12.5), (12.6), (12.1)
+    }
+    double time_step(const Particles& p, const Model& model) const override {
+        return plain::cell_time_step(p, model.cfl);   // (12.7)
+    }
+};
+
+}  // namespace
+
+const MeshlessSteps& plain_meshless_steps() {
+    static const PlainMeshless steps;
     return steps;
 }
 

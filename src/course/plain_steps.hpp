@@ -8,7 +8,9 @@
 // lesson 03's pair force or lesson 06's grad-h one, lesson 04's Pi_ij (with
 // lesson 08's alpha_ij), lesson 07's conduction, lesson 08's divergence,
 // lesson 10's Godunov pair, or lesson 11's summed pressure, its h and its
-// pair force and conduction. The updates are lesson 03's symplectic Euler and
+// pair force and conduction. Lesson 12's meshless scheme has a step of its
+// own (sph/meshless.hpp), whose parts plain_meshless_steps() makes of the
+// lesson's functions. The updates are lesson 03's symplectic Euler and
 // lesson 05's leap-frog and eq. (4). What no lesson writes comes from the
 // solver: the neighbour search, the ghosts, the signal time step and each
 // pair's Riemann problem.
@@ -17,6 +19,7 @@
 #include <functional>
 
 #include "sph/integrate.hpp"
+#include "sph/meshless.hpp"
 #include "sph/model.hpp"
 #include "sph/neighbours.hpp"
 #include "sph/particles.hpp"
@@ -26,6 +29,10 @@ namespace sph {
 
 // The Steps of sph/steps.hpp made of the lessons' functions.
 const Steps& plain_steps();
+
+// Lesson 12: the parts of a meshless step (sph/meshless.hpp) made of the
+// lesson's functions, (12.2)-(12.11).
+const MeshlessSteps& plain_meshless_steps();
 
 // Its sums, for the tests that hold the fast loops to them. pairs: found
 // with the particles' positions and h (its scratch holds the pair list).

@@ -29,73 +29,81 @@ void set_enum(Model& m, double v) { m.*field = E(int(v)); }
 
 const std::vector<PhysicsKey>& table() {
     static const std::vector<PhysicsKey> keys = {
-    {"scheme", "scheme", Type::choice, KeyScheme::both, choices_of<Scheme>(),
+    {"scheme", "scheme", Type::choice, every_scheme, choices_of<Scheme>(),
      "\"sph\": lessons 03-09; \"gsph\": Godunov SPH (lesson 10), which sets no viscosity or conductivity and "
-     "takes the exact solver at second order, the rest as here (below)",
+     "takes the exact solver at second order, the rest as here (below); \"mfm\": meshless finite mass (lesson 12), "
+     "particles as cells of fixed mass with Riemann fluxes through their faces, HLLC at second order, CFL 0.8, its "
+     "own step",
      get_enum<Scheme, &Model::scheme>, set_enum<Scheme, &Model::scheme>},
-    {"riemann", "godunov.solver", Type::choice, KeyScheme::gsph,
+    {"faces", "meshless.faces", Type::choice, mfm_only, choices_of<Faces>(),
+     "\"nearest\": each particle's faces halfway to its two neighbours, moving with their v* (a Lagrangian "
+     "finite-volume scheme); \"kernel\": a face between every pair within the kernel's reach, of the area the "
+     "kernel gives it (Hopkins 2015), which also sets cfl 0.4",
+     [](const Model& m) { return double(int(m.meshless.faces)); },
+     [](Model& m, double v) { m.meshless.faces = Faces(int(v)); }},
+    {"riemann", "godunov.solver", Type::choice, riemann_schemes,
      choices_of<RiemannSolver>(),
-     "who solves each pair's Riemann problem",
+     "who solves each pair's (each face's) Riemann problem",
      [](const Model& m) { return double(int(m.godunov.solver)); },
      [](Model& m, double v) { m.godunov.solver = RiemannSolver(int(v)); }},
-    {"order", "godunov.order", Type::integer, KeyScheme::gsph, {{"1", 1}, {"2", 2}},
-     "2: the states carried to the pair's midpoint with limited slopes; 1: each particle's own",
+    {"order", "godunov.order", Type::integer, riemann_schemes, {{"1", 1}, {"2", 2}},
+     "2: the states carried to the pair's midpoint (mfm: to the face) with limited slopes; 1: each particle's own",
      [](const Model& m) { return double(m.godunov.order); }, [](Model& m, double v) { m.godunov.order = int(v); }},
-    {"sph_in_rarefactions", "godunov.sph_in_rarefactions", Type::boolean, KeyScheme::gsph, {},
+    {"sph_in_rarefactions", "godunov.sph_in_rarefactions", Type::boolean, gsph_only, {},
      "true: a pair whose Riemann problem is two rarefactions with P* below both particles' P takes lesson 06's "
      "force and heat (each its own P) in place of P*, which heats gas expanding towards vacuum",
      [](const Model& m) { return m.godunov.sph_in_rarefactions ? 1.0 : 0.0; },
      [](Model& m, double v) { m.godunov.sph_in_rarefactions = v != 0.0; }},
-    {"alpha", "viscosity.alpha", Type::number, KeyScheme::sph, {}, "Monaghan's viscosity, its linear term (lesson 04)",
+    {"alpha", "viscosity.alpha", Type::number, sph_only, {}, "Monaghan's viscosity, its linear term (lesson 04)",
      [](const Model& m) { return m.viscosity.alpha; }, [](Model& m, double v) { m.viscosity.alpha = v; }},
-    {"beta", "viscosity.beta", Type::number, KeyScheme::sph, {}, "... and its quadratic term",
+    {"beta", "viscosity.beta", Type::number, sph_only, {}, "... and its quadratic term",
      [](const Model& m) { return m.viscosity.beta; }, [](Model& m, double v) { m.viscosity.beta = v; }},
-    {"cfl", "cfl", Type::number, KeyScheme::both, {}, "the time-step factor",
+    {"cfl", "cfl", Type::number, every_scheme, {}, "the time-step factor (mfm: of eq. (12.7), 0.4 with faces = \"kernel\")",
      [](const Model& m) { return m.cfl; }, [](Model& m, double v) { m.cfl = v; }},
-    {"timestep", "time_step", Type::choice, KeyScheme::both,
+    {"timestep", "time_step", Type::choice, particle_schemes,
      choices_of<TimeStep>(),
      "\"sound\": eq. (4), the worksheet's; \"signal\": also sees approaching particles",
      get_enum<TimeStep, &Model::time_step>, set_enum<TimeStep, &Model::time_step>},
-    {"energy_update", "energy_update", Type::choice, KeyScheme::both,
+    {"energy_update", "energy_update", Type::choice, particle_schemes,
      choices_of<EnergyUpdate>(),
      "\"euler\": eq. (11) as printed; \"trapezoid\": eps by the mean of the step's two rates",
      get_enum<EnergyUpdate, &Model::energy_update>, set_enum<EnergyUpdate, &Model::energy_update>},
-    {"energy", "energy", Type::choice, KeyScheme::sph,
+    {"energy", "energy", Type::choice, sph_only,
      choices_of<EnergyEquation>(),
      "\"symmetric\": eq. (12), the worksheet's; \"pdv\": each particle its own P dV work",
      get_enum<EnergyEquation, &Model::energy>, set_enum<EnergyEquation, &Model::energy>},
-    {"max_steps", "max_steps", Type::integer, KeyScheme::both, {}, "the guard that stops a run which would never end",
+    {"max_steps", "max_steps", Type::integer, every_scheme, {}, "the guard that stops a run which would never end",
      [](const Model& m) { return double(m.max_steps); }, [](Model& m, double v) { m.max_steps = long(v); }},
-    {"smoothing", "smoothing", Type::choice, KeyScheme::both,
+    {"smoothing", "smoothing", Type::choice, particle_schemes,
      choices_of<Smoothing>(),
      "how h is found: \"fixed\" (the worksheet's), \"adaptive\", \"lagged\", \"grad_h\" (lesson 06)",
      get_enum<Smoothing, &Model::smoothing>, set_enum<Smoothing, &Model::smoothing>},
-    {"h_over_dx", "h_over_dx", Type::number, KeyScheme::both, {},
-     "h over the particle spacing (m/rho where h follows rho)",
+    {"h_over_dx", "h_over_dx", Type::number, every_scheme, {},
+     "h over the particle spacing (m/rho where h follows rho; mfm: h = h_over_dx m/rho, which only its kernel faces use)",
      [](const Model& m) { return m.h_over_dx; }, [](Model& m, double v) { m.h_over_dx = v; }},
-    {"conductivity", "conductivity.alpha_u", Type::number, KeyScheme::sph, {},
+    {"conductivity", "conductivity.alpha_u", Type::number, sph_only, {},
      "alpha_u of Price's artificial conductivity, 0 is none, 1 Price's value (lesson 07)",
      [](const Model& m) { return m.conductivity.alpha_u; }, [](Model& m, double v) { m.conductivity.alpha_u = v; }},
-    {"conductivity_form", "conductivity.form", Type::choice, KeyScheme::sph, choices_of<ConductivityForm>(),
+    {"conductivity_form", "conductivity.form", Type::choice, sph_only, choices_of<ConductivityForm>(),
      "\"price\": on eps_i - eps_j (lesson 07); \"pressure_levelling\": on the pressure difference, and none between "
      "approaching particles (lesson 11)",
      [](const Model& m) { return double(int(m.conductivity.form)); },
      [](Model& m, double v) { m.conductivity.form = ConductivityForm(int(v)); }},
-    {"viscosity_switch", "viscosity_switch.on", Type::boolean, KeyScheme::sph, {},
+    {"viscosity_switch", "viscosity_switch.on", Type::boolean, sph_only, {},
      "true: each particle's alpha between alpha_min and alpha (lesson 08)",
      [](const Model& m) { return m.viscosity_switch.on ? 1.0 : 0.0; },
      [](Model& m, double v) { m.viscosity_switch.on = v != 0.0; }},
-    {"alpha_min", "viscosity_switch.alpha_min", Type::number, KeyScheme::sph, {}, "the switch's floor",
+    {"alpha_min", "viscosity_switch.alpha_min", Type::number, sph_only, {}, "the switch's floor",
      [](const Model& m) { return m.viscosity_switch.alpha_min; },
      [](Model& m, double v) { m.viscosity_switch.alpha_min = v; }},
-    {"sigma", "viscosity_switch.sigma", Type::number, KeyScheme::sph, {},
+    {"sigma", "viscosity_switch.sigma", Type::number, sph_only, {},
      "the switch's decay: alpha_i relaxes over h / (sigma c_s)",
      [](const Model& m) { return m.viscosity_switch.sigma; }, [](Model& m, double v) { m.viscosity_switch.sigma = v; }},
-    {"kernel", "kernel", Type::choice, KeyScheme::both,
+    {"kernel", "kernel", Type::choice, every_scheme,
      choices_of<Kernel>(),
      "\"m4\": eq. (10); \"wendland_c2\": lesson 09, wants h_over_dx 3 or more",
      get_enum<Kernel, &Model::kernel>, set_enum<Kernel, &Model::kernel>},
-    {"formulation", "formulation", Type::choice, KeyScheme::sph, choices_of<Formulation>(),
+    {"formulation", "formulation", Type::choice, sph_only, choices_of<Formulation>(),
      "\"density_energy\": P = (gamma - 1) rho eps (lessons 03-10); \"pressure_energy\": P summed over the "
      "neighbours, and h from it with smoothing = \"grad_h\" (lesson 11)",
      get_enum<Formulation, &Model::formulation>, set_enum<Formulation, &Model::formulation>},
@@ -110,9 +118,7 @@ std::string toml_float(double v) {
     return s;
 }
 
-bool of_scheme(const PhysicsKey& k, Scheme scheme) {
-    return k.scheme == KeyScheme::both || (k.scheme == KeyScheme::gsph) == (scheme == Scheme::gsph);
-}
+bool of_scheme(const PhysicsKey& k, Scheme scheme) { return k.scheme.of(scheme); }
 
 // Between two marks, appended rather than added: GCC 12's -Wrestrict
 // misfires on "literal" + std::string.
@@ -150,13 +156,34 @@ std::string ranges(const std::string& key) {
 
 const std::vector<PhysicsKey>& physics_keys() { return table(); }
 
-std::vector<std::string> physics_key_names() { return physics_key_names(KeyScheme::both); }
+std::vector<std::string> physics_key_names() {
+    std::vector<std::string> names;
+    for (const auto& k : table()) names.push_back(k.key);
+    return names;
+}
 
-std::vector<std::string> physics_key_names(KeyScheme only) {
+std::vector<std::string> physics_key_names_refused_by(Scheme scheme) {
     std::vector<std::string> names;
     for (const auto& k : table())
-        if (only == KeyScheme::both || k.scheme == only) names.push_back(k.key);
+        if (!k.scheme.of(scheme)) names.push_back(k.key);
     return names;
+}
+
+Model scheme_default_model(Scheme scheme, const Model& from) {
+    switch (scheme) {
+        case Scheme::gsph: return godunov_default_model(from);
+        case Scheme::mfm: return meshless_default_model(from);
+        case Scheme::sph: break;
+    }
+    return from;
+}
+
+std::string schemes_text(const KeyScheme& k) {
+    if (k.every()) return "all";
+    std::string text;
+    for (const auto& n : names(Scheme{}))
+        if (k.of(n.value)) text += (text.empty() ? "" : ", ") + std::string(n.name);
+    return text;
 }
 
 std::string toml_value(const PhysicsKey& k, const Model& m) {
@@ -198,7 +225,6 @@ std::string integer_choices_text(const PhysicsKey& k) {
 }
 
 std::string physics_keys_markdown() {
-    const Model sph_default = scene_default_model(), gsph_default = godunov_default_model(sph_default);
     std::string md = "| key | default | takes | scheme | what it sets (`sph::Model`) |\n|---|---|---|---|---|\n";
     for (const auto& k : table()) {
         std::string takes;
@@ -215,9 +241,19 @@ std::string physics_keys_markdown() {
                 }
                 break;
         }
-        const char* scheme = k.scheme == KeyScheme::both ? "both" : k.scheme == KeyScheme::sph ? "sph" : "gsph";
-        const Model& d = k.scheme == KeyScheme::gsph ? gsph_default : sph_default;
-        for (const std::string& cell : {between('`', k.key), between('`', toml_value(k, d)), takes, std::string(scheme),
+        // The default in its first scheme, then in each other whose differs.
+        std::string defaults, first;
+        for (const auto& n : names(Scheme{})) {
+            if (!k.scheme.of(n.value)) continue;
+            const std::string v = toml_value(k, scheme_default_model(n.value));
+            if (defaults.empty()) {
+                defaults = between('`', v);
+                first = v;
+            } else if (v != first && k.key != "scheme") {   // (the scheme's own "default" is no default)
+                defaults += "; " + std::string(n.name) + ": " + between('`', v);
+            }
+        }
+        for (const std::string& cell : {between('`', k.key), defaults, takes, schemes_text(k.scheme),
                                         between('`', k.field) + ": " + k.help}) {
             md += "| ";
             md += cell;

@@ -12,12 +12,23 @@
 #include <vector>
 
 #include "sph/model.hpp"
+#include "sph/models.hpp"
 
 namespace sph {
 
-// Which scheme a key belongs to: a key of one scheme set with the other is
-// refused, rather than quietly ignored.
-enum class KeyScheme { both, sph, gsph };
+// Which schemes a key belongs to: a key set with a scheme it does not
+// belong to is refused, rather than quietly ignored.
+struct KeyScheme {
+    bool sph = false, gsph = false, mfm = false;
+    bool of(Scheme s) const { return s == Scheme::sph ? sph : s == Scheme::gsph ? gsph : mfm; }
+    bool every() const { return sph && gsph && mfm; }
+};
+inline constexpr KeyScheme every_scheme{.sph = true, .gsph = true, .mfm = true};
+inline constexpr KeyScheme sph_only{.sph = true};
+inline constexpr KeyScheme gsph_only{.gsph = true};
+inline constexpr KeyScheme mfm_only{.mfm = true};
+inline constexpr KeyScheme particle_schemes{.sph = true, .gsph = true};   // the leap-frog's: not lesson 12's own step
+inline constexpr KeyScheme riemann_schemes{.gsph = true, .mfm = true};    // the schemes with Riemann problems
 
 struct PhysicsKey {
     enum class Type { number, integer, boolean, choice };
@@ -39,9 +50,18 @@ struct PhysicsKey {
 // range depends on it).
 const std::vector<PhysicsKey>& physics_keys();
 
-// The keys' names, of one scheme or (KeyScheme::both) of all.
+// The keys' names: all of them, or those a scene with this scheme refuses.
 std::vector<std::string> physics_key_names();
-std::vector<std::string> physics_key_names(KeyScheme only);
+std::vector<std::string> physics_key_names_refused_by(Scheme scheme);
+
+// The model a scene with this scheme starts from, its [physics] table
+// aside: `from` (scene_default_model() unless given) with the scheme's own
+// defaults (godunov_default_model, meshless_default_model, sph/models.hpp).
+Model scheme_default_model(Scheme scheme, const Model& from = scene_default_model());
+
+// A key's schemes, as scenes/README.md's table writes them: "all", "sph",
+// "gsph, mfm", ...
+std::string schemes_text(const KeyScheme& k);
 
 // An integer key's values where it takes only some: "1 or 2".
 std::string integer_choices_text(const PhysicsKey& k);
@@ -56,9 +76,9 @@ std::string model_toml(const Model& m);
 // The same on one line, for messages: "gamma = 1.4, boundary = "fixed", alpha = 1.0, ...".
 std::string model_line(const Model& m);
 
-// scenes/README.md's table of the [physics] keys, with the defaults of a
-// scene (scene_default_model(), and godunov_default_model() for Godunov
-// SPH's own keys).
+// scenes/README.md's table of the [physics] keys, with each key's default
+// in each scheme it belongs to (scheme_default_model), the first scheme's
+// and then the others' where they differ.
 std::string physics_keys_markdown();
 
 }  // namespace sph

@@ -218,8 +218,32 @@ void read_physics_key(const Source& s, const PhysicsKey& k, Model& m) {
     }
 }
 
+// Why a key is refused with this scheme, in the words of the scheme it
+// belongs to.
+std::string refusal(Scheme scheme, const std::string& key) {
+    const PhysicsKey* k = nullptr;
+    for (const auto& candidate : physics_keys())
+        if (candidate.key == key) k = &candidate;
+    switch (scheme) {
+        case Scheme::gsph:
+            return "has no meaning with scheme = \"gsph\": the pair's Riemann problem takes the place of the "
+                   "viscosity, the conductivity and the energy equation (to replace a whole [physics] "
+                   "table: --set 'physics={scheme=\"gsph\"}')";
+        case Scheme::mfm:
+            return "has no meaning with scheme = \"mfm\": the Riemann problems at the faces take the place of the "
+                   "viscosity and the conductivity, and the scheme has its own step and energy equation (to replace a "
+                   "whole [physics] table: --set 'physics={scheme=\"mfm\"}')";
+        case Scheme::sph: break;
+    }
+    if (k && k->scheme.gsph && k->scheme.mfm)
+        return "belongs to Godunov SPH: set physics.scheme = \"gsph\" with it (or \"mfm\", lesson 12's scheme, "
+               "which takes it too)";
+    if (k && k->scheme.mfm) return "belongs to meshless finite mass: set physics.scheme = \"mfm\" with it";
+    return "belongs to Godunov SPH: set physics.scheme = \"gsph\" with it";
+}
+
 // The boundary and the [physics] table, on top of scene_default_model(); a
-// key of one scheme set with the other is refused.
+// key set with a scheme it does not belong to is refused.
 Model read_model(const Source& s, double gamma) {
     Model m = scene_default_model();
     m.gamma = gamma;
@@ -231,16 +255,13 @@ Model read_model(const Source& s, double gamma) {
     for (const PhysicsKey& k : physics_keys()) {
         read_physics_key(s, k, m);
         if (k.key == "scheme") {   // first: it picks the defaults of the rest
-            const bool gsph = m.scheme == Scheme::gsph;
-            for (const auto& other : physics_key_names(gsph ? KeyScheme::sph : KeyScheme::gsph))
-                if (s.get("physics." + other))
-                    s.fail("physics." + other,
-                           gsph ? "has no meaning with scheme = \"gsph\": the pair's Riemann problem takes the place of the "
-                                  "viscosity, the conductivity and the energy equation (to replace a whole [physics] "
-                                  "table: --set 'physics={scheme=\"gsph\"}')"
-                                : "belongs to Godunov SPH: set physics.scheme = \"gsph\" with it");
-            if (gsph) m = godunov_default_model(m);
+            for (const auto& other : physics_key_names_refused_by(m.scheme))
+                if (s.get("physics." + other)) s.fail("physics." + other, refusal(m.scheme, other));
+            if (m.scheme != Scheme::sph) m = scheme_default_model(m.scheme, m);
         }
+        // Lesson 12's kernel faces want a shorter step: they pick cfl's
+        // default (read after them) as the scheme picks the rest.
+        if (k.key == "faces" && m.kernel_faces()) m.cfl = kernel_faces_cfl;
         // Checked whether or not the switch is on: a value out of range is an
         // error even where it has no effect yet.
         if (k.key == "alpha_min" && m.viscosity_switch.on && !(m.viscosity_switch.alpha_min <= m.viscosity.alpha))

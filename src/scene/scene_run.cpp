@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "sph/meshless.hpp"
+
 namespace sph {
 namespace {
 
@@ -15,6 +17,9 @@ std::string remedy(const Breakdown& why, const Model& model) {
     switch (why.kind) {
         case Breakdown::Kind::step_limit: return " (too many steps: try fewer particles with --n)";
         case Breakdown::Kind::crossed:
+            if (model.meshless_finite_mass())   // a cell turned inside out
+                return " (a cell's faces crossed: try --set physics.order=1, --set physics.riemann=exact, or a smaller "
+                       "--set physics.cfl)";
             if (model.godunov_sph())   // no viscosity to raise
                 return " (particles interpenetrated: try --set physics.riemann=exact, --set physics.order=1, or a smaller "
                        "--set physics.cfl)";
@@ -113,8 +118,10 @@ RunEstimate estimate_run(const Scene& sc) {
     // The step one gas allows at density rho and sound speed c, behind a
     // velocity jump (0 where there is no shock).
     const auto step = [&](const Gas& gas, double rho, double c, double jump) {
-        const double h = model.h_over_dx * (model.h_follows_rho() ? gas.m / rho : gas.dx);
-        const double v_sig = model.signal_step() ? c + 2.0 * jump : c;
+        // Lesson 12's step is (12.7): CFL V / (c + the approach of the neighbours).
+        const bool cells = model.meshless_finite_mass();
+        const double h = cells ? gas.m / rho : model.h_over_dx * (model.h_follows_rho() ? gas.m / rho : gas.dx);
+        const double v_sig = cells ? c + jump : model.signal_step() ? c + 2.0 * jump : c;
         if (v_sig > 0.0) dt = std::min(dt, model.cfl * h / v_sig);
     };
     for (const auto& gas : gases) step(gas, gas.state.rho, std::sqrt(g * pressure(gas.state) / gas.state.rho), 0.0);
@@ -148,7 +155,8 @@ std::pair<double, double> error_window(const Scene& sc, double t) {
 
 Run run_scene(const Scene& sc, const std::function<void(const Run&)>& at_output,
               const std::function<void(const Particles&, double)>& after_step) {
-    Run run = run_leapfrog(make_particles(sc), sc.model, sc.outputs, at_output, after_step);
+    Run run = sc.model.meshless_finite_mass() ? run_meshless(make_particles(sc), sc.model, sc.outputs, at_output, after_step)
+                                              : run_leapfrog(make_particles(sc), sc.model, sc.outputs, at_output, after_step);
     if (run.why_stopped) *run.stopped += remedy(*run.why_stopped, sc.model);
     return run;
 }

@@ -49,7 +49,8 @@ struct RunEstimate {
 };
 RunEstimate estimate_run(const Scene& scene);
 
-// Runs the scene to t_end (sph::run_leapfrog), calling at_output at each
+// Runs the scene to t_end (sph::run_leapfrog, or lesson 12's
+// sph::run_meshless for scheme = "mfm"), calling at_output at each
 // output time and after_step after every step (progress, recording). Stops
 // at the first breakdown, with Run::stopped saying when, where and a likely
 // remedy.

@@ -92,7 +92,13 @@ struct ViscositySwitch {
 // Riemann problem between the two particles (sph/godunov.hpp), in place of
 // P_i, P_j and an artificial viscosity; the viscosity, its switch, the
 // conductivity and the energy equation above do not enter.
-enum class Scheme { sph, gsph };
+// Lesson 12: meshless finite mass (Hopkins 2015, MNRAS 450, 53): each
+// particle a cell of fixed mass, its momentum and total energy changed by
+// the Riemann fluxes through its faces (sph/meshless.hpp), stepped by its
+// own integrator (MUSCL-Hancock), not the leap-frog; of the fields above it
+// takes gamma, the boundary, cfl, h_over_dx and the kernel (the kernel
+// faces'), and of Godunov below the solver and the order.
+enum class Scheme { sph, gsph, mfm };
 
 // Who solves the pair's Riemann problem (sph/riemann_solvers.hpp).
 //   exact:           lesson 03's solver, Newton's method on Toro's eq. 4.5;
@@ -114,6 +120,22 @@ struct Godunov {
     // section "Near vacuum"); both ways conserve momentum and energy.
     bool sph_in_rarefactions = false;
     bool operator==(const Godunov&) const = default;
+};
+
+// Lesson 12: the faces of meshless finite mass (sph/meshless.hpp).
+//   nearest: each particle's cell reaches halfway to its neighbours, and the
+//            face between two neighbours moves with its Riemann problem's v*:
+//            a Lagrangian finite-volume scheme in one dimension;
+//   kernel:  every pair within the kernel's reach shares a face, of the
+//            effective area that the kernel's partition of unity gives it
+//            (Hopkins 2015, section 2); the particles move with their
+//            velocity and their volumes come from the kernel: what carries
+//            to two and three dimensions.
+enum class Faces { nearest, kernel };
+
+struct Meshless {
+    Faces faces = Faces::nearest;
+    bool operator==(const Meshless&) const = default;
 };
 
 // Lesson 11: which pressure the forces take.
@@ -152,9 +174,11 @@ struct Model {
     Kernel kernel = Kernel::m4;
     // Lesson 10.
     Scheme scheme = Scheme::sph;
-    Godunov godunov{};
+    Godunov godunov{};   // lesson 12's meshless scheme takes its solver and order from here too
     // Lesson 11.
     Formulation formulation = Formulation::density_energy;
+    // Lesson 12.
+    Meshless meshless{};
     // Guards: a run stops with a diagnosis rather than crawl or run for ever.
     long max_steps = 10'000'000;
     double dt_min = 0.0;   // a step at or below this counts as collapsed
@@ -173,6 +197,8 @@ struct Model {
     bool levels_pressure() const { return conductivity.form == ConductivityForm::pressure_levelling; }   // lesson 11
     bool switched() const { return viscosity_switch.on; }                  // lesson 08: alpha_i per particle
     bool godunov_sph() const { return scheme == Scheme::gsph; }            // lesson 10
+    bool meshless_finite_mass() const { return scheme == Scheme::mfm; }    // lesson 12: its own integrator
+    bool kernel_faces() const { return meshless.faces == Faces::kernel; }  // lesson 12's second form
     bool signal_step() const { return time_step == TimeStep::signal; }     // the hard cases' step, not eq. (4)
     bool trapezoid() const { return energy_update == EnergyUpdate::trapezoid; }
     bool pressure_energy() const { return formulation == Formulation::pressure_energy; }   // lesson 11

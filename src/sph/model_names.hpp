@@ -16,7 +16,8 @@ struct Named {
     E value;
 };
 
-inline constexpr Named<Scheme> scheme_names[] = {{"sph", Scheme::sph}, {"gsph", Scheme::gsph}};
+inline constexpr Named<Scheme> scheme_names[] = {{"sph", Scheme::sph}, {"gsph", Scheme::gsph}, {"mfm", Scheme::mfm}};
+inline constexpr Named<Faces> faces_names[] = {{"nearest", Faces::nearest}, {"kernel", Faces::kernel}};
 inline constexpr Named<RiemannSolver> riemann_names[] = {
     {"exact", RiemannSolver::exact}, {"hllc", RiemannSolver::hllc}, {"two_rarefaction", RiemannSolver::two_rarefaction}};
 inline constexpr Named<TimeStep> time_step_names[] = {{"sound", TimeStep::sound}, {"signal", TimeStep::signal}};
@@ -37,6 +38,7 @@ inline constexpr Named<Boundary> boundary_names[] = {
 
 // The names of an enum's values, picked by its type: names(Kernel{}).
 constexpr std::span<const Named<Scheme>> names(Scheme) { return scheme_names; }
+constexpr std::span<const Named<Faces>> names(Faces) { return faces_names; }
 constexpr std::span<const Named<RiemannSolver>> names(RiemannSolver) { return riemann_names; }
 constexpr std::span<const Named<TimeStep>> names(TimeStep) { return time_step_names; }
 constexpr std::span<const Named<EnergyUpdate>> names(EnergyUpdate) { return energy_update_names; }

@@ -11,6 +11,8 @@
 //   scene_default_model()     what a scene runs where its [physics] table is silent
 //   godunov_default_model(m)  what physics.scheme = "gsph" runs where the table says no more
 //   pressure_energy_model()   lesson 11's pressure-energy SPH on the scenes' defaults
+//   meshless_default_model(m) what physics.scheme = "mfm" runs where the table says no more
+//   meshless_model()          lesson 12's meshless finite mass on the worksheet's tube
 #pragma once
 
 #include "sph/model.hpp"
@@ -109,5 +111,34 @@ constexpr Model pressure_energy_model() {
     m.conductivity = {.alpha_u = 0.2, .form = ConductivityForm::pressure_levelling};
     return m;
 }
+
+// Lesson 12: what physics.scheme = "mfm" runs with where the table says no
+// more: m's gas, boundary and h_over_dx, no viscosity, conductivity or
+// switch (the Riemann problems at the faces do their work), HLLC at second
+// order (as good as the exact solver between neighbouring cells, and a
+// fixed sequence of operations that vectorises), the nearest faces, and
+// CFL 0.8 (MUSCL-Hancock is stable up to 1 on the signal speed; 0.8 keeps
+// a margin where the approach of the neighbours changes within a step).
+constexpr Model meshless_default_model(Model m) {
+    m.scheme = Scheme::mfm;
+    m.viscosity = no_viscosity;
+    m.conductivity.alpha_u = 0.0;
+    m.viscosity_switch.on = false;
+    m.godunov = {.solver = RiemannSolver::hllc, .order = 2};
+    m.meshless = {};
+    m.cfl = 0.8;
+    return m;
+}
+
+// Lesson 12's kernel faces, what physics.faces = "kernel" sets cfl to where
+// the table does not: above about 0.5 the particles' volumes, which follow
+// their positions, feed a disturbance that grows from step to step
+// (worksheet/12_meshless.md measures it).
+inline constexpr double kernel_faces_cfl = 0.4;
+
+// Lesson 12's: meshless finite mass with its
+// defaults on lesson 06's equal-mass particles (h = m/rho, which only the
+// kernel faces use).
+constexpr Model meshless_model() { return meshless_default_model(grad_h_model()); }
 
 }  // namespace sph
