@@ -60,8 +60,9 @@ inline ForcePaths run_both_force_paths(const Particles& p, const Model& model) {
 // Lesson 12: the parts of one meshless step (sph/meshless.hpp) by the
 // solver's loops and by the lesson's functions (plain_meshless_steps()), at
 // the same state: start made ready for the scheme (refresh_meshless), then
-// both paths' geometry (the kernel form's omega and 1/E), slopes, half step
-// and face rates, each from the same inputs; and the largest difference of
+// both paths' geometry (the kernel form's omega and 1/E), slopes (with the
+// ends' as the step takes them), half step and face rates, each from the
+// same inputs; and the largest difference of
 // each, over its largest value (0 where both are zero).
 struct MeshlessPaths {
     Particles p;                // the state both took
@@ -82,6 +83,7 @@ inline MeshlessPaths run_both_meshless_paths(const Particles& start, const Model
     const auto parts = [&](const MeshlessSteps& steps, MeshlessWork& w) {
         if (model.kernel_faces()) steps.kernel_volumes(r.p, model, w.pairs, w.g);
         steps.slopes(r.p, model, w);
+        slopes_at_the_ends(r.p, model, w.s);
         steps.half_step(r.p, model, dt, w);
         steps.face_fluxes(r.p, model, w);
     };

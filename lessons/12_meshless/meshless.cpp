@@ -95,13 +95,17 @@ void nearest_update(Particles& p, const FaceRates& f, double dt) {
     // END SOLUTION
 }
 
-double cell_time_step(const Particles& p, double cfl) {
+double cell_time_step(const Particles& p, double gamma, double cfl) {
     // BEGIN SOLUTION: cell_time_step, the step of eq. (12.7)
+    const auto waves = [&](Index l) {   // the face between l and l + 1, the particles' own states
+        return hllc_waves(gamma, {p.rho[l], p.v[l], p.P[l]}, {p.rho[l + 1], p.v[l + 1], p.P[l + 1]});
+    };
     double dt = std::numeric_limits<double>::infinity();
     for (Index i = p.first; i < p.last; ++i) {
         const double V_i = p.m[i] / p.rho[i];
-        const double approach = std::max(0.0, p.v[i - 1] - p.v[i + 1]);   // the neighbours closing in
-        dt = std::min(dt, cfl * V_i / (p.c_s[i] + approach));             // (12.7)
+        const double approach = std::max(0.0, p.v[i - 1] - p.v[i + 1]);                      // the neighbours closing in
+        const double s_i = cell_signal_speed(p.v[i], p.c_s[i], waves(i - 1), waves(i), approach);   // the fastest wave into i
+        dt = std::min(dt, cfl * V_i / s_i);                                              // (12.7)
     }
     return dt;
     // END SOLUTION
@@ -132,11 +136,13 @@ void kernel_gradients(const Particles& p, const std::vector<Pair>& pairs, Kernel
     const Index n = p.size();
     const Array* q[3] = {&p.rho, &p.v, &p.P};
     Array* out[3] = {&s.rho, &s.v, &s.P};
+    // i sees j where j's weight is not too small against i's own (sph::seen_weight).
+    const auto sees = [&](Index i, Index j) { return W(p.x[i] - p.x[j], p.h[i]) >= seen_weight * W(0.0, p.h[i]); };
     Array reach = Array::Zero(n);   // half the distance to the farthest neighbour i sees
     for (const auto [i, j] : pairs) {
         const double x_ij = p.x[i] - p.x[j];
-        if (W(x_ij, p.h[i]) > 0.0) reach[i] = std::max(reach[i], 0.5 * std::abs(x_ij));
-        if (W(x_ij, p.h[j]) > 0.0) reach[j] = std::max(reach[j], 0.5 * std::abs(x_ij));
+        if (sees(i, j)) reach[i] = std::max(reach[i], 0.5 * std::abs(x_ij));
+        if (sees(j, i)) reach[j] = std::max(reach[j], 0.5 * std::abs(x_ij));
     }
     for (int c = 0; c < 3; ++c) {
         const Array& q_c = *q[c];
@@ -146,11 +152,11 @@ void kernel_gradients(const Particles& p, const std::vector<Pair>& pairs, Kernel
             const double W_i = W(-x_ji, p.h[i]), W_j = W(-x_ji, p.h[j]);
             sum[i] += dq * x_ji * W_i;   // (q_j - q_i)(x_j - x_i) W_ij(h_i)
             sum[j] += dq * x_ji * W_j;   // (q_i - q_j)(x_i - x_j) W_ij(h_j): the same product
-            if (W_i > 0.0) {
+            if (sees(i, j)) {
                 least[i] = std::min(least[i], q_c[j]);
                 largest[i] = std::max(largest[i], q_c[j]);
             }
-            if (W_j > 0.0) {
+            if (sees(j, i)) {
                 least[j] = std::min(least[j], q_c[i]);
                 largest[j] = std::max(largest[j], q_c[i]);
             }

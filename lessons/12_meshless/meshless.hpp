@@ -53,10 +53,13 @@ void nearest_face_rates(const Particles& p, const HalfStep& q, const CellSlopes&
 void nearest_update(Particles& p, const FaceRates& f, double dt);
 
 // (12.7): the step, the smallest over the real particles of
-//   CFL V_i / (c_i + max(0, v_{i-1} - v_{i+1})),   V_i = m_i / rho_i:
-// the time a sound wave, or the approach of the neighbours, takes to
-// cross the cell.
-double cell_time_step(const Particles& p, double cfl);
+//   CFL V_i / s_i,   V_i = m_i / rho_i,
+// s_i the fastest wave that the Riemann problems at its two faces, between
+// the particles' own states, send into it (sph::cell_signal_speed, with
+// HLLC's wave speeds, sph::hllc_waves), and at least c_i + max(0, v_{i-1} -
+// v_{i+1}), its sound speed and the approach of its neighbours: the time
+// the fastest signal takes to cross the cell.
+double cell_time_step(const Particles& p, double gamma, double cfl);
 
 // ---- The kernel form: every pair within reach shares a face.
 
@@ -70,7 +73,8 @@ void kernel_volumes(const Particles& p, const std::vector<Pair>& pairs, KernelFu
 //   g_i = (1/E_i) sum_j (q_j - q_i)(x_j - x_i) W(x_i - x_j, h_i) / omega_i
 // (exact for a linear q), limited (sph::bj_limited) so that q carried to
 // any of its faces lies between the least and the largest q among i and the
-// neighbours it sees (W(x_i - x_j, h_i) > 0).
+// neighbours it sees (W(x_i - x_j, h_i) at least sph::seen_weight of
+// W(0, h_i)).
 void kernel_gradients(const Particles& p, const std::vector<Pair>& pairs, KernelFunction W, const KernelGeometry& g,
                       CellSlopes& s);
 

@@ -180,8 +180,8 @@ struct PlainMeshless final : MeshlessSteps {
         if (model.kernel_faces()) plain::kernel_update(p, w.f, dt);   // (12.5)
         else plain::nearest_update(p, w.f, dt);                        // (12.5), (12.6), (12.1)
     }
-    double time_step(const Particles& p, const Model& model) const override {
-        return plain::cell_time_step(p, model.cfl);   // (12.7)
+    double time_step(const Particles& p, const Model& model, MeshlessWork&) const override {
+        return plain::cell_time_step(p, model.gamma, model.cfl);   // (12.7)
     }
 };
 

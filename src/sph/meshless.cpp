@@ -125,21 +125,24 @@ void kernel_gradients_of(const Particles& p, Pairs& pairs, const KernelGeometry&
             const Index j = i + r.k;
             const double x_ij = x[i] - x[j];
             const double W_i = K::W(x_ij, 1.0 / h[i]), W_j = K::W(x_ij, 1.0 / h[j]);
+            // Who sees whom: a weight not too small against one's own.
+            const bool i_sees_j = W_i >= seen_weight * K::W(0.0, 1.0 / h[i]);
+            const bool j_sees_i = W_j >= seen_weight * K::W(0.0, 1.0 / h[j]);
             for (int c = 0; c < 3; ++c) {
                 const double dq = (*q[c])[j] - (*q[c])[i];
                 scratch[c][i] -= dq * x_ij * W_i;   // (q_j - q_i)(x_j - x_i) W_ij(h_i)
                 scratch[c][j] -= dq * x_ij * W_j;   // (q_i - q_j)(x_i - x_j) W_ij(h_j), the same product
-                if (W_i > 0.0) {
+                if (i_sees_j) {
                     scratch[3 + c][i] = std::min(scratch[3 + c][i], (*q[c])[j]);
                     largest[c][i] = std::max(largest[c][i], (*q[c])[j]);
                 }
-                if (W_j > 0.0) {
+                if (j_sees_i) {
                     scratch[3 + c][j] = std::min(scratch[3 + c][j], (*q[c])[i]);
                     largest[c][j] = std::max(largest[c][j], (*q[c])[i]);
                 }
             }
-            if (W_i > 0.0) reach[i] = std::max(reach[i], 0.5 * std::abs(x_ij));
-            if (W_j > 0.0) reach[j] = std::max(reach[j], 0.5 * std::abs(x_ij));
+            if (i_sees_j) reach[i] = std::max(reach[i], 0.5 * std::abs(x_ij));
+            if (j_sees_i) reach[j] = std::max(reach[j], 0.5 * std::abs(x_ij));
         }
     for (int c = 0; c < 3; ++c) {
         out[c]->resize(n);
@@ -206,12 +209,22 @@ void update_loop(In m, In dmom, In dE, In dV, In u, Out v, Out eps, Out x, Out r
     }
 }
 
-// (12.7): a minimum, which does not depend on the order.
-double time_step_loop(In m, In rho, In c_s, In v, double cfl, Index first, Index last) {
+// (12.7): the faces' waves between the cells' own states, a vector of
+// faces at a time, then each real cell's step; a minimum, which does not
+// depend on the order.
+void face_waves(In rho, In v, In P, Out S_L, Out S_star, Out S_R, double gamma, Index faces) {
+    for (Index k = 0; k < faces; ++k) {
+        const HllcWaves w = hllc_waves(gamma, {rho[k], v[k], P[k]}, {rho[k + 1], v[k + 1], P[k + 1]});
+        S_L[k] = w.S_L;
+        S_star[k] = w.S_star;
+        S_R[k] = w.S_R;
+    }
+}
+double time_step_loop(In m, In rho, In c_s, In v, In S_L, In S_star, In S_R, double cfl, Index first, Index last) {
     double dt = std::numeric_limits<double>::infinity();
     for (Index i = first; i < last; ++i) {
-        const double approach = std::max(0.0, v[i - 1] - v[i + 1]);
-        dt = std::min(dt, cfl * (m[i] / rho[i]) / (c_s[i] + approach));   // (12.7)
+        const HllcWaves left{S_L[i - 1], S_star[i - 1], S_R[i - 1], 0.0, false}, right{S_L[i], S_star[i], S_R[i], 0.0, false};
+        dt = std::min(dt, cfl * (m[i] / rho[i]) / cell_signal_speed(v[i], c_s[i], left, right, std::max(0.0, v[i - 1] - v[i + 1])));   // (12.7)
     }
     return dt;
 }
@@ -273,32 +286,14 @@ struct FastMeshless final : MeshlessSteps {
                                                  p.v.data(), p.eps.data(), p.x.data(), p.rho.data(), dt, p.first, p.last);
         });
     }
-    double time_step(const Particles& p, const Model& model) const override {
-        return time_step_loop(p.m.data(), p.rho.data(), p.c_s.data(), p.v.data(), model.cfl, p.first, p.last);
+    double time_step(const Particles& p, const Model& model, MeshlessWork& w) const override {
+        const Index faces = p.size() - 1;
+        for (Array* a : {&w.S_L, &w.S_star, &w.S_R}) a->resize(faces);
+        face_waves(p.rho.data(), p.v.data(), p.P.data(), w.S_L.data(), w.S_star.data(), w.S_R.data(), model.gamma, faces);
+        return time_step_loop(p.m.data(), p.rho.data(), p.c_s.data(), p.v.data(), w.S_L.data(), w.S_star.data(),
+                              w.S_R.data(), model.cfl, p.first, p.last);
     }
 };
-
-// Each ghost's slopes from its source's (a mirror image's rho and P slopes
-// change sign, its v slope does not, its v having changed sign too), and
-// the fixed boundary particles', whose state is held uniform, zero: at a
-// wall the two sides of the face are then mirror images, and v* = 0.
-void slopes_at_the_ends(Particles& p, const Model& model, CellSlopes& s) {
-    if (model.boundary == Boundary::fixed) {
-        for (Index i = 0; i < p.size(); ++i)
-            if (!p.is_real(i)) s.rho[i] = s.v[i] = s.P[i] = 0.0;
-        return;
-    }
-    if (!has_ghosts(model.boundary)) return;
-    const double sign = model.boundary == Boundary::reflecting ? -1.0 : 1.0;
-    std::size_t g = 0;
-    for (Index i = 0; i < p.size(); ++i) {
-        if (p.is_real(i)) continue;
-        const Index from = p.ghost_source[g++];
-        s.rho[i] = sign * s.rho[from];
-        s.v[i] = s.v[from];
-        s.P[i] = sign * s.P[from];
-    }
-}
 
 // The kernel form's geometry of a fixed boundary particle, which stands for
 // the undisturbed rest of a longer tube: that of an endless lattice at its
@@ -322,15 +317,34 @@ const MeshlessSteps& fast_meshless_steps() {
     return steps;
 }
 
+void slopes_at_the_ends(const Particles& p, const Model& model, CellSlopes& s) {
+    if (model.boundary == Boundary::fixed) {
+        for (Index i = 0; i < p.size(); ++i)
+            if (!p.is_real(i)) s.rho[i] = s.v[i] = s.P[i] = 0.0;
+        return;
+    }
+    if (!has_ghosts(model.boundary)) return;
+    const double sign = model.boundary == Boundary::reflecting ? -1.0 : 1.0;
+    std::size_t g = 0;
+    for (Index i = 0; i < p.size(); ++i) {
+        if (p.is_real(i)) continue;
+        const Index from = p.ghost_source[g++];
+        s.rho[i] = sign * s.rho[from];
+        s.v[i] = s.v[from];
+        s.P[i] = sign * s.P[from];
+    }
+}
+
+
 void refresh_meshless(Particles& p, const Model& model, MeshlessWork& w, const MeshlessSteps& steps, double dt,
                       bool start) {
-    if (p.first < 1 || p.size() - p.last < 1)
-        throw std::invalid_argument("meshless finite mass: the tube needs ends (fixed, reflecting or periodic), not none");
     if (!start) drift_boundary_particles(p, model, dt);
     const Index f = p.first, n = p.real_count();
     const double eta = model.h_over_dx;
     p.h.segment(f, n) = eta * p.m.segment(f, n) / p.rho.segment(f, n);
     rebuild_ghosts(p, model.boundary);
+    if (p.first < 1 || p.size() - p.last < 1)   // every real cell has two faces
+        throw std::runtime_error("meshless finite mass: the tube needs ends (fixed, reflecting or periodic), not none");
     if (model.kernel_faces()) {
         const int passes = start ? 3 : 1;   // h from the volume before (lagged), at the start to a fixed point
         for (int pass = 0; pass < passes; ++pass) {
@@ -412,7 +426,7 @@ Run run_meshless(const Particles& start, const Model& model, const std::vector<d
                 why = Breakdown{.kind = Breakdown::Kind::step_limit, .step = taken, .t = t};
                 break;
             }
-            const double dt_step = steps.time_step(run.p, model);   // (12.7)
+            const double dt_step = steps.time_step(run.p, model, w);   // (12.7)
             if (!(dt_step > model.dt_min)) {
                 why = Breakdown{.kind = Breakdown::Kind::step_collapsed, .t = t, .dt = dt_step, .dt_min = model.dt_min};
                 break;

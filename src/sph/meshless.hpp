@@ -14,9 +14,14 @@
 //   P*, v*   = Riemann(q^_i + s_i V_i/2, q^_j - s_j V_j/2)  at a face  (12.4)
 //   m_i v_i += -dt sum_faces P* n,   E_i += -dt sum_faces P* v* n      (12.5)
 //   x_face  += dt v*  (V_i and the cell's centre x_i follow)           (12.6)
-//   dt       = CFL min_i V_i / (c_i + max(0, v_{i-1} - v_{i+1}))       (12.7)
+//   dt       = CFL min_i V_i / s_i,  s_i the fastest wave at its faces  (12.7)
 //
-// with n = +1 on a cell's right face and -1 on its left. That is the
+// with n = +1 on a cell's right face and -1 on its left, and s_i the
+// fastest of the waves that the Riemann problems at its two faces (between
+// the cells' own states, HLLC's estimates of their speeds) send into the
+// cell, relative to it, or its sound speed and its neighbours' approach if
+// more: in uniform gas its sound speed, behind a strong shock or ahead of a
+// fast expansion more. That is the
 // "nearest" form (Model::meshless.faces): in one dimension each cell's
 // faces are the two halfway to its neighbours, and a cell is its particle.
 // Its second form, "kernel", is Hopkins's meshless finite mass proper,
@@ -98,6 +103,7 @@ struct MeshlessWork {
     KernelGeometry g;
     Pairs pairs;                       // the kernel form's neighbours
     Array P_star, u_star;              // the nearest form's faces: face k between particles k and k + 1
+    Array S_L, S_star, S_R;            // the faces' wave speeds at the step's start, for (12.7)
     KernelGeometry boundary_g;         // fixed boundary particles: their endless lattice's geometry, held
 };
 
@@ -119,11 +125,25 @@ struct MeshlessSteps {
     // rho, 12.1) one step of dt on.
     virtual void update(Particles& p, const Model& model, double dt, const MeshlessWork& w) const = 0;
     // (12.7) over the real particles.
-    virtual double time_step(const Particles& p, const Model& model) const = 0;
+    virtual double time_step(const Particles& p, const Model& model, MeshlessWork& w) const = 0;
 };
 
 // The solver's loops.
 const MeshlessSteps& fast_meshless_steps();
+
+// The speed at which the Riemann problems at the two faces of cell i, its
+// left face's waves l and its right face's r, run into it, relative to its
+// velocity v_i: the left face's right-going wave, the right face's
+// left-going one, and either face's contact; at least the cell's own sound
+// speed c_i and the approach of its two neighbours, max(0, v_{i-1} -
+// v_{i+1}) (12.7). (The waves alone see a gas about to rush into a near
+// vacuum, LeBlanc's tube; the approach keeps the step as short behind a
+// strong shock as the cells' compression there needs.)
+inline double cell_signal_speed(double v_i, double c_i, const HllcWaves& l, const HllcWaves& r, double approach) {
+    const double into = std::max(l.S_R - v_i, v_i - r.S_L);
+    const double contact = std::max(std::abs(l.S_star - v_i), std::abs(r.S_star - v_i));
+    return std::max(c_i + approach, std::max(into, contact));
+}
 
 // The MC limiter (van Leer's monotonised central): the central slope
 // (l + r)/2 unless twice either one-sided slope is gentler, 0 where they
@@ -147,10 +167,25 @@ inline double bj_limited(double g, double q_i, double q_min, double q_max, doubl
 // breakdown check, sph/breakdown.hpp, names it.)
 inline bool is_gas(double rho, double P) { return std::min(rho, P) > 0.0; }
 
+// Which neighbours bound particle i's reconstruction (bj_limited's least
+// and largest q, and its reach): those whose kernel weight W(x_i - x_j, h_i)
+// is at least this fraction of i's own, W(0, h_i). Not simply W > 0: on an
+// even lattice at h = m/rho the second neighbour sits exactly at the edge of
+// the support, where round-off alone would decide whether it counts.
+inline constexpr double seen_weight = 1e-3;
+
 // A face state that is not a gas (rho or P not positive, from the slopes
 // or the half step far from smooth flow) is replaced by `fallback`: the
 // particle's own state carried half a step, or its state.
 inline Primitive physical_or(const Primitive& q, const Primitive& fallback) { return is_gas(q.rho, q.p) ? q : fallback; }
+
+// The slopes at the ends, after steps.slopes: each ghost's from its
+// source's (a mirror image's rho and P slopes change sign, its v slope does
+// not, its v having changed sign too), and the fixed boundary particles',
+// whose state is held uniform, zero. At a wall the two sides of the face
+// are then mirror images, and v* = 0; on a ring a face at the ends is the
+// same seen from either.
+void slopes_at_the_ends(const Particles& p, const Model& model, CellSlopes& s);
 
 // One step of dt (MUSCL-Hancock): slopes, half step, fluxes, update, then
 // the state at the new positions (refresh_meshless). On breakdown returns

@@ -30,8 +30,15 @@ namespace sph {
 // HLLC is one fixed sequence of operations, written here with selections
 // where it has a choice, so that a loop over pairs can solve a vector of
 // them at a time (sph/godunov.cpp): each choice is computed both ways and
-// the one that applies kept.
-inline Star hllc_star(double gamma, const Primitive& L, const Primitive& R) {
+// the one that applies kept. hllc_waves gives its wave speeds too, which
+// lesson 12's time step and the finite-volume reference's fluxes take
+// (sph/meshless.hpp, sph/finite_volume.hpp); hllc_star is its star state.
+struct HllcWaves {
+    double S_L, S_star, S_R;   // the left wave's speed, the contact's, the right wave's
+    double p_star;             // the pressure between them (0 where vacuum opens)
+    bool vacuum;               // 2 (c_L + c_R) / (gamma - 1) <= u_R - u_L
+};
+inline HllcWaves hllc_waves(double gamma, const Primitive& L, const Primitive& R) {
     const double c_L = std::sqrt(gamma * L.p / L.rho), c_R = std::sqrt(gamma * R.p / R.rho);
     const bool vacuum = 2.0 / (gamma - 1.0) * (c_L + c_R) <= R.u - L.u;
     // A first p*, the linearised one (Toro 10.67 with mean rho and c), tells
@@ -45,7 +52,11 @@ inline Star hllc_star(double gamma, const Primitive& L, const Primitive& R) {
     const double mL = L.rho * (S_L - L.u), mR = R.rho * (S_R - R.u);       // the mass fluxes through each wave
     const double S_star = (R.p - L.p + mL * L.u - mR * R.u) / (mL - mR);   // Toro 10.37
     const double p_star = std::max(0.0, L.p + mL * (S_star - L.u));        // Toro 10.36
-    return {vacuum ? 0.0 : p_star, vacuum ? 0.5 * (L.u + R.u) : S_star};  // vacuum: p* = 0
+    return {S_L, vacuum ? 0.5 * (L.u + R.u) : S_star, S_R, vacuum ? 0.0 : p_star, vacuum};   // vacuum: p* = 0
+}
+inline Star hllc_star(double gamma, const Primitive& L, const Primitive& R) {
+    const HllcWaves w = hllc_waves(gamma, L, R);
+    return {w.p_star, w.S_star};
 }
 Star two_rarefaction_star(double gamma, const Primitive& L, const Primitive& R);
 
