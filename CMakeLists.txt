@@ -193,6 +193,7 @@ endfunction()
 set(SPH_SOLVER_SOURCES
   src/sph/breakdown.cpp
   src/sph/density.cpp
+  src/sph/finite_volume.cpp
   src/sph/forces.cpp
   src/sph/godunov.cpp
   src/sph/ghosts.cpp

@@ -18,6 +18,7 @@
 #include "lessons/12_meshless/meshless.hpp"
 #include "sph/conserved.hpp"
 #include "sph/errors.hpp"
+#include "sph/finite_volume.hpp"
 #include "sph/meshless.hpp"
 #include "sph/models.hpp"
 
@@ -311,6 +312,39 @@ TEST_CASE("a cell turned inside out is a breakdown, and a tube without ends is r
     const sph::Run run = sph::run_meshless(sph::make_particles(slam, 100, open), open, {0.1});
     REQUIRE(run.stopped);
     CHECK(run.stopped->find("needs ends") != std::string::npos);
+}
+
+TEST_CASE("the reference line: Eulerian MUSCL-Hancock on a uniform grid (sph/finite_volume.hpp)") {
+    // Project checks of `sph bench`'s reference. A face between equal
+    // states passes that state's flux, by either solver, to 1e-14; the
+    // worksheet's tube at N = 1000, whose ends stay at rest, keeps its mass
+    // and energy to 1e-13 (each face's flux leaves one cell and enters the
+    // next; the end faces pass no mass and no energy); its L1 and steps as
+    // the book quotes them; the exact solver's fluxes no worse than HLLC's
+    // and within a fifth of its L1 (the two part only where a face's edges
+    // straddle a jump, where HLLC's wave speeds are estimates).
+    for (const auto solver : {sph::RiemannSolver::hllc, sph::RiemannSolver::exact}) {
+        const sph::Primitive q{0.7, 0.3, 1.9};
+        const sph::ConservedFlux F = sph::face_flux(solver, 1.4, q, q);
+        const double E = q.p / 0.4 + 0.5 * q.rho * q.u * q.u;
+        CHECK_RELATIVE(F.mass, q.rho * q.u, 1e-14);
+        CHECK_RELATIVE(F.momentum, q.rho * q.u * q.u + q.p, 1e-14);
+        CHECK_RELATIVE(F.energy, (E + q.p) * q.u, 1e-14);
+    }
+    const auto regions = sph::regions(sph::worksheet_tube);
+    const sph::Run hllc = sph::run_finite_volume(regions, 1000, 1.4, 0.8, sph::worksheet_times);
+    const sph::Run exact = sph::run_finite_volume(regions, 1000, 1.4, 0.8, sph::worksheet_times, sph::RiemannSolver::exact);
+    REQUIRE_FALSE(hllc.stopped);
+    REQUIRE_FALSE(exact.stopped);
+    const auto mass = [](const sph::Run& r) { return r.p.m.sum(); };
+    const auto energy = [](const sph::Run& r) { return sph::total_energy(r.p, r.v); };
+    const sph::Particles start = sph::make_particles(sph::worksheet_tube, 1000, sph::worksheet_model());   // the same cells
+    CHECK_RELATIVE(mass(hllc), start.m.segment(start.first, start.real_count()).sum(), 1e-13);
+    CHECK_RELATIVE(energy(hllc), sph::total_energy(start, start.v), 1e-13);
+    CHECK_QUOTED(l1(hllc), 4.743e-4, 4);
+    CHECK(hllc.steps == 457);
+    CHECK(l1(exact) <= l1(hllc));
+    CHECK(l1(exact) >= 0.8 * l1(hllc));
 }
 
 TEST_CASE("lesson 12's figure matches the expected one") {

@@ -27,6 +27,7 @@
 #include "sph/models.hpp"
 #include "scene/scene_run.hpp"
 #include "sph/errors.hpp"
+#include "sph/finite_volume.hpp"
 
 namespace sph_cli {
 namespace {
@@ -38,7 +39,30 @@ struct Variant {
     std::string preset = "worksheet";
     int N_max = 64000;                         // the full run's largest N (the slow variants stop earlier)
     plot::Series::Shape shape = plot::Series::Shape::disc;   // with the colour, what tells the curves apart
+    // The reference line: not a scheme of the course but what a user would
+    // pick instead, run by its own code (not the scene's) on the preset's
+    // tube, and said apart in the summary.
+    std::function<sph::Run(const sph::Scene&)> reference = {};
 };
+
+// Lesson 12's meshless finite mass with its defaults (physics = {scheme =
+// "mfm"}) on lesson 06's equal-mass particles, and the faces given.
+void meshless_setting(sph::Scene& sc, sph::Faces faces) {
+    sc.layout = sph::Layout::equal_mass;
+    const sph::Model preset = sc.model;   // its gas, ends and guard
+    sc.model = sph::meshless_default_model(sph::scene_default_model());
+    sc.model.gamma = preset.gamma;
+    sc.model.boundary = preset.boundary;
+    sc.model.dt_min = preset.dt_min;
+    sc.model.meshless.faces = faces;
+    if (faces == sph::Faces::kernel) sc.model.cfl = sph::kernel_faces_cfl;
+}
+
+// The reference: an Eulerian MUSCL-Hancock finite-volume run on N equal
+// cells of the preset's tube (sph/finite_volume.hpp), HLLC's fluxes, CFL 0.8.
+sph::Run grid_run(const sph::Scene& sc) {
+    return sph::run_finite_volume(sph::regions(sc), sc.n, sc.model.gamma, 0.8, sc.outputs, sph::RiemannSolver::hllc);
+}
 
 // What lessons 06-09's variants share, on top of the worksheet scene:
 // lesson 06's model (equal-mass particles and h = 1 x m/rho, lesson 06 says
@@ -102,6 +126,16 @@ const std::vector<Variant> variants = {
          sc.model.dt_min = dt_min;
      },
      plot::Rgb{0, 90, 70}, "worksheet", 16000, Shape::diamond},
+    // Lesson 12: particles as cells of fixed mass, the Riemann fluxes through
+    // their faces: nearest faces (a Lagrangian finite-volume scheme) to N =
+    // 32000, well past L1 <= 3e-5; kernel faces, ten times dearer a step, to 16000.
+    {"meshless finite mass, nearest faces (lesson 12)", [](sph::Scene& sc) { meshless_setting(sc, sph::Faces::nearest); },
+     plot::Rgb{200, 30, 30}, "worksheet", 32000, Shape::triangle_up},
+    {"meshless finite mass, kernel faces (lesson 12)", [](sph::Scene& sc) { meshless_setting(sc, sph::Faces::kernel); },
+     plot::Rgb{240, 130, 170}, "worksheet", 16000, Shape::triangle_down},
+    // The reference line: a grid code on the same tube, the same measure.
+    {"reference: Eulerian MUSCL-Hancock, uniform grid", [](sph::Scene&) {}, plot::Rgb{90, 0, 130}, "worksheet", 32000,
+     Shape::square, grid_run},
     {"worksheet_accurate (preset)", [](sph::Scene&) {}, plot::black, "worksheet_accurate", 64000, Shape::disc},
 };
 
@@ -138,7 +172,7 @@ Row measure(const Variant& v, int N) {
     sph::Run run;
     double total = 0;
     while (times.size() < 3 || (total < 2.0 && times.size() < 15)) {
-        run = sph::run_scene(sc);
+        run = v.reference ? v.reference(sc) : sph::run_scene(sc);
         if (run.stopped) throw std::runtime_error(v.name + " at N = " + std::to_string(N) + ": " + *run.stopped);
         times.push_back(run.seconds);
         total += run.seconds;
@@ -185,12 +219,24 @@ int two_digits_up(double n) {
 // so far (`best`, the doublings' own to begin with) and is at most 20 s; a
 // run whose error is still above the target is made again with 3 % more
 // particles, up to four times, and never at the upper row's N.
-std::optional<Row> quickest_between(const std::vector<Row>& rows, double target, double best) {
+// (reference: among the reference line's rows, else among the course's.)
+const Variant* variant_named(const std::string& name) {
+    for (const auto& v : variants)
+        if (v.name == name) return &v;
+    return nullptr;
+}
+bool is_reference(const Row& r) {
+    const Variant* v = variant_named(r.variant);
+    return v && v->reference;
+}
+
+std::optional<Row> quickest_between(const std::vector<Row>& rows, double target, double best, bool reference = false) {
     struct Candidate { const Variant* v; int N, N_upper; double estimate; };
     std::vector<Candidate> candidates;
     for (std::size_t k = 1; k < rows.size(); ++k) {
         const Row &a = rows[k - 1], &b = rows[k];
         if (a.variant != b.variant || !(a.L1_window > target && b.L1_window <= target)) continue;
+        if (is_reference(a) != reference) continue;
         const int N = two_digits_up(a.N * std::pow(a.L1_window / target, 1.0 / b.order));   // (b.order: from a to b)
         const double estimate = a.median * std::pow(double(N) / a.N, 2.0);
         for (const auto& v : variants)
@@ -315,23 +361,31 @@ int bench(bool quick, const std::filesystem::path& out_dir) {
         if (r.variant == variants.front().name && r.N == 1000)
             summary << "The worksheet (fixed h) at N = 1000: " << printf_string("%.4f", r.median) << " s, L1 "
                     << printf_string("%.3e", r.L1_window) << ".\n";
-    for (const auto& [target, written] : {std::pair{2e-3, "2e-3"}, {1e-4, "1e-4"}, {3e-5, "3e-5"}}) {
-        const Row* quickest = nullptr;
-        for (const auto& r : rows)
-            if (r.L1_window <= target && (!quickest || r.median < quickest->median)) quickest = &r;
-        const auto said = [](const Row& r) {
-            return r.variant + " at N = " + std::to_string(r.N) + ", L1 " + printf_string("%.3e", r.L1_window) + " in " +
-                   printf_string("%.4f", r.median) + " s";
-        };
-        const auto between = quickest ? quickest_between(rows, target, quickest->median) : std::nullopt;
-        if (between)
-            summary << "Quickest to L1 <= " << written << ": " << said(*between) << " (between the doublings; on them: "
-                    << said(*quickest) << ").\n";
-        else if (quickest)
-            summary << "Quickest to L1 <= " << written << ": " << said(*quickest) << ".\n";
-        else
-            summary << "No variant reaches L1 <= " << written << " at the N run (up to " << N_max << ").\n";
-    }
+    // The course's schemes first, then the reference line by itself (a
+    // grid's cells against particles: worksheet/speed.md says how the two
+    // L1 differ).
+    for (const bool reference : {false, true})
+        for (const auto& [target, written] : {std::pair{2e-3, "2e-3"}, {1e-4, "1e-4"}, {3e-5, "3e-5"}}) {
+            const Row* quickest = nullptr;
+            for (const auto& r : rows)
+                if (is_reference(r) == reference && r.L1_window <= target && (!quickest || r.median < quickest->median))
+                    quickest = &r;
+            const auto said = [](const Row& r) {
+                return r.variant + " at N = " + std::to_string(r.N) + ", L1 " + printf_string("%.3e", r.L1_window) + " in " +
+                       printf_string("%.4f", r.median) + " s";
+            };
+            const char* what = reference ? "The reference line: quickest to L1 <= " : "Quickest to L1 <= ";
+            const auto between = quickest ? quickest_between(rows, target, quickest->median, reference) : std::nullopt;
+            if (between)
+                summary << what << written << ": " << said(*between) << " (between the doublings; on them: "
+                        << said(*quickest) << ").\n";
+            else if (quickest)
+                summary << what << written << ": " << said(*quickest) << ".\n";
+            else if (!reference)
+                summary << "No variant reaches L1 <= " << written << " at the N run (up to " << N_max << ").\n";
+            else
+                summary << "The reference line does not reach L1 <= " << written << " at the N run.\n";
+        }
     // What each variant costs per particle-step against the worksheet's
     // fixed h, both measured in this run at one N that every variant runs:
     // a ratio, which holds from machine to machine where a time does not.
