@@ -249,9 +249,10 @@ TEST_CASE("(12.8), (12.10): on an even lattice with h = m/rho the kernel's faces
 TEST_CASE("the worksheet at N = 1000: the error, the contact and the energy, in both forms") {
     // Learner checks, what a correct version of the lesson's functions
     // meets: L1(rho) on [-0.4, 0.4] at t = 0.2 within 10 % above the
-    // reference's (nearest 4.049e-4, kernel 1.121e-3; MUSCL-Hancock without
-    // its half step is unstable at CFL 0.8, minmod in place of MC gives
-    // 5.3e-4, first order 3.1e-3: each fails); nearest faces keep the
+    // reference's (nearest 4.049e-4, kernel 1.121e-3; the run at first order,
+    // a slope of the wrong sign or a half step that is missing give several
+    // times that, and a more cautious limiter such as minmod more, so each
+    // fails); nearest faces keep the
     // contact within two particles and its pressure within 0.1 % of p*
     // (each cell keeps its mass, and no face lets any through); the ends at
     // rest do no work, so the total energy stays to 1e-13. Project checks:

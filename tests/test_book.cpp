@@ -272,6 +272,67 @@ TEST_CASE("lesson 10: the strong shock's density spike, from the run's CSV") {
     }
 }
 
+// Lesson 12 prints each run of its first table as "NAME N = n: L1 x, k steps".
+std::vector<Quote> lesson12_row(const std::string& context, const std::string& name, const std::vector<int>& Ns,
+                                const std::vector<std::string>& L1) {
+    std::vector<Quote> quotes;
+    for (std::size_t k = 0; k < Ns.size(); ++k)
+        quotes.push_back({"12_meshless.md", context, L1[k], name + " +N = +" + std::to_string(Ns[k]) + ": L1 ([0-9.e-]+)"});
+    return quotes;
+}
+
+TEST_CASE("lesson 12: its tables, and the runs its page gives") {
+    std::vector<Quote> quotes;
+    const std::vector<int> Ns = {250, 500, 1000, 2000, 4000};
+    for (auto rows : {lesson12_row("| nearest faces | 1.765e-03 | 7.913e-04 | 4.049e-04 | 2.068e-04 | 9.585e-05 |",
+                                   "nearest faces", Ns, {"1.765e-03", "7.913e-04", "4.049e-04", "2.068e-04", "9.585e-05"}),
+                      lesson12_row("| kernel faces | 4.770e-03 | 2.301e-03 | 1.121e-03 | 5.806e-04 | |", "kernel faces",
+                                   {250, 500, 1000, 2000}, {"4.770e-03", "2.301e-03", "1.121e-03", "5.806e-04"}),
+                      lesson12_row("| Eulerian grid (N cells, the reference) | 1.796e-03 | 9.950e-04 | 4.743e-04 | 2.558e-04 | "
+                                   "1.410e-04 |", "Eulerian grid", Ns,
+                                   {"1.796e-03", "9.950e-04", "4.743e-04", "2.558e-04", "1.410e-04"})})
+        quotes.insert(quotes.end(), rows.begin(), rows.end());
+    // The second table: each run's blip, contact width and L1 at N = 1000, and its steps.
+    const struct { const char* context; const char* name; const char* L1; const char* blip; const char* width; const char* steps; }
+        at_1000[] = {{"| nearest faces | 4.049e-04 | 0.01 % | 1 particle | 475 |", "nearest faces", "4.049e-04", "0.01", "1", "475"},
+                     {"| kernel faces | 1.121e-03 | 0.57 % | 5 particles | 988 |", "kernel faces", "1.121e-03", "0.57", "5", "988"},
+                     {"| Godunov SPH (lesson 10) | 8.935e-04 | 0.62 % | 4 particles | 2580 |", "Godunov SPH", "8.935e-04",
+                      "0.62", "4", ""}};
+    for (const auto& r : at_1000) {
+        const std::string run = std::string(r.name) + " +blip ";
+        quotes.push_back({"12_meshless.md", r.context, r.L1, run + "[0-9.]+ %, contact [0-9]+ particles, L1 ([0-9.e-]+)"});
+        quotes.push_back({"12_meshless.md", r.context, r.blip, run + "([0-9.]+) %"});
+        quotes.push_back({"12_meshless.md", r.context, r.width, run + "[0-9.]+ %, contact ([0-9]+) particles"});
+        if (*r.steps)
+            quotes.push_back({"12_meshless.md", r.context, r.steps,
+                              std::string(r.name) + " +N = 1000: L1 [0-9.e-]+, +([0-9]+) steps"});
+    }
+    check_quotes("lesson12_meshless", quotes);
+
+    // The runs the page gives (the grid's rows of its last table come from
+    // sph bench, left out for its cost as the speed report is).
+    const std::string mfm = "sph run worksheet --quiet --set layout=equal_mass --set 'physics={scheme=\"mfm\"";
+    const std::string L1 = R"(L1\(rho\) = ([0-9.e-]+))", steps = R"(, ([0-9]+) steps)";
+    const char* row_1e4 = "| meshless finite mass, nearest faces | 3900 | 9.92e-05 | 1847 |";
+    const char* row_3e5 = "| 14000 | 2.967e-05 | 6628 |";
+    check_quotes(mfm + "}' --n 3900", {{"12_meshless.md", row_1e4, "9.92e-05", L1},
+                                       {"12_meshless.md", row_1e4, "1847", steps},
+                                       {"12_meshless.md", "lesson 12's N = 3900 in 1847 steps", "1847", steps}});
+    check_quotes(mfm + "}' --n 14000", {{"12_meshless.md", row_3e5, "2.967e-05", L1}, {"12_meshless.md", row_3e5, "6628", steps}});
+    const char* kernel_context = "give L1(ρ) 1.121e-3 and 2.27e-3.";
+    check_quotes(mfm + ", faces=\"kernel\"}'", {{"12_meshless.md", kernel_context, "1.121e-3", L1}});
+    check_quotes(mfm + ", faces=\"kernel\", cfl=0.8}'", {{"12_meshless.md", kernel_context, "2.27e-3", L1}});
+    check_quotes(mfm + ", riemann=\"exact\"}'", {{"12_meshless.md", "(4.048e-4 against 4.049e-4)", "4.048e-4", L1}});
+    check_quotes(mfm + "}'", {{"12_meshless.md", "(4.048e-4 against 4.049e-4)", "4.049e-4", L1}});
+    check_quotes(mfm + ", order=1}'", {{"12_meshless.md", "(L1 2.17e-3, five times", "2.17e-3", L1}});
+    const std::string book = slurp(fs::path(SPH_SOURCE_DIR) / "worksheet" / "12_meshless.md");
+    for (const char* command : {"build/bin/sph run worksheet --set 'physics={scheme=\"mfm\"}' --set layout=equal_mass --n 3900",
+                                "build/bin/sph run worksheet --set 'physics={scheme=\"mfm\"}' --set layout=equal_mass --n 14000",
+                                "build/bin/sph run worksheet --set 'physics={scheme=\"mfm\", faces=\"kernel\", cfl=0.8}' --set "
+                                "layout=equal_mass"})
+        CHECK_MESSAGE(book.find(command) != std::string::npos, "the book no longer gives " << command);
+}
+
 // The cells of a Markdown table's rows (those that start with "| "), trimmed.
 std::vector<std::vector<std::string>> table_rows(const std::string& text) {
     std::vector<std::vector<std::string>> rows;

@@ -24,6 +24,7 @@
 #include "plot/figure.hpp"
 #include "sph/conserved.hpp"
 #include "sph/errors.hpp"
+#include "sph/finite_volume.hpp"
 #include "sph/meshless.hpp"
 #include "sph/model.hpp"
 #include "sph/riemann.hpp"
@@ -95,6 +96,18 @@ int main(int argc, char** argv) {
                             c.name, n, sph::l1_density_error(r.p, exact, r.t, -0.4, 0.4), r.steps,
                             c.runs.back().riemann / (double(r.steps) * n));
             }
+        // The reference: N equal cells, fixed in space, the same tube and measure.
+        std::vector<Measured> grid;
+        for (const int n : Ns) {
+            Measured m;
+            m.run = sph::run_finite_volume(sph::regions(sph::worksheet_tube), n, nearest.gamma, nearest.cfl,
+                                           sph::worksheet_times);
+            if (m.run.stopped) throw std::runtime_error(*m.run.stopped);
+            m.riemann = double(m.run.steps) * (n + 3);   // its faces, the ends' included
+            grid.push_back(m);
+            std::printf("lesson12:   %-14s N = %4d: L1 %.3e, %5ld steps (the reference: %d cells of a fixed grid)\n",
+                        "Eulerian grid", n, sph::l1_density_error(m.run.p, exact, m.run.t, -0.4, 0.4), m.run.steps, n);
+        }
         const auto at_N = [&](const Curve& c) -> const sph::Run& {
             for (std::size_t k = 0; k < Ns.size(); ++k)
                 if (Ns[k] == N) return c.runs[k].run;
@@ -136,22 +149,25 @@ int main(int argc, char** argv) {
         auto& by_N = fig.add_panel("L1(ρ) on [−0.4, 0.4] against N", "N", "L1(ρ)");
         auto& by_cost = fig.add_panel("L1(ρ) against the Riemann problems solved", "Riemann problems in the run",
                                       "L1(ρ)");
-        const plot::Rgb colours[] = {plot::blue, plot::orange};
-        const plot::Series::Shape shapes[] = {plot::Series::Shape::disc, plot::Series::Shape::square};
-        for (int k = 0; k < 2; ++k) {
+        const plot::Rgb colours[] = {plot::blue, plot::orange, plot::grey};
+        const plot::Series::Shape shapes[] = {plot::Series::Shape::disc, plot::Series::Shape::square,
+                                              plot::Series::Shape::diamond};
+        const char* names[] = {curves[0].name, curves[1].name, "Eulerian grid (reference)"};
+        for (int k = 0; k < 3; ++k) {
+            const std::vector<Measured>& runs = k < 2 ? curves[k].runs : grid;
             std::vector<double> n, cost, L1;
             std::vector<std::string> labels;
-            for (std::size_t j = 0; j < curves[k].runs.size(); ++j) {
-                const sph::Run& r = curves[k].runs[j].run;
+            for (std::size_t j = 0; j < runs.size(); ++j) {
+                const sph::Run& r = runs[j].run;
                 n.push_back(Ns[j]);
-                cost.push_back(curves[k].runs[j].riemann);
+                cost.push_back(runs[j].riemann);
                 L1.push_back(sph::l1_density_error(r.p, exact, r.t, -0.4, 0.4));
-                labels.push_back("N=" + std::to_string(Ns[j]));
+                labels.push_back(k == 2 ? "" : "N=" + std::to_string(Ns[j]));   // the grid's N as the particles'
             }
             for (auto* panel : {&by_N, &by_cost}) {
                 const auto& x = panel == &by_N ? n : cost;
                 panel->add(plot::line("", x, L1, colours[k], 2.0f));
-                panel->add(plot::markers(curves[k].name, x, L1, colours[k], 10.0f));
+                panel->add(plot::markers(names[k], x, L1, colours[k], 10.0f));
                 panel->series.back().shape = shapes[k];
                 if (panel == &by_cost) panel->series.back().point_labels = labels;
             }
