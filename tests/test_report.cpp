@@ -124,7 +124,7 @@ TEST_CASE("eps at the centre of a near vacuum, and the gap of a paired lattice")
     CHECK_RELATIVE(sph::smallest_gap(start), 0.5, 1e-12);
 }
 
-TEST_CASE("sph report --n 100: every preset with the four schemes, the default and Godunov SPH completing every one") {
+TEST_CASE("sph report --n 100: every preset with the five schemes, the default, Godunov SPH and meshless finite mass completing every one") {
     // At n = 100 (the committed report, at each preset's own N, takes 12 s
     // here and ten times that in the sanitizer build).
     const auto dir = std::filesystem::temp_directory_path() / "sph_test_report";
@@ -135,7 +135,7 @@ TEST_CASE("sph report --n 100: every preset with the four schemes, the default a
     std::string line;
     std::getline(csv, line);
     CHECK(line.rfind("preset,scheme,N,steps,wall_s,completed,", 0) == 0);
-    std::vector<std::string> defaults, worksheets, godunovs, pressure_energies;
+    std::vector<std::string> defaults, worksheets, godunovs, pressure_energies, meshless;
     while (std::getline(csv, line)) {
         std::istringstream fields(line);
         std::string preset, scheme, N, steps, wall, completed;
@@ -154,6 +154,9 @@ TEST_CASE("sph report --n 100: every preset with the four schemes, the default a
             CHECK(completed == "yes");   // lesson 10's scheme with its defaults runs every preset too
         } else if (scheme == "pe") {
             pressure_energies.push_back(preset);   // lesson 11's: a row for every preset, whether it completes or not
+        } else if (scheme == "mfm") {
+            meshless.push_back(preset);
+            CHECK(completed == "yes");   // lesson 12's nearest faces run every preset too
         } else {
             CHECK(scheme == "worksheet");
             worksheets.push_back(preset);
@@ -164,6 +167,7 @@ TEST_CASE("sph report --n 100: every preset with the four schemes, the default a
     CHECK(worksheets.size() == presets.size());
     CHECK(godunovs.size() == presets.size());
     CHECK(pressure_energies.size() == presets.size());
+    CHECK(meshless.size() == presets.size());
     for (std::size_t k = 0; k < presets.size(); ++k) CHECK(defaults[k] == presets[k].first);
     // ndspmhd's figures were measured at the presets' own N: not quoted for
     // another (the committed report, at those N, quotes them).

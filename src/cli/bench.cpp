@@ -287,7 +287,11 @@ void plot_report(const std::vector<Row>& rows, const std::filesystem::path& out_
         p.series.back().shape = v.shape;
         p.series.back().point_labels = labels;
     }
-    p.legend = plot::Corner::bottom_left;   // the curves fall from top left to bottom right: that corner is empty
+    // The curves fall from top left to bottom right, and lesson 12's and the
+    // reference's run below the rest, into the bottom left: the legend goes
+    // where it hides the fewest points, with a band of its own if need be.
+    p.legend = plot::Corner::best;
+    p.legend_room = true;
     plot::save_png(fig, out_dir / "speed_vs_error.png");
 }
 
