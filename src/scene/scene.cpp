@@ -231,7 +231,7 @@ std::string refusal(Scheme scheme, const std::string& key) {
                    "table: --set 'physics={scheme=\"gsph\"}')";
         case Scheme::mfm:
             return "has no meaning with scheme = \"mfm\": the Riemann problems at the faces take the place of the "
-                   "viscosity and the conductivity, and the scheme has its own step and energy equation (to replace a "
+                   "viscosity and the conductivity, and the scheme has its own step, volumes and energy equation (to replace a "
                    "whole [physics] table: --set 'physics={scheme=\"mfm\"}')";
         case Scheme::sph: break;
     }

@@ -119,7 +119,6 @@ void kernel_gradients_of(const Particles& p, Pairs& pairs, const KernelGeometry&
         sum_least[3 + c] = *q[c];
         largest[c] = *q[c];
     }
-    auto& scratch = sum_least;
     for (const auto& r : pairs.ranges)
         for (Index i = r.begin; i < r.end; ++i) {
             const Index j = i + r.k;
@@ -130,14 +129,14 @@ void kernel_gradients_of(const Particles& p, Pairs& pairs, const KernelGeometry&
             const bool j_sees_i = W_j >= seen_weight * K::W(0.0, 1.0 / h[j]);
             for (int c = 0; c < 3; ++c) {
                 const double dq = (*q[c])[j] - (*q[c])[i];
-                scratch[c][i] -= dq * x_ij * W_i;   // (q_j - q_i)(x_j - x_i) W_ij(h_i)
-                scratch[c][j] -= dq * x_ij * W_j;   // (q_i - q_j)(x_i - x_j) W_ij(h_j), the same product
+                sum_least[c][i] -= dq * x_ij * W_i;   // (q_j - q_i)(x_j - x_i) W_ij(h_i)
+                sum_least[c][j] -= dq * x_ij * W_j;   // (q_i - q_j)(x_i - x_j) W_ij(h_j), the same product
                 if (i_sees_j) {
-                    scratch[3 + c][i] = std::min(scratch[3 + c][i], (*q[c])[j]);
+                    sum_least[3 + c][i] = std::min(sum_least[3 + c][i], (*q[c])[j]);
                     largest[c][i] = std::max(largest[c][i], (*q[c])[j]);
                 }
                 if (j_sees_i) {
-                    scratch[3 + c][j] = std::min(scratch[3 + c][j], (*q[c])[i]);
+                    sum_least[3 + c][j] = std::min(sum_least[3 + c][j], (*q[c])[i]);
                     largest[c][j] = std::max(largest[c][j], (*q[c])[i]);
                 }
             }
@@ -147,8 +146,8 @@ void kernel_gradients_of(const Particles& p, Pairs& pairs, const KernelGeometry&
     for (int c = 0; c < 3; ++c) {
         out[c]->resize(n);
         for (Index i = 0; i < n; ++i) {
-            const double g_i = g.E_inv[i] * scratch[c][i] / g.omega[i];   // (12.9)
-            (*out[c])[i] = bj_limited(g_i, (*q[c])[i], scratch[3 + c][i], largest[c][i], reach[i]);
+            const double g_i = g.E_inv[i] * sum_least[c][i] / g.omega[i];   // (12.9)
+            (*out[c])[i] = bj_limited(g_i, (*q[c])[i], sum_least[3 + c][i], largest[c][i], reach[i]);
         }
     }
 }
