@@ -13,6 +13,7 @@ namespace sph::plain {
 
 double W_C2(double r, double h) {
     // BEGIN SOLUTION: W_C2(r, h), the Wendland C2 kernel
+    // HINT: q = |r| / h; 0 from q = 2 on, else 5/(8h) (1 - q/2)^3 (1 + 3q/2) (the 1D Wendland C2, reach 2h).
     const double q = std::abs(r) / h;
     if (q >= 2.0) return 0.0;
     const double a = 1.0 - 0.5 * q;
@@ -22,6 +23,8 @@ double W_C2(double r, double h) {
 
 double dW_C2(double r, double h) {
     // BEGIN SOLUTION: dW_C2(r, h), its derivative
+    // HINT: differentiate (1 - q/2)^3 (1 + 3q/2) in q (both factors: the product rule), times 5/(8h);
+    // HINT: then multiply by dq/dr = sign(r) / h; 0 from q = 2 on.
     // d/dq of (1 - q/2)^3 (1 + 3q/2) is -3 q (1 - q/2)^2: zero at q = 0 (a smooth peak) and at q = 2.
     const double q = std::abs(r) / h;
     if (q >= 2.0) return 0.0;
