@@ -23,6 +23,11 @@ namespace sph::plain {
 void limited_slopes(const Particles& p, const std::vector<Pair>& pairs, const Array& v_n, KernelFunction dW, bool own_h,
                     Slopes& slopes) {
     // BEGIN SOLUTION: limited_slopes, each particle's slopes of rho, v and P
+    // HINT: each pair (i left of j) adds to i's right side w_i (q_j - q_i) and w_i (x_j - x_i), w_i = m_j/rho_j dW_i, and to
+    // HINT: j's left side w_j (q_j - q_i) and w_j (x_j - x_i), w_j = m_i/rho_i dW_j (dW_ji = -dW_ij: both signs flip), with
+    // HINT: dW_i = dW(x_i - x_j, h_i) and dW_j = dW(x_i - x_j, h_j) if own_h, else both at h_ij; q is rho, v_n and P.
+    // HINT: each side's g = its first sum / its second (0 for a side with no neighbour); the slope is
+    // HINT: minmod(minmod(2 g_left, 2 g_right), (g_left + g_right) / 2), with sph::minmod; one for every particle.
     const Index n = p.size();
     // Each side's sums: a numerator for each of rho, v, P and their denominator.
     std::array<Array, 3> left_num, right_num;
@@ -58,6 +63,8 @@ void limited_slopes(const Particles& p, const std::vector<Pair>& pairs, const Ar
 void add_godunov_pair_forces(Particles& p, const Array& v_n, Index i, Index j, double dW_i, double dW_j,
                              const Star& star) {
     // BEGIN SOLUTION: add_godunov_pair_forces, eqs. (8) and (12) in Godunov form
+    // HINT: G_ij = dW_i/(Omega_i rho_i^2) + dW_j/(Omega_j rho_j^2) and F_ij = P* G_ij (P* = star.p, v* = star.u);
+    // HINT: a_i -= m_j F_ij, a_j += m_i F_ij; deps_i += m_j F_ij (v_n[i] - v*), deps_j += m_i F_ij (v* - v_n[j]).
     const double G_ij = dW_i / (p.Omega[i] * p.rho[i] * p.rho[i]) + dW_j / (p.Omega[j] * p.rho[j] * p.rho[j]);
     const double F_ij = star.p * G_ij;
     p.a[i] -= p.m[j] * F_ij;                          // (8), Godunov form
@@ -70,6 +77,8 @@ void add_godunov_pair_forces(Particles& p, const Array& v_n, Index i, Index j, d
 void add_godunov_pair_forces_sph_in_rarefactions(Particles& p, const Array& v_n, Index i, Index j, double dW_i,
                                                  double dW_j, const Star& star) {
     // BEGIN SOLUTION: add_godunov_pair_forces_sph_in_rarefactions, lesson 06's pair where P* is below both P
+    // HINT: if star.p < min(P_i, P_j): lesson 06's add_grad_h_pair_forces(p, i, j, v_n[i] - v_n[j], dW_i, dW_j, 0.0,
+    // HINT: EnergyEquation::pdv) (no viscosity, each its own P dV work); otherwise add_godunov_pair_forces.
     const bool two_rarefactions = star.p < std::min(p.P[i], p.P[j]);   // P* below both particles' own P
     if (!two_rarefactions) return add_godunov_pair_forces(p, v_n, i, j, dW_i, dW_j, star);   // (8), (12), Godunov form
     const double v_ij = v_n[i] - v_n[j];
