@@ -28,6 +28,9 @@ namespace sph::plain {
 
 PressureAt pressure_at(const Particles& p, Index i, double h, double gamma, KernelFunction W, KernelFunction dW) {
     // BEGIN SOLUTION: pressure_at(p, i, h), the summed P, dP/dh and rho at one particle
+    // HINT: each particle j within 2h of x_i, i itself included, adds x_j W(r, h) to P (x_j = (gamma - 1) m_j eps_j,
+    // HINT: r = x_i - x_j), x_j dW/dh to dP_dh with dW/dh = -(W(r, h) + r dW(r, h)) / h, and m_j W(r, h) to rho;
+    // HINT: the particles are ordered by x, so walk from i to each side while x is within 2h.
     PressureAt s;
     const auto add = [&](Index j) {   // one particle's share, with dW/dh = -(W + r dW/dr) / h
         const double r = p.x[i] - p.x[j], w = W(r, h);
@@ -45,6 +48,8 @@ PressureAt pressure_at(const Particles& p, Index i, double h, double gamma, Kern
 
 void summation_pressure(Particles& p, const std::vector<Pair>& pairs, double gamma, KernelFunction W) {
     // BEGIN SOLUTION: summation_pressure, P_i summed at the current h
+    // HINT: as lesson 02's density: every P_i starts at its own share x_i W(0, h_i), x = (gamma - 1) m eps; then each
+    // HINT: pair (i, j) adds x_j W(x_ij, h_i) to P_i and x_i W(x_ij, h_j) to P_j.
     p.P.resize(p.size());
     for (Index i = 0; i < p.size(); ++i) p.P[i] = (gamma - 1.0) * p.m[i] * p.eps[i] * W(0.0, p.h[i]);   // self
     for (const auto [i, j] : pairs) {
@@ -58,6 +63,10 @@ void summation_pressure(Particles& p, const std::vector<Pair>& pairs, double gam
 SmoothingStats solve_pressure_smoothing_lengths(Particles& p, double eta, double gamma, KernelFunction W,
                                                 KernelFunction dW) {
     // BEGIN SOLUTION: solve_pressure_smoothing_lengths, h P = eta x by Newton-Raphson
+    // HINT: for each real particle, Newton on f(h) = eta x_i / h - P(h) from h = p.h[i] (pressure_at gives P and dP/dh;
+    // HINT: f'(h) = -eta x_i / h^2 - dP/dh) until |f| < pressure_h_tolerance eta x_i / h; keep the bracket f's signs give
+    // HINT: and halve it (or double h) where a Newton step would leave it; then set p.h, p.P, p.rho and
+    // HINT: p.Omega = 1 + (h / P) dP/dh; count the sums in the stats, and throw std::runtime_error if no root is found.
     constexpr int max_iterations = 100;   // halving alone narrows the interval 2^100 times: never reached
     SmoothingStats stats;
     for (Index i = p.first; i < p.last; ++i) {
@@ -107,6 +116,9 @@ void pressure_energy_state(Particles& p, double gamma) {
 void add_pressure_energy_pair_forces(Particles& p, Index i, Index j, double v_ij, double dW_i, double dW_j,
                                      double Pi_ij, double gamma, EnergyEquation energy) {
     // BEGIN SOLUTION: add_pressure_energy_pair_forces, the pair force and heat of pressure-energy SPH
+    // HINT: q = (gamma - 1) eps; G_i = q_i q_j dW_i / (Omega_i P_i), G_j = q_i q_j dW_j / (Omega_j P_j), G_Pi = Pi_ij (dW_i + dW_j)/2;
+    // HINT: F_ij = G_i + G_j + G_Pi; a_i -= m_j F_ij, a_j += m_i F_ij; with pdv deps_i += m_j (G_i + G_Pi / 2) v_ij and
+    // HINT: deps_j += m_i (G_j + G_Pi / 2) v_ij; with symmetric deps_i += m_j F_ij v_ij / 2 and deps_j += m_i F_ij v_ij / 2.
     const double q_i = (gamma - 1.0) * p.eps[i], q_j = (gamma - 1.0) * p.eps[j];
     const double A_i = q_i / (p.Omega[i] * p.P[i]);   // f_ij / P_i times (gamma - 1) eps_i
     const double A_j = q_j / (p.Omega[j] * p.P[j]);
@@ -128,6 +140,9 @@ void add_pressure_energy_pair_forces(Particles& p, Index i, Index j, double v_ij
 void add_pair_levelling_conduction(Particles& p, Index i, Index j, double v_ij, double dW_ij, double alpha_u,
                                    double gamma) {
     // BEGIN SOLUTION: add_pair_levelling_conduction, heat that levels the pressure
+    // HINT: nothing if v_ij x_ij < 0 (approaching); rho_ij = (rho_i + rho_j)/2, v_sig = sqrt(|P_i - P_j| / rho_ij);
+    // HINT: du_ij = (P_i - P_j) / ((gamma - 1) rho_ij), plus eps_i - eps_j where that has the sign of P_i - P_j;
+    // HINT: C_ij = alpha_u v_sig du_ij / rho_ij sign(x_ij) dW_ij; deps_i += m_j C_ij, deps_j -= m_i C_ij.
     const double x_ij = p.x[i] - p.x[j];
     if (v_ij * x_ij < 0.0) return;   // approaching: a shock's, left to the viscosity
     const double rho_ij = 0.5 * (p.rho[i] + p.rho[j]);
