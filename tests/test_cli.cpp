@@ -147,6 +147,69 @@ TEST_CASE("sph run --csv --png --out: the files, complete and right") {
     CHECK(film_text["Source"] == "scenes/sod.toml");
 }
 
+// The number before " steps" in a summary line.
+long steps_of(const std::string& summary) {
+    const auto at = summary.find(" steps");
+    REQUIRE(at != std::string::npos);
+    return std::stol(summary.substr(summary.rfind(' ', at - 1) + 1));
+}
+
+TEST_CASE("sph run --t-end with an outputs list: the run ends at t_end on the scene's own tube") {
+    // A project check (issue 42, item 14). Sod has outputs [0.1, 0.2] and
+    // the "auto" domain: --t-end 0.001 once sized the tube for t = 0.001,
+    // 200 times smaller, and so ran the whole run again scaled down (the
+    // same 2284 steps and L1 on a window of the small tube). Now the tube
+    // is the scene's and the run stops early.
+    const Result full = run_sph("run sod --n 800 --quiet");
+    REQUIRE(full.status == 0);
+    const fs::path dir = work_dir() / "cut";
+    const Result cut = run_sph("run sod --n 800 --t-end 0.001 --csv sod_cut.csv --out '" + dir.string() + "'");
+    REQUIRE(cut.status == 0);
+    INFO("full: " << full.out << "cut: " << cut.out << cut.err);
+    // 1/200 of the time: about 1/200 of the steps (the first steps, before
+    // the shock forms, are longer); a factor 20 leaves room for that and
+    // fails the whole run again.
+    CHECK(steps_of(cut.out) * 20 < steps_of(full.out));
+    // The same tube, at rest at its ends: the same window.
+    const auto window = [](const std::string& out) { return out.substr(out.find(" on ["), out.find(']') - out.find(" on [")); };
+    CHECK(window(cut.out) == window(full.out));
+    // The CSV: particles over the whole tube (sod's auto domain is about
+    // [-0.28, 0.39]), and its exact columns the solution at t = 0.001 (at
+    // t = 0.2 the gas at x = 0.01 is behind the shock, at 0.001 ahead of it).
+    const auto rows = read_csv(work_dir() / "sod_cut.csv");
+    REQUIRE(rows.values.size() == 800);
+    CHECK(rows.values.front()[0] < -0.2);
+    CHECK(rows.values.back()[0] > 0.3);
+    const sph::Scene sc = sph::load_scene("sod", {.n = 800, .t_end = 0.001});
+    const auto exact = sph::exact_solution(sc);
+    REQUIRE(exact.has_value());
+    CHECK(exact->sample(0.01, 0.001).rho == doctest::Approx(0.125));
+    CHECK(exact->sample(0.01, 0.2).rho > 0.2);
+    double sum = 0.0;
+    for (const auto& row : rows.values) {
+        CHECK_RELATIVE(row[7], exact->sample(row[0], 0.001).rho, 1e-8);
+        sum += std::abs(row[1] - row[7]);
+    }
+    // ... and the L1 the summary prints is that state's against it (4 figures).
+    const auto over_the_tube = cut.out.find("over the tube");
+    REQUIRE(over_the_tube != std::string::npos);
+    CHECK_RELATIVE(sum / 800.0, std::stod(cut.out.substr(cut.out.rfind(", ", over_the_tube) + 2)), 5e-4);
+    // --out writes t_end's state only, and says which output times it cuts.
+    CHECK(fs::exists(dir / "sod_t0.001.csv"));
+    CHECK(fs::exists(dir / "sod_t0.001.png"));
+    for (const char* f : {"sod_t0.1.csv", "sod_t0.1.png", "sod_t0.2.csv", "sod_t0.2.png"}) CHECK_MESSAGE(!fs::exists(dir / f), f);
+    CHECK(lines(cut.err) == 1);
+    CHECK(cut.err.find("; --t-end 0.001 ends the run before the scene's output times 0.1 and 0.2, which are not written\n") !=
+          std::string::npos);
+    // Every output time after t_end (the worksheet's 0.025 to 0.2): the run
+    // still ends at t_end; without --out there is nothing to say.
+    const Result before_all = run_sph("run --n 64 --t-end 0.01");
+    CHECK(before_all.status == 0);
+    CHECK(before_all.err.find("ends the run before") == std::string::npos);
+    // --set t_end is another scene: its own tube, its outputs checked against it.
+    CHECK(run_sph("run sod --quiet --set t_end=0.05").err.find("outputs: 0.1 is outside (0, t_end = 0.05]") != std::string::npos);
+}
+
 TEST_CASE("sph run --reference: another run drawn on the figure, under the particles") {
     // A run at N = 400 as the reference of one at N = 100: its line (orange)
     // in each of the four panels, its file named (without a folder) in the

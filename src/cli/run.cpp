@@ -109,6 +109,20 @@ std::string bytes_text(double bytes) {
     return sph::printf_string("%.3g GiB", bytes / (1 << 30));
 }
 
+// What --out will not write because --t-end ends the run before them:
+// "; --t-end 0.05 ends the run before the scene's output times 0.1 and
+// 0.2, which are not written" (said with --out only: without it the
+// output times write nothing).
+std::string cut_outputs_text(const sph::Scene& sc, bool out) {
+    const std::vector<double>& cut = sc.outputs_cut;
+    if (!out || cut.empty()) return "";
+    const std::string times = cut.size() == 1   ? sph::printf_string("time %g", cut[0])
+                              : cut.size() == 2 ? sph::printf_string("times %g and %g", cut[0], cut[1])
+                                                : sph::printf_string("%zu output times from %g to %g", cut.size(), cut.front(), cut.back());
+    return sph::printf_string("; --t-end %g ends the run before the scene's %s%s, which %s not written", sc.t_end,
+                              cut.size() > 2 ? "" : "output ", times.c_str(), cut.size() == 1 ? "is" : "are");
+}
+
 }  // namespace
 
 int run_command(const std::string& scene_name, const sph::SceneOverrides& overrides, const RunFlags& flags) {
@@ -197,9 +211,9 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
                            (estimate.reaches_step_limit ? ", and it would stop at its step limit, physics.max_steps" : ""));
     }
     if (!flags.quiet)
-        std::fprintf(stderr, "sph: %s: %s%s; %zu file%s to write, about %s\n", sc.name.c_str(), size.c_str(),
+        std::fprintf(stderr, "sph: %s: %s%s; %zu file%s to write, about %s%s\n", sc.name.c_str(), size.c_str(),
                      estimate.reaches_step_limit ? " (it reaches the step limit first)" : "", plan.files,
-                     plan.files == 1 ? "" : "s", bytes_text(plan.bytes).c_str());
+                     plan.files == 1 ? "" : "s", bytes_text(plan.bytes).c_str(), cut_outputs_text(sc, !out_dir.empty()).c_str());
     if (!out_dir.empty()) fs::create_directories(out_dir);
 
     const auto exact = sph::exact_solution(sc);

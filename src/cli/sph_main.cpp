@@ -82,7 +82,7 @@ int dispatch(int argc, char** argv) {
     bool quiet = false, yes = false;
     run->add_option("SCENE", scene, "a preset name or the path of a .toml scene file (default: worksheet)");
     auto* n_opt = run->add_option("--n", n, "particles over the domain (overrides the scene's n)");
-    auto* t_opt = run->add_option("--t-end", t_end, "end time (overrides t_end; later outputs are dropped)");
+    auto* t_opt = run->add_option("--t-end", t_end, "end the run at T, on the scene's own tube (its later output times are cut)");
     auto* out_opt = run->add_option("--out", out_dir, "folder for every output time's CSV and PNG, the space-time image and the animation (NAME_animation.png)");
     auto* csv_opt = run->add_option("--csv", csv, "the final snapshot as CSV (x, rho, v, eps, P, h, m, exact values)");
     auto* png_opt = run->add_option("--png", png, "the final state as a four-panel figure (rho, v, P, eps)");

@@ -94,13 +94,23 @@ bool looks_like_path(const std::string& s) {
 
 // --- Validation: each key read with its type and range checked.
 
-double read_t_end(const Source& s, const SceneOverrides& overrides) {
-    const double t_end = overrides.t_end ? *overrides.t_end : number(s, "t_end");
+// The scene's own end time, t_end in the file (which --t-end does not
+// change: a run cut short by it is still the scene's tube); absent only
+// where --t-end gives the end.
+std::optional<double> read_scene_t_end(const Source& s, const SceneOverrides& overrides) {
+    if (overrides.t_end && !s.get("t_end")) return std::nullopt;
+    const double t_end = number(s, "t_end");
     const KeyRange& r = range_of("t_end");
     if (!(t_end > r.lo && t_end <= r.hi))
-        throw SceneError((overrides.t_end ? std::string("--t-end") : s.where("t_end") + ": t_end") +
-                         ": must be a finite number in " + range_text(r) + ", got " + shortest(t_end));
+        s.fail("t_end", "must be a finite number in " + range_text(r) + ", got " + shortest(t_end));
     return t_end;
+}
+
+// --t-end, checked (before the file's t_end: the flag is what was typed).
+void check_t_end_flag(const SceneOverrides& overrides) {
+    const KeyRange& r = range_of("t_end");
+    if (overrides.t_end && !(*overrides.t_end > r.lo && *overrides.t_end <= r.hi))
+        throw SceneError("--t-end: must be a finite number in " + range_text(r) + ", got " + shortest(*overrides.t_end));
 }
 
 int read_n(const Source& s, const SceneOverrides& overrides) {
@@ -251,9 +261,10 @@ Model read_model(const Source& s, double gamma) {
 }
 
 // --- The "auto" domain: just the gas that the exact solution's outermost
-// waves reach by t_end, plus 10 % of the span on each side.
+// waves reach by t (the scene's t_end, or a later --t-end), plus 10 % of
+// the span on each side.
 
-void size_domain_from_waves(const Source& s, Scene& sc) {
+void size_domain_from_waves(const Source& s, Scene& sc, double t) {
     if (sc.middle) s.fail("domain", "\"auto\" needs a two-state tube (no middle state)");
     try {
         const ExactRiemann exact = exact_solution(sc.tube(), sc.model.gamma);
@@ -261,11 +272,11 @@ void size_domain_from_waves(const Source& s, Scene& sc) {
             s.fail("domain", "\"auto\" needs an exact solution, and this one's star state is all but vacuum "
                              "(p* = " + shortest(exact.p_star()) + "): give [x_min, x_max]");
         const auto w = exact.waves();
-        // The gas that a wave has reached by t_end started within
-        // (S_L - v_L) t_end left of x0 (and (S_R - v_R) t_end right of it):
-        // the waves run at S through gas moving at v.
-        const double lo = sc.x0 + std::min(0.0, w.left_head - sc.left.v) * sc.t_end;
-        const double hi = sc.x0 + std::max(0.0, w.right_head - sc.right.v) * sc.t_end;
+        // The gas that a wave has reached by t started within (S_L - v_L) t
+        // left of x0 (and (S_R - v_R) t right of it): the waves run at S
+        // through gas moving at v.
+        const double lo = sc.x0 + std::min(0.0, w.left_head - sc.left.v) * t;
+        const double hi = sc.x0 + std::max(0.0, w.right_head - sc.right.v) * t;
         const double margin = 0.1 * std::max(hi - lo, 1e-12);
         sc.x_min = lo - margin;
         sc.x_max = hi + margin;
@@ -278,8 +289,11 @@ void size_domain_from_waves(const Source& s, Scene& sc) {
     }
 }
 
-// Outputs: ascending times in (0, t_end]; t_end is always the last.
-void read_outputs(const Source& s, const SceneOverrides& overrides, Scene& sc) {
+// Outputs: ascending times in (0, t_end]; t_end is always the last. Each
+// of the file's times lies in (0, its t_end]; those after a shorter
+// --t-end are kept aside, not run to (Scene::outputs_cut).
+void read_outputs(const Source& s, const std::optional<double>& scene_t_end, Scene& sc) {
+    const double bound = scene_t_end.value_or(sc.t_end);
     if (const toml::node* o = s.get("outputs")) {
         const toml::array* a = o->as_array();
         if (!a) s.fail("outputs", "expected an array of times, e.g. [0.1, 0.2]");
@@ -290,14 +304,15 @@ void read_outputs(const Source& s, const SceneOverrides& overrides, Scene& sc) {
             if (!node.is_number()) s.fail("outputs", "expected numbers");
             const double t = to_double(node);
             if (!std::isfinite(t)) s.fail("outputs", "expected finite numbers");
-            if (overrides.t_end && t > sc.t_end) continue;   // cut short by --t-end
-            if (!(t > 0.0 && t <= sc.t_end))
-                s.fail("outputs", shortest(t) + " is outside (0, t_end = " + shortest(sc.t_end) + "]");
-            sc.outputs.push_back(t);
+            if (!(t > 0.0 && t <= bound))
+                s.fail("outputs", shortest(t) + " is outside (0, t_end = " + shortest(bound) + "]");
+            (t > sc.t_end ? sc.outputs_cut : sc.outputs).push_back(t);   // after a shorter --t-end: cut
         }
     }
     std::sort(sc.outputs.begin(), sc.outputs.end());
     sc.outputs.erase(std::unique(sc.outputs.begin(), sc.outputs.end()), sc.outputs.end());
+    std::sort(sc.outputs_cut.begin(), sc.outputs_cut.end());
+    sc.outputs_cut.erase(std::unique(sc.outputs_cut.begin(), sc.outputs_cut.end()), sc.outputs_cut.end());
     if (sc.outputs.empty() || sc.outputs.back() != sc.t_end) sc.outputs.push_back(sc.t_end);
 }
 
@@ -348,12 +363,19 @@ Scene load_scene(const std::string& name_or_path, const SceneOverrides& override
     check_name(s, sc.name);
     sc.description = text(s, "description", std::string());
     const double gamma = ranged(s, "gamma", number(s, "gamma"));
-    sc.t_end = read_t_end(s, overrides);
+    check_t_end_flag(overrides);
+    const std::optional<double> scene_t_end = read_scene_t_end(s, overrides);
+    sc.t_end = overrides.t_end ? *overrides.t_end : *scene_t_end;   // the run's end
     sc.n = read_n(s, overrides);
     const bool auto_domain = read_tube(s, gamma, sc);
     sc.model = read_model(s, gamma);
     sc.model.dt_min = 1e-12 * sc.t_end;   // a step this short means the run has stalled
-    if (auto_domain) size_domain_from_waves(s, sc);
+    // The tube is the scene's whatever --t-end says: sized for its own
+    // t_end, so a run cut short is the same tube stopped early (sized for a
+    // shorter time it would be the whole run again, scaled down: a Riemann
+    // problem is self-similar), and for a later --t-end, so that its waves
+    // still reach no end.
+    if (auto_domain) size_domain_from_waves(s, sc, std::max(sc.t_end, scene_t_end.value_or(sc.t_end)));
     if (!(sc.x0 > sc.x_min && sc.x0 < sc.x_max))
         s.fail("x0", "must lie inside the domain (" + shortest(sc.x_min) + ", " + shortest(sc.x_max) + ")");
     if (sc.x1 && !(*sc.x1 > sc.x0 && *sc.x1 < sc.x_max)) s.fail("x1", "must lie between x0 and x_max");
@@ -376,7 +398,7 @@ Scene load_scene(const std::string& name_or_path, const SceneOverrides& override
             s.fail("left", std::string("with the right state: ") + e.what());
         }
     }
-    read_outputs(s, overrides, sc);
+    read_outputs(s, scene_t_end, sc);
     return sc;
 }
 

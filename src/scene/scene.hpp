@@ -38,6 +38,7 @@ struct Scene {
     GasState left{}, right{};
     std::optional<GasState> middle;
     std::vector<double> outputs; // ascending, the last is t_end
+    std::vector<double> outputs_cut;  // ascending: the file's output times after a shorter --t-end, not run to
     Model model;                 // the gas, the boundary and the [physics] table
 
     // The two-state tube (for the exact solution); meaningless with a middle state.
@@ -49,7 +50,8 @@ struct Scene {
 // load_scene("worksheet", {.n = 500, .set = {"physics.alpha=0.5"}}).
 struct SceneOverrides {
     std::optional<int> n{};
-    std::optional<double> t_end{};         // outputs after it are dropped
+    std::optional<double> t_end{};         // the run's end: the tube stays the scene's (its "auto" domain
+                                           // sized for the later of the two ends); outputs after it are cut
     std::vector<std::string> set{};        // "key=value", value in TOML syntax
 };
 
