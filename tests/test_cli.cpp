@@ -436,10 +436,11 @@ TEST_CASE("sph bench writes into the build tree unless told to write figures/") 
 }
 
 TEST_CASE("the estimate of a run's steps, made at load, is within a factor of 2 of the steps it takes, for every preset") {
-    // At N = 200, where the real steps are 0.76 to 1.43 times the estimate
-    // (at each preset's own N, 0.77 to 1.39: steps and estimate change alike
-    // with N). A factor of 2 is what the estimate promises (scenes/README.md):
-    // enough to tell minutes from hours.
+    // A project check. At N = 200, where the real steps are 0.76 to 1.43
+    // times the estimate (at each preset's own N, 0.77 to 1.39: steps and
+    // estimate change alike with N). The time estimate falls back on this
+    // count where its pilot did not get so far (scenes/README.md, Limits);
+    // a factor of 2 is enough to tell minutes from hours.
     int presets = 0;
     for (const auto& [name, description] : sph::list_presets()) {
         CAPTURE(name);
@@ -452,7 +453,6 @@ TEST_CASE("the estimate of a run's steps, made at load, is within a factor of 2 
         CHECK(ratio >= 0.5);
         CHECK(ratio <= 2.0);
         CHECK_FALSE(estimate.reaches_step_limit);
-        CHECK(estimate.seconds == doctest::Approx(estimate.steps * 200 * estimate.ns_per_particle_step * 1e-9));
         ++presets;
     }
     CHECK(presets == 11);

@@ -441,14 +441,23 @@ TEST_CASE("issue 27 (3): the files a run writes and its length are known at load
     const Result yes = run_sph("run '" + files + "' --out many --yes --quiet --n 64 --set physics.max_steps=2");
     CHECK(yes.status == 3);
     CHECK(yes.err.find("step limit") != std::string::npos);
-    // Days of run (6.6 on the reporter's machine), and bytes (13 CSVs of 1e6
-    // rows and --csv's, at 176 bytes a row, and 16 figures: 2.31 GiB).
-    check_refused("run --n 1000000 --t-end 1e4",
-                  "the run would take about 1e+07 steps of 1000000 particles (1e+13 particle-steps), about 23.1 days");
+    // Hours of run (1e12 particle-steps: at even 1 ns each, 17 minutes;
+    // the time is measured on the run's first steps, so only its start is
+    // fixed here), refused once those steps are timed, with nothing
+    // written; and bytes (13 CSVs of 1e6 rows and --csv's, at 176 bytes a
+    // row, and 16 figures: 2.31 GiB), refused at load.
+    check_refused("run --n 100000 --t-end 1e4",
+                  "the run would take about 1e+07 steps of 100000 particles (1e+12 particle-steps), about ");
+    const Result hours = run_sph("run --n 100000 --t-end 1e4 --quiet");
+    CHECK(hours.status == 2);
+    CHECK(hours.err.find(" a particle-step on one thread (timed on its first ") != std::string::npos);
+    CHECK(hours.err.find(", more than the 30 minutes without --yes (scenes/README.md, Limits), and it would stop at its "
+                         "step limit, physics.max_steps\n") != std::string::npos);
     check_refused("run --n 1000000 --set 'outputs=[0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07, 0.08, 0.09, 0.1, 0.11, 0.12]'",
                   "the run would write about 2.31 GiB, more than the 2 GiB without --yes");
-    // Off a terminal the estimate is printed once, before the run; --quiet
-    // says nothing.
+    // Off a terminal the estimate is printed once, when the run's first
+    // steps are timed (here, at its end: it has fewer); --quiet says
+    // nothing.
     const Result told = run_sph("run --n 64 --t-end 0.01 --csv told.csv");
     CHECK(told.status == 0);
     CHECK(lines(told.err) == 1);

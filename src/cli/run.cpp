@@ -190,31 +190,20 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
     if (!out_dir.empty()) check_writable_dir("--out", out_dir);
 
     // The run's size, against the limits a run needs --yes to pass
-    // (scene/limits.hpp; scenes/README.md gives them).
+    // (scene/limits.hpp; scenes/README.md gives them): its files and bytes
+    // now, its time once its first steps are timed (sph::RunTimer). Until
+    // then nothing is written or created, so that a run refused for its
+    // time leaves nothing behind either.
     const OutputPlan plan = plan_outputs(sc, !out_dir.empty(), !csv.empty(), !png.empty());
-    const sph::RunEstimate estimate = sph::estimate_run(sc);
-    const std::string size = sph::printf_string(
-        "about %.3g steps of %d particles (%.3g particle-steps), about %s at %.0f ns a particle-step on one thread",
-        estimate.steps, sc.n, estimate.particle_steps, duration_text(estimate.seconds).c_str(),
-        estimate.ns_per_particle_step);
+    const std::string unless = " without --yes (scenes/README.md, Limits)";
     if (!flags.yes) {
-        const std::string unless = " without --yes (scenes/README.md, Limits)";
         if (plan.files > sph::max_files_without_yes)
             throw BadInput("the run would write " + std::to_string(plan.files) + " files, more than the " +
                            std::to_string(sph::max_files_without_yes) + unless);
         if (plan.bytes > sph::max_bytes_without_yes)
             throw BadInput("the run would write about " + bytes_text(plan.bytes) + ", more than the " +
                            bytes_text(sph::max_bytes_without_yes) + unless);
-        if (estimate.seconds > sph::max_seconds_without_yes)
-            throw BadInput("the run would take " + size + ", more than the " +
-                           duration_text(sph::max_seconds_without_yes) + unless +
-                           (estimate.reaches_step_limit ? ", and it would stop at its step limit, physics.max_steps" : ""));
     }
-    if (!flags.quiet)
-        std::fprintf(stderr, "sph: %s: %s%s; %zu file%s to write, about %s%s\n", sc.name.c_str(), size.c_str(),
-                     estimate.reaches_step_limit ? " (it reaches the step limit first)" : "", plan.files,
-                     plan.files == 1 ? "" : "s", bytes_text(plan.bytes).c_str(), cut_outputs_text(sc, !out_dir.empty()).c_str());
-    if (!out_dir.empty()) fs::create_directories(out_dir);
 
     const auto exact = sph::exact_solution(sc);
     const sph::ExactRiemann* ex = exact ? &*exact : nullptr;
@@ -222,8 +211,45 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
     SpaceTime spacetime(sc);
     sph::DensityFilm film(sc.name, sc.t_end, animation_frames, ex);
     const bool recording = !out_dir.empty();
+    const sph::Particles start = sph::make_particles(sc);
+    if (recording) {
+        spacetime.record(start, 0.0);
+        film.record(start, 0.0);
+    }
+    sph::RunTimer timer(sc, !(flags.yes && flags.quiet));   // (--yes --quiet: nothing to estimate)
+    bool decided = false;
+    // The time, once known: refused past the limit without --yes, else
+    // printed (unless --quiet), and the folder made.
+    const auto decide = [&](bool run_over) {
+        decided = true;
+        const sph::RunEstimate estimate = timer.estimate(run_over);
+        const std::string threads = sc.model.threads == 1 ? "one thread" : std::to_string(sc.model.threads) + " threads";
+        const std::string how =
+            estimate.run_over ? sph::printf_string("timed: the whole run, %ld step%s", estimate.timed_steps,
+                                                   estimate.timed_steps == 1 ? "" : "s")
+                              : sph::printf_string("timed on its first %ld step%s%s", estimate.timed_steps,
+                                                   estimate.timed_steps == 1 ? "" : "s",
+                                                   estimate.pilot_n ? sph::printf_string(" and a pilot of %d particles",
+                                                                                         estimate.pilot_n).c_str()
+                                                                    : "");
+        const std::string size = sph::printf_string(
+            "about %.3g steps of %d particles (%.3g particle-steps), about %s at %.3g ns a particle-step on %s (%s)",
+            estimate.steps, sc.n, estimate.particle_steps, duration_text(estimate.seconds).c_str(),
+            estimate.ns_per_particle_step, threads.c_str(), how.c_str());
+        if (!flags.yes && estimate.seconds > sph::max_seconds_without_yes)
+            throw BadInput("the run would take " + size + ", more than the " +
+                           duration_text(sph::max_seconds_without_yes) + unless +
+                           (estimate.reaches_step_limit ? ", and it would stop at its step limit, physics.max_steps" : ""));
+        if (!flags.quiet)
+            std::fprintf(stderr, "sph: %s: %s%s; %zu file%s to write, about %s%s\n", sc.name.c_str(), size.c_str(),
+                         estimate.reaches_step_limit ? " (it reaches the step limit first)" : "", plan.files,
+                         plan.files == 1 ? "" : "s", bytes_text(plan.bytes).c_str(),
+                         cut_outputs_text(sc, !out_dir.empty()).c_str());
+        if (!out_dir.empty()) fs::create_directories(out_dir);
+    };
     std::size_t output = 0;
     auto at_output = [&](const sph::Run& r) {
+        if (!decided) decide(r.t >= sc.t_end);   // an output time before the time is known: decided on fewer steps
         const std::string tag = tags.at(output++);
         if (out_dir.empty()) return;
         check_finite(r, ex);
@@ -231,17 +257,15 @@ int run_command(const std::string& scene_name, const sph::SceneOverrides& overri
         four_panels(sc, r, ex, stem + "_" + tag + ".png", "");
     };
     auto after_step = [&](const sph::Particles& p, double t) {
-        progress.update(t);
+        if (!decided && timer.step_done()) decide(false);
+        if (decided) progress.update(t);
         if (recording) spacetime.record(p, t), film.record(p, t);
     };
-    if (recording) {
-        const sph::Particles start = sph::make_particles(sc);
-        spacetime.record(start, 0.0);
-        film.record(start, 0.0);
-    }
     sph::Run run;
     try {
-        run = sph::run_scene(sc, at_output, after_step);
+        timer.start();
+        run = sph::run_scene(sc, start, at_output, after_step);
+        if (!decided) decide(true);   // a run shorter than its timing, or one that broke down first
         check_finite(run, ex);
     } catch (const NotFinite& e) {
         progress.finish();
