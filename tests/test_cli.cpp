@@ -5,7 +5,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +18,7 @@
 #include "checks.hpp"
 #include "commands.hpp"
 #include "io/atomic_file.hpp"
+#include "io/text.hpp"
 #include "plot/apng.hpp"
 #include "plot/figure.hpp"
 #include "plot/png.hpp"
@@ -453,6 +456,103 @@ TEST_CASE("the estimate of a run's steps, made at load, is within a factor of 2 
         CHECK(ratio >= 0.5);
         CHECK(ratio <= 2.0);
         CHECK_FALSE(estimate.reaches_step_limit);
+        ++presets;
+    }
+    CHECK(presets == 11);
+}
+
+// What `sph run ARGS --yes` printed of its time: the estimate ("about X s
+// at", on stderr), whether it was made before the end ("timed on its
+// first K steps", not "timed: the whole run"), and the run's own time and
+// steps (the summary's "S steps, T s").
+struct TimedRun {
+    double estimate = 0, actual = 0;
+    long steps = 0;
+    bool before_the_end = false;
+};
+
+TimedRun timed_run(const std::string& args) {
+    const Result r = run_sph("run " + args + " --yes");
+    INFO("sph run " << args << "\nstdout: " << r.out << "stderr: " << r.err);
+    REQUIRE(r.status == 0);
+    TimedRun t;
+    const auto about = r.err.find("particle-steps), about ");
+    REQUIRE(about != std::string::npos);
+    std::istringstream estimate(r.err.substr(about + 23));
+    std::string unit;
+    estimate >> t.estimate >> unit;
+    REQUIRE(unit == "s");   // (runs of seconds here: duration_text prints minutes from 120 s)
+    t.before_the_end = r.err.find("(timed on its first ") != std::string::npos;
+    t.steps = steps_of(r.out);
+    const auto at = r.out.find(" steps, ");
+    t.actual = std::stod(r.out.substr(at + 8));
+    return t;
+}
+
+TEST_CASE("the estimate of a run's time is within a factor of 2 of the run, for every preset at its own N and at N = 1e5") {
+    // A project check (issue 42, item 14), on the machine that runs it: the
+    // estimate sph run prints against the time the run then reports. A run
+    // is given an end time for about 0.4 s: long enough that the clock's
+    // resolution and the scheduler's slices (milliseconds) are small
+    // parts of it, short enough for 22 of them; a run under 0.25 s is made
+    // up to 9 times and its middle ratio taken (one delayed by another
+    // program cannot move it). A case is tried up to 3 times: another
+    // program that starts or stops during a run changes its time in a way
+    // no estimate made before can know, but an estimate that is wrong is
+    // wrong on every try. The factor of 2 is the estimate's promise
+    // (scenes/README.md, Limits).
+#if defined(__SANITIZE_ADDRESS__)
+    // The sanitizer build times 5 to 10 times slower code, whose pilot runs
+    // out of its CPU budget sooner; the same code runs there in every other
+    // sph run, and its memory is what that build checks.
+    MESSAGE("skipped in the sanitizer build: a check of time, not of memory");
+    return;
+#endif
+    constexpr double target = 0.4;
+    const auto time_text = [](double t) { return sph::printf_string("%.6g", t); };
+    // The case: `name` at n particles to t_end (made longer until it has 12
+    // steps at least, so that its first steps are timed before its end).
+    const auto check_case = [&](const std::string& name, int n, double t_end) {
+        CAPTURE(name);
+        CAPTURE(n);
+        TimedRun last;
+        for (int attempt = 0; attempt < 3;) {
+            const std::string args = name + " --n " + std::to_string(n) + " --t-end " + time_text(t_end);
+            CAPTURE(t_end);
+            last = timed_run(args);
+            if (last.steps < 12) {
+                t_end *= 1.5 * 12 / double(std::max(last.steps, 1L));
+                continue;
+            }
+            ++attempt;
+            CHECK(last.before_the_end);   // else the estimate is the run's own time
+            std::vector<double> ratios = {last.estimate / last.actual};
+            const int more = last.actual >= 0.25 ? 0 : std::min(8, int(std::ceil(0.25 / std::max(last.actual, 1e-3))));
+            for (int k = 0; k < more; ++k) {
+                const TimedRun again = timed_run(args);
+                ratios.push_back(again.estimate / again.actual);
+            }
+            std::sort(ratios.begin(), ratios.end());
+            const double ratio = ratios[ratios.size() / 2];
+            MESSAGE(name << " N = " << n << " t_end = " << time_text(t_end) << ": estimate " << last.estimate
+                         << " s, actual " << last.actual << " s, " << last.steps << " steps; middle ratio of "
+                         << ratios.size() << ": " << ratio);
+            if (ratio >= 0.5 && ratio <= 2.0) return last;
+        }
+        FAIL_CHECK("the estimate is not within a factor of 2 of the run in 3 tries");
+        return last;
+    };
+    int presets = 0;
+    for (const auto& [name, description] : sph::list_presets()) {
+        const sph::Scene sc = sph::load_scene(name);
+        // At its own N: to its own t_end, or for about `target` where that
+        // is longer (a tenth of the way tells, though costs grow later).
+        const TimedRun tenth = timed_run(name + " --t-end " + time_text(sc.t_end / 10));
+        const double t_own = sc.t_end * std::min(1.0, target / (10 * std::max(tenth.actual, 1e-3)));
+        const TimedRun own = check_case(name, sc.n, t_own);
+        // At N = 1e5: a run to t costs about (N / n)^2 the time of one to t at
+        // n (N / n as many particles, and as many steps).
+        check_case(name, 100000, t_own * target / std::max(own.actual, 1e-3) * std::pow(double(sc.n) / 1e5, 2));
         ++presets;
     }
     CHECK(presets == 11);
