@@ -5,7 +5,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +18,7 @@
 #include "checks.hpp"
 #include "commands.hpp"
 #include "io/atomic_file.hpp"
+#include "io/text.hpp"
 #include "plot/apng.hpp"
 #include "plot/figure.hpp"
 #include "plot/png.hpp"
@@ -145,6 +148,69 @@ TEST_CASE("sph run --csv --png --out: the files, complete and right") {
     plot::PngText film_text;
     plot::read_png(dir / "sod_animation.png", &film_text);
     CHECK(film_text["Source"] == "scenes/sod.toml");
+}
+
+// The number before " steps" in a summary line.
+long steps_of(const std::string& summary) {
+    const auto at = summary.find(" steps");
+    REQUIRE(at != std::string::npos);
+    return std::stol(summary.substr(summary.rfind(' ', at - 1) + 1));
+}
+
+TEST_CASE("sph run --t-end with an outputs list: the run ends at t_end on the scene's own tube") {
+    // A project check (issue 42, item 14). Sod has outputs [0.1, 0.2] and
+    // the "auto" domain: --t-end 0.001 once sized the tube for t = 0.001,
+    // 200 times smaller, and so ran the whole run again scaled down (the
+    // same 2284 steps and L1 on a window of the small tube). Now the tube
+    // is the scene's and the run stops early.
+    const Result full = run_sph("run sod --n 800 --quiet");
+    REQUIRE(full.status == 0);
+    const fs::path dir = work_dir() / "cut";
+    const Result cut = run_sph("run sod --n 800 --t-end 0.001 --csv sod_cut.csv --out '" + dir.string() + "'");
+    REQUIRE(cut.status == 0);
+    INFO("full: " << full.out << "cut: " << cut.out << cut.err);
+    // 1/200 of the time: about 1/200 of the steps (the first steps, before
+    // the shock forms, are longer); a factor 20 leaves room for that and
+    // fails the whole run again.
+    CHECK(steps_of(cut.out) * 20 < steps_of(full.out));
+    // The same tube, at rest at its ends: the same window.
+    const auto window = [](const std::string& out) { return out.substr(out.find(" on ["), out.find(']') - out.find(" on [")); };
+    CHECK(window(cut.out) == window(full.out));
+    // The CSV: particles over the whole tube (sod's auto domain is about
+    // [-0.28, 0.39]), and its exact columns the solution at t = 0.001 (at
+    // t = 0.2 the gas at x = 0.01 is behind the shock, at 0.001 ahead of it).
+    const auto rows = read_csv(work_dir() / "sod_cut.csv");
+    REQUIRE(rows.values.size() == 800);
+    CHECK(rows.values.front()[0] < -0.2);
+    CHECK(rows.values.back()[0] > 0.3);
+    const sph::Scene sc = sph::load_scene("sod", {.n = 800, .t_end = 0.001});
+    const auto exact = sph::exact_solution(sc);
+    REQUIRE(exact.has_value());
+    CHECK(exact->sample(0.01, 0.001).rho == doctest::Approx(0.125));
+    CHECK(exact->sample(0.01, 0.2).rho > 0.2);
+    double sum = 0.0;
+    for (const auto& row : rows.values) {
+        CHECK_RELATIVE(row[7], exact->sample(row[0], 0.001).rho, 1e-8);
+        sum += std::abs(row[1] - row[7]);
+    }
+    // ... and the L1 the summary prints is that state's against it (4 figures).
+    const auto over_the_tube = cut.out.find("over the tube");
+    REQUIRE(over_the_tube != std::string::npos);
+    CHECK_RELATIVE(sum / 800.0, std::stod(cut.out.substr(cut.out.rfind(", ", over_the_tube) + 2)), 5e-4);
+    // --out writes t_end's state only, and says which output times it cuts.
+    CHECK(fs::exists(dir / "sod_t0.001.csv"));
+    CHECK(fs::exists(dir / "sod_t0.001.png"));
+    for (const char* f : {"sod_t0.1.csv", "sod_t0.1.png", "sod_t0.2.csv", "sod_t0.2.png"}) CHECK_MESSAGE(!fs::exists(dir / f), f);
+    CHECK(lines(cut.err) == 1);
+    CHECK(cut.err.find("; --t-end 0.001 ends the run before the scene's output times 0.1 and 0.2, which are not written\n") !=
+          std::string::npos);
+    // Every output time after t_end (the worksheet's 0.025 to 0.2): the run
+    // still ends at t_end; without --out there is nothing to say.
+    const Result before_all = run_sph("run --n 64 --t-end 0.01");
+    CHECK(before_all.status == 0);
+    CHECK(before_all.err.find("ends the run before") == std::string::npos);
+    // --set t_end is another scene: its own tube, its outputs checked against it.
+    CHECK(run_sph("run sod --quiet --set t_end=0.05").err.find("outputs: 0.1 is outside (0, t_end = 0.05]") != std::string::npos);
 }
 
 TEST_CASE("sph run --reference: another run drawn on the figure, under the particles") {
@@ -373,10 +439,11 @@ TEST_CASE("sph bench writes into the build tree unless told to write figures/") 
 }
 
 TEST_CASE("the estimate of a run's steps, made at load, is within a factor of 2 of the steps it takes, for every preset") {
-    // At N = 200 (the message prints each preset's ratio of real steps to the
-    // estimate; steps and estimate change alike with N, so the presets' own N
-    // give much the same ratios). A factor of 2 is what the estimate promises
-    // (scenes/README.md): enough to tell minutes from hours.
+    // A project check. At N = 200 (the message prints each preset's ratio of
+    // real steps to the estimate; steps and estimate change alike with N, so
+    // the presets' own N give much the same ratios). The time estimate falls
+    // back on this count where its pilot did not get so far (scenes/README.md,
+    // Limits); a factor of 2 is enough to tell minutes from hours.
     int presets = 0;
     for (const auto& [name, description] : sph::list_presets()) {
         CAPTURE(name);
@@ -389,7 +456,103 @@ TEST_CASE("the estimate of a run's steps, made at load, is within a factor of 2 
         CHECK(ratio >= 0.5);
         CHECK(ratio <= 2.0);
         CHECK_FALSE(estimate.reaches_step_limit);
-        CHECK(estimate.seconds == doctest::Approx(estimate.steps * 200 * estimate.ns_per_particle_step * 1e-9));
+        ++presets;
+    }
+    CHECK(presets == 11);
+}
+
+// What `sph run ARGS --yes` printed of its time: the estimate ("about X s
+// at", on stderr), whether it was made before the end ("timed on its
+// first K steps", not "timed: the whole run"), and the run's own time and
+// steps (the summary's "S steps, T s").
+struct TimedRun {
+    double estimate = 0, actual = 0;
+    long steps = 0;
+    bool before_the_end = false;
+};
+
+TimedRun timed_run(const std::string& args) {
+    const Result r = run_sph("run " + args + " --yes");
+    INFO("sph run " << args << "\nstdout: " << r.out << "stderr: " << r.err);
+    REQUIRE(r.status == 0);
+    TimedRun t;
+    const auto about = r.err.find("particle-steps), about ");
+    REQUIRE(about != std::string::npos);
+    std::istringstream estimate(r.err.substr(about + 23));
+    std::string unit;
+    estimate >> t.estimate >> unit;
+    REQUIRE(unit == "s");   // (runs of seconds here: duration_text prints minutes from 120 s)
+    t.before_the_end = r.err.find("(timed on its first ") != std::string::npos;
+    t.steps = steps_of(r.out);
+    const auto at = r.out.find(" steps, ");
+    t.actual = std::stod(r.out.substr(at + 8));
+    return t;
+}
+
+TEST_CASE("the estimate of a run's time is within a factor of 2 of the run, for every preset at its own N and at N = 1e5") {
+    // A project check (issue 42, item 14), on the machine that runs it: the
+    // estimate sph run prints against the time the run then reports. A run
+    // is given an end time for about 0.4 s: long enough that the clock's
+    // resolution and the scheduler's slices (milliseconds) are small
+    // parts of it, short enough for 22 of them; a run under 0.25 s is made
+    // up to 9 times and its middle ratio taken (one delayed by another
+    // program cannot move it). A case is tried up to 3 times: another
+    // program that starts or stops during a run changes its time in a way
+    // no estimate made before can know, but an estimate that is wrong is
+    // wrong on every try. The factor of 2 is the estimate's promise
+    // (scenes/README.md, Limits).
+#if defined(__SANITIZE_ADDRESS__)
+    // The sanitizer build times 5 to 10 times slower code, whose pilot runs
+    // out of its CPU budget sooner; the same code runs there in every other
+    // sph run, and its memory is what that build checks.
+    MESSAGE("skipped in the sanitizer build: a check of time, not of memory");
+    return;
+#endif
+    constexpr double target = 0.4;
+    const auto time_text = [](double t) { return sph::printf_string("%.6g", t); };
+    // The case: `name` at n particles to t_end (made longer until it has 12
+    // steps at least, so that its first steps are timed before its end).
+    const auto check_case = [&](const std::string& name, int n, double t_end) {
+        CAPTURE(name);
+        CAPTURE(n);
+        TimedRun last;
+        for (int attempt = 0; attempt < 3;) {
+            const std::string args = name + " --n " + std::to_string(n) + " --t-end " + time_text(t_end);
+            CAPTURE(t_end);
+            last = timed_run(args);
+            if (last.steps < 12) {
+                t_end *= 1.5 * 12 / double(std::max(last.steps, 1L));
+                continue;
+            }
+            ++attempt;
+            CHECK(last.before_the_end);   // else the estimate is the run's own time
+            std::vector<double> ratios = {last.estimate / last.actual};
+            const int more = last.actual >= 0.25 ? 0 : std::min(8, int(std::ceil(0.25 / std::max(last.actual, 1e-3))));
+            for (int k = 0; k < more; ++k) {
+                const TimedRun again = timed_run(args);
+                ratios.push_back(again.estimate / again.actual);
+            }
+            std::sort(ratios.begin(), ratios.end());
+            const double ratio = ratios[ratios.size() / 2];
+            MESSAGE(name << " N = " << n << " t_end = " << time_text(t_end) << ": estimate " << last.estimate
+                         << " s, actual " << last.actual << " s, " << last.steps << " steps; middle ratio of "
+                         << ratios.size() << ": " << ratio);
+            if (ratio >= 0.5 && ratio <= 2.0) return last;
+        }
+        FAIL_CHECK("the estimate is not within a factor of 2 of the run in 3 tries");
+        return last;
+    };
+    int presets = 0;
+    for (const auto& [name, description] : sph::list_presets()) {
+        const sph::Scene sc = sph::load_scene(name);
+        // At its own N: to its own t_end, or for about `target` where that
+        // is longer (a tenth of the way tells, though costs grow later).
+        const TimedRun tenth = timed_run(name + " --t-end " + time_text(sc.t_end / 10));
+        const double t_own = sc.t_end * std::min(1.0, target / (10 * std::max(tenth.actual, 1e-3)));
+        const TimedRun own = check_case(name, sc.n, t_own);
+        // At N = 1e5: a run to t costs about (N / n)^2 the time of one to t at
+        // n (N / n as many particles, and as many steps).
+        check_case(name, 100000, t_own * target / std::max(own.actual, 1e-3) * std::pow(double(sc.n) / 1e5, 2));
         ++presets;
     }
     CHECK(presets == 11);
