@@ -1,5 +1,7 @@
 #include "course/lesson_main.hpp"
 
+#include "course/learn_channel.hpp"
+
 #include <exception>
 #include <iostream>
 #include <stdexcept>
@@ -14,6 +16,9 @@ int run_lesson(int argc, char** argv, const std::function<void(const std::filesy
         return argc > 2 ? 2 : 0;
     }
     const std::filesystem::path figures = argc == 2 ? argv[1] : SPH_OUTPUT_DIR;
+    // Run by ./learn: the record that the body returned, the only sign that
+    // it drew every figure (src/course/learn_channel.hpp).
+    const auto& channel = course::LearnChannel::get();
     try {
         std::error_code ec;
         std::filesystem::create_directories(figures, ec);
@@ -21,8 +26,10 @@ int run_lesson(int argc, char** argv, const std::function<void(const std::filesy
         body(figures);
     } catch (const std::exception& e) {
         std::cerr << program << ": error: " << e.what() << "\n";
+        channel.record("end", "error");
         return 1;
     }
+    channel.record("end", "drawn");
     return 0;
 }
 

@@ -238,7 +238,8 @@ int main(int argc, char** argv) {
                        "a breakdown, particles crossing, before t = 0.01",
                        run.stopped ? *run.stopped : "the run reached t = " + show(run.t),
                        "without viscosity nothing turns the collision into heat (lesson 03's text); check the sign of (8)"});
-         }},
+         },
+         "the run calls your functions thousands of times: one that never returns for some particles, or is very slow?"},
     };
     return sph::judge::run("03", checks, argc, argv);
 }

@@ -101,7 +101,8 @@ int main(int argc, char** argv) {
              expect_near("energy drift, (E - E0) / E0", drift, 0.0, 1.5e-3,
                          {"lesson 04's run does not keep its energy: the heat Pi_ij makes must be what the motion loses", what, "",
                           "", "Pi_ij enters both (8) and (12), in the same bracket"});
-         }},
+         },
+         "the run calls your functions thousands of times: one that never returns for some particles, or is very slow?"},
     };
     return sph::judge::run("04", checks, argc, argv);
 }

@@ -209,7 +209,8 @@ int main(int argc, char** argv) {
              expect_near("the energy drift, (E - E0) / E0", (sph::total_energy(run.p, run.v) - E0) / E0, 0.0, 1e-4,
                          {"lesson 05's run does not keep its energy as the leap-frog does", what, "", "",
                           "the energy drifts when the kick, the drift and eq. (11) are not in step: v_n for the forces, then v, eps, x"});
-         }},
+         },
+         "the run calls your functions thousands of times: one that never returns for some particles, or is very slow?"},
     };
     return sph::judge::run("05", checks, argc, argv);
 }

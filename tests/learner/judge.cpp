@@ -6,7 +6,10 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <new>
+#include <sstream>
 
+#include "course/learn_channel.hpp"
 #include "lessons/01_kernel/not_written.hpp"
 
 namespace sph::judge {
@@ -35,6 +38,10 @@ void expect_near(const std::string& name, double got, double want, double tolera
 }
 
 int run(const std::string& lesson, const std::vector<Check>& checks, int argc, char** argv) {
+    // Run by ./learn, each check's start and the verdict go to its channel
+    // (src/course/learn_channel.hpp), the verdict's lines with them; by hand,
+    // the verdict is printed.
+    const auto& channel = course::LearnChannel::get();
     bool margins = false;
     for (int k = 1; k < argc; ++k) {
         if (std::strcmp(argv[k], "--margins") == 0) {
@@ -47,34 +54,51 @@ int run(const std::string& lesson, const std::vector<Check>& checks, int argc, c
             return 2;
         }
     }
+    std::ostringstream said;   // the verdict, for the channel
+    std::ostream& out = channel.open() ? static_cast<std::ostream&>(said) : std::cout;
+    const std::string total = std::to_string(checks.size());
     int passed = 0;
-    for (const auto& c : checks) {
+    // The verdict's end: its lines, then the record ./learn takes it from.
+    const auto end = [&](const char* what, int status) {
+        if (channel.open()) {
+            std::string line;
+            for (std::istringstream lines(said.str()); std::getline(lines, line);) channel.record("say", line);
+            channel.record("end", std::string(what) + " " + std::to_string(passed) + "/" + total);
+        }
+        return status;
+    };
+    for (std::size_t k = 0; k < checks.size(); ++k) {
+        const Check& c = checks[k];
+        channel.record("check", std::to_string(k + 1) + "/" + total + " " + c.name + (c.hang.empty() ? "" : "\t" + c.hang));
         worst_margin = 0.0;
         try {
             c.run();
         } catch (const Failed& f) {
             const Wrong& w = f.wrong;
-            std::cout << "lesson " << lesson << ": " << w.what << "\n";
-            if (!w.inputs.empty()) std::cout << "  for      " << w.inputs << "\n";
-            if (!w.expected.empty()) std::cout << "  expected " << w.expected << "\n";
-            if (!w.got.empty()) std::cout << "  yours    " << w.got << "\n";
-            if (!w.hint.empty()) std::cout << "  hint     " << w.hint << "\n";
-            if (margins) std::cout << "  (check \"" << c.name << "\": error " << show(worst_margin) << " of its tolerance)\n";
-            std::cout << "lesson " << lesson << ": " << passed << " of " << checks.size() << " checks pass\n";
-            return 1;
+            out << "lesson " << lesson << ": " << w.what << "\n";
+            if (!w.inputs.empty()) out << "  for      " << w.inputs << "\n";
+            if (!w.expected.empty()) out << "  expected " << w.expected << "\n";
+            if (!w.got.empty()) out << "  yours    " << w.got << "\n";
+            if (!w.hint.empty()) out << "  hint     " << w.hint << "\n";
+            if (margins) out << "  (check \"" << c.name << "\": error " << show(worst_margin) << " of its tolerance)\n";
+            out << "lesson " << lesson << ": " << passed << " of " << checks.size() << " checks pass\n";
+            return end("fail", 1);
         } catch (const plain::NotWritten& e) {
-            std::cout << e.what() << "\n";
-            std::cout << "lesson " << lesson << ": " << passed << " of " << checks.size() << " checks pass\n";
-            return 3;
+            out << e.what() << "\n";
+            out << "lesson " << lesson << ": " << passed << " of " << checks.size() << " checks pass\n";
+            return end("not-written", 3);
+        } catch (const std::bad_alloc&) {
+            out << "lesson " << lesson << ": checking " << c.name << " stopped: your code asked for more memory than it may have\n";
+            return end("memory", 4);
         } catch (const std::exception& e) {
-            std::cout << "lesson " << lesson << ": checking " << c.name << " stopped: " << e.what() << "\n";
-            return 4;
+            out << "lesson " << lesson << ": checking " << c.name << " stopped: " << e.what() << "\n";
+            return end("stopped", 4);
         }
-        if (margins) std::cout << "  pass  " << show(worst_margin) << " of its tolerance: " << c.name << "\n";
+        if (margins) out << "  pass  " << show(worst_margin) << " of its tolerance: " << c.name << "\n";
         ++passed;
     }
-    std::cout << "lesson " << lesson << ": all " << checks.size() << " checks pass\n";
-    return 0;
+    out << "lesson " << lesson << ": all " << checks.size() << " checks pass\n";
+    return end("pass", 0);
 }
 
 }  // namespace sph::judge

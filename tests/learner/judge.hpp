@@ -16,6 +16,9 @@
 // W(r, h), eq. (10), is not written yet (lessons/01_kernel/yours/
 // kernel.cpp:23)"). Exit status: 0 every check passes, 1 one fails, 3 a
 // function is not written yet, 4 something else went wrong (its message).
+// Run by ./learn, the verdict goes to ./learn's channel instead, after a
+// record of each check as it starts (src/course/learn_channel.hpp): what
+// ./learn believes is that record, not the exit status alone.
 //
 // These are not the project's checks (tests/test_NN_*.cpp, which also pin
 // this implementation's numbers and pixels): every tolerance here is one
@@ -61,6 +64,7 @@ void expect_near(const std::string& name, double got, double want, double tolera
 struct Check {
     std::string name;   // what it shows, for --margins and --list
     std::function<void()> run;
+    std::string hang;   // what to suspect if it never returns (./learn says it), or empty
 };
 
 // Runs the checks of lesson `lesson` ("01") in order; see the top of this

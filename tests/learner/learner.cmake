@@ -26,7 +26,7 @@ set(SPH_LEARNER_LESSONS 01 02 03 04 05)
 
 add_library(sph_judge STATIC ${CMAKE_SOURCE_DIR}/tests/learner/judge.cpp ${CMAKE_SOURCE_DIR}/tests/learner/common.cpp)
 target_include_directories(sph_judge PUBLIC ${CMAKE_SOURCE_DIR}/tests/learner ${CMAKE_SOURCE_DIR}/tests)   # (tests/: simpson.hpp)
-target_link_libraries(sph_judge PUBLIC sph_lesson01_headers sph_solver)
+target_link_libraries(sph_judge PUBLIC sph_lesson01_headers sph_solver PRIVATE sph_lesson_main)   # (src/course/learn_channel.hpp)
 sph_precompiled(sph_judge)
 foreach(number IN LISTS SPH_LEARNER_LESSONS)
   set(dir ${SPH_LESSON_DIR_${number}})
