@@ -107,7 +107,10 @@ find_file(SPH_FONT_BOLD DejaVuSans-Bold.ttf PATHS /usr/share/fonts/truetype/deja
 # include root is a folder of its own in the build tree holding one link, to
 # its source folder. So `#include "sph/forces.hpp"` in src/plot/ does not
 # compile, and the configure step refuses includes that climb out of a folder
-# ("../") to get round that.
+# ("../") to get round that. It reads the course's own files only: in
+# lessons/, each lesson folder's own files, never a folder inside one (the
+# learner's lessons/NN_topic/yours/ and the backups ./learn keeps of them
+# are theirs, and may hold anything).
 set(SPH_INCLUDE_ROOTS ${CMAKE_BINARY_DIR}/include)
 function(sph_layer target folder)
   set(root ${SPH_INCLUDE_ROOTS}/${folder})
@@ -116,7 +119,9 @@ function(sph_layer target folder)
   target_include_directories(${target} PUBLIC ${root})
 endfunction()
 file(GLOB_RECURSE sph_all_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.hpp ${CMAKE_SOURCE_DIR}/src/*.cpp
-     ${CMAKE_SOURCE_DIR}/lessons/*.cpp ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/*.hpp)
+     ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/*.hpp)
+file(GLOB sph_lesson_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lessons/*/*.cpp ${CMAKE_SOURCE_DIR}/lessons/*/*.hpp)
+list(APPEND sph_all_sources ${sph_lesson_sources})
 foreach(source IN LISTS sph_all_sources)
   file(STRINGS ${source} climbing REGEX "^#include \"\\.\\./")
   if(climbing)
