@@ -21,8 +21,22 @@
 #                         catalogued mistake fails with its message and
 #                         every variant passes (tests/learner/catalogue.cmake).
 
-# The lessons a learner writes and whose checks judge them.
-set(SPH_LEARNER_LESSONS 01 02 03 04 05)
+# The lessons a learner writes and whose checks judge them: those whose
+# manifest, lessons/NN_topic/lesson.toml, has the line `learner = true`
+# (./learn reads the same line).
+set(SPH_LEARNER_LESSONS "")
+file(GLOB manifests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lessons/*/lesson.toml)
+foreach(dir IN LISTS SPH_LESSON_DIRS)
+  set(manifest ${CMAKE_SOURCE_DIR}/lessons/${dir}/lesson.toml)
+  if(manifest IN_LIST manifests)
+    file(STRINGS ${manifest} learner REGEX "^learner = true[ \t]*(#.*)?$")
+    if(learner)
+      string(SUBSTRING ${dir} 0 2 number)
+      list(APPEND SPH_LEARNER_LESSONS ${number})
+    endif()
+  endif()
+endforeach()
+
 
 add_library(sph_judge STATIC ${CMAKE_SOURCE_DIR}/tests/learner/judge.cpp ${CMAKE_SOURCE_DIR}/tests/learner/common.cpp)
 target_include_directories(sph_judge PUBLIC ${CMAKE_SOURCE_DIR}/tests/learner ${CMAKE_SOURCE_DIR}/tests)   # (tests/: simpson.hpp)
@@ -134,7 +148,7 @@ endfunction()
 
 # The learner's own build: their copies in lessons/NN_topic/yours/ (./learn
 # makes any that are missing, and so does configuring).
-set(SPH_LEARNER_FROM "" CACHE STRING "Build the learner's own targets, with their functions from this lesson on (01-05; ./learn sets it)")
+set(SPH_LEARNER_FROM "" CACHE STRING "Build the learner's own targets, with their functions from this lesson on (a lesson whose manifest says learner = true; ./learn sets it)")
 if(SPH_LEARNER_FROM)
   if(NOT SPH_LEARNER_FROM IN_LIST SPH_LEARNER_LESSONS)
     message(FATAL_ERROR "SPH_LEARNER_FROM=${SPH_LEARNER_FROM}: a lesson a learner writes, one of ${SPH_LEARNER_LESSONS}")
