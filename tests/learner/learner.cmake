@@ -13,8 +13,10 @@
 #
 #   SPH_LEARNER_FROM=NN   the learner's own targets, yours_checkMM and
 #                         yours_lessonMM_topic (build/yours/bin/), with the
-#                         learner's functions from lesson NN on and the
-#                         reference's before it; ./learn sets it.
+#                         learner's functions from lesson NN up to lesson MM
+#                         and the reference's before and after (so that a
+#                         file that does not compile is blamed on its own
+#                         lesson only); ./learn sets it.
 #   SPH_LEARNER_TESTS     the tests of the track itself (label learner):
 #                         every lesson started at itself fails with its own
 #                         not-written line, the reference passes, every
@@ -154,9 +156,15 @@ if(SPH_LEARNER_FROM)
     message(FATAL_ERROR "SPH_LEARNER_FROM=${SPH_LEARNER_FROM}: a lesson a learner writes, one of ${SPH_LEARNER_LESSONS}")
   endif()
   sph_write_skeletons(${CMAKE_SOURCE_DIR}/lessons ${SPH_LEARNER_FROM} FALSE)
-  sph_learner_set(yours_set ${SPH_LEARNER_FROM} yours ${CMAKE_SOURCE_DIR}/lessons)
   foreach(number IN LISTS SPH_LEARNER_LESSONS)
     set(dir ${SPH_LESSON_DIR_${number}})
+    set(later "")   # the reference's functions for the lessons after this one
+    foreach(other IN LISTS SPH_LEARNER_LESSONS)
+      if(other GREATER number)
+        list(APPEND later ${other} sph_functions${other})
+      endif()
+    endforeach()
+    sph_learner_set(yours_set ${SPH_LEARNER_FROM} yours ${CMAKE_SOURCE_DIR}/lessons ${later})
     sph_learner_check(yours_check${number} ${number} ${yours_set})
     sph_lesson_program(yours_lesson${dir} lesson${dir}_main ${yours_set})
     foreach(target yours_check${number} yours_lesson${dir})
