@@ -16,7 +16,9 @@
 #                         learner's functions from lesson NN up to lesson MM
 #                         and the reference's before and after (so that a
 #                         file that does not compile is blamed on its own
-#                         lesson only); ./learn sets it.
+#                         lesson only); ./learn sets it. They compile the
+#                         copies ./learn stages in build/yours/staged/, never
+#                         the learner's files themselves (below).
 #   SPH_LEARNER_TESTS     the tests of the track itself (label learner):
 #                         every lesson started at itself fails with its own
 #                         not-written line, the reference passes, every
@@ -38,7 +40,6 @@ foreach(dir IN LISTS SPH_LESSON_DIRS)
     endif()
   endif()
 endforeach()
-
 
 add_library(sph_judge STATIC ${CMAKE_SOURCE_DIR}/tests/learner/judge.cpp ${CMAKE_SOURCE_DIR}/tests/learner/common.cpp)
 target_include_directories(sph_judge PUBLIC ${CMAKE_SOURCE_DIR}/tests/learner ${CMAKE_SOURCE_DIR}/tests)   # (tests/: simpson.hpp)
@@ -68,18 +69,32 @@ endif()
 # sph_learner_copy(out_var number kind root): the object library of lesson
 # `number`'s functions compiled from the copies in root/NN_topic/yours/
 # (same file names as the lesson's own), built at -O1 (a learner's edit
-# compiles quickly, and their gaps leave parameters unused).
+# compiles quickly, and their gaps leave parameters unused). Kind `yours`,
+# the learner's own as ./learn stages them: every .cpp there (a file of their
+# own beside the lesson's is built too), with -g (./learn tells them the
+# debugger's command for a crash) and the staged copies' paths written as
+# their files' (in the debugger's file and line, and __FILE__), and an
+# include that climbs out of the folder ("../kernel.hpp") found from their
+# folder in lessons/, as it would be beside their file.
 function(sph_learner_copy out_var number kind root)
+  set(dir ${SPH_LESSON_DIR_${number}})
   set(sources "")
-  foreach(source IN LISTS SPH_LESSON_SOURCES_${number})
-    get_filename_component(name ${source} NAME)
-    list(APPEND sources ${root}/${SPH_LESSON_DIR_${number}}/yours/${name})
-  endforeach()
+  if(kind STREQUAL "yours")
+    file(GLOB sources CONFIGURE_DEPENDS ${root}/${dir}/yours/*.cpp)
+    list(SORT sources)
+  else()
+    foreach(source IN LISTS SPH_LESSON_SOURCES_${number})
+      get_filename_component(name ${source} NAME)
+      list(APPEND sources ${root}/${dir}/yours/${name})
+    endforeach()
+  endif()
   set(target sph_functions${number}_${kind})
   if(NOT TARGET ${target})
     sph_functions(${target} ${number} sph_solver ${sources})
     target_compile_options(${target} PRIVATE -O1 -Wno-unused-parameter)
     if(kind STREQUAL "yours")   # the learner's work in progress: built only when asked for
+      target_compile_options(${target} PRIVATE -g "-iquote${CMAKE_SOURCE_DIR}/lessons/${dir}/yours"
+                             "-ffile-prefix-map=${root}=${CMAKE_SOURCE_DIR}/lessons")
       set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL TRUE)
     endif()
   endif()
@@ -148,14 +163,25 @@ function(sph_write_skeletons root from overwrite)
   endforeach()
 endfunction()
 
-# The learner's own build: their copies in lessons/NN_topic/yours/ (./learn
-# makes any that are missing, and so does configuring).
+# The learner's own build. Their files are lessons/NN_topic/yours/; the
+# build compiles the copies of them that ./learn stages, before each build,
+# in build/yours/staged/lessons/NN_topic/yours/, writing a copy only when
+# its bytes differ from the one there: so what is rebuilt follows what the
+# files hold, not their times (a backup put back with `mv`, a save made
+# during a compile, a link to an older file), and configuring never reads
+# the learner's files. A copy missing there is made blank here.
+#
+# yours_uptoNN builds lesson NN's checks and program and those of the
+# lessons before it that the learner writes (one target, so that one
+# ./learn asks make once), and compare_figures.
 set(SPH_LEARNER_FROM "" CACHE STRING "Build the learner's own targets, with their functions from this lesson on (a lesson whose manifest says learner = true; ./learn sets it)")
 if(SPH_LEARNER_FROM)
   if(NOT SPH_LEARNER_FROM IN_LIST SPH_LEARNER_LESSONS)
     message(FATAL_ERROR "SPH_LEARNER_FROM=${SPH_LEARNER_FROM}: a lesson a learner writes, one of ${SPH_LEARNER_LESSONS}")
   endif()
-  sph_write_skeletons(${CMAKE_SOURCE_DIR}/lessons ${SPH_LEARNER_FROM} FALSE)
+  set(staged ${CMAKE_BINARY_DIR}/yours/staged/lessons)
+  sph_write_skeletons(${staged} ${SPH_LEARNER_FROM} FALSE)
+  set(upto "")
   foreach(number IN LISTS SPH_LEARNER_LESSONS)
     set(dir ${SPH_LESSON_DIR_${number}})
     set(later "")   # the reference's functions for the lessons after this one
@@ -164,7 +190,7 @@ if(SPH_LEARNER_FROM)
         list(APPEND later ${other} sph_functions${other})
       endif()
     endforeach()
-    sph_learner_set(yours_set ${SPH_LEARNER_FROM} yours ${CMAKE_SOURCE_DIR}/lessons ${later})
+    sph_learner_set(yours_set ${SPH_LEARNER_FROM} yours ${staged} ${later})
     sph_learner_check(yours_check${number} ${number} ${yours_set})
     sph_lesson_program(yours_lesson${dir} lesson${dir}_main ${yours_set})
     foreach(target yours_check${number} yours_lesson${dir})
@@ -172,6 +198,11 @@ if(SPH_LEARNER_FROM)
     endforeach()
     set_target_properties(yours_check${number} PROPERTIES OUTPUT_NAME check${number})
     set_target_properties(yours_lesson${dir} PROPERTIES OUTPUT_NAME lesson${dir})
+    if(NOT number LESS SPH_LEARNER_FROM)
+      list(APPEND upto yours_check${number} yours_lesson${dir})
+      add_custom_target(yours_upto${number})
+      add_dependencies(yours_upto${number} ${upto} compare_figures)
+    endif()
   endforeach()
 endif()
 
