@@ -208,4 +208,27 @@ endif()
 
 if(BUILD_TESTING AND SPH_LEARNER_TESTS)
   include(${CMAKE_SOURCE_DIR}/tests/learner/catalogue.cmake)
+  # ./learn under hostile learner code (tests/learner/test_learn.py): a
+  # clone of the course whose path has a space, configured and built once
+  # (the fixture, about two minutes on 2 cores), then each case on it, one
+  # at a time.
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)
+  set(suite ${CMAKE_BINARY_DIR}/learner/learn-suite)
+  set(driver ${CMAKE_SOURCE_DIR}/tests/learner/test_learn.py)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${driver})
+  add_test(NAME "learner: ./learn's clone, configured and built for the cases" COMMAND ${Python3_EXECUTABLE} ${driver} setup ${CMAKE_SOURCE_DIR} ${suite})
+  set_tests_properties("learner: ./learn's clone, configured and built for the cases" PROPERTIES LABELS learner
+                       FIXTURES_SETUP learn_clone RESOURCE_LOCK learn_clone TIMEOUT 900)
+  execute_process(COMMAND ${Python3_EXECUTABLE} ${driver} list OUTPUT_VARIABLE cases RESULT_VARIABLE status)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "tests/learner/test_learn.py list: status ${status}")
+  endif()
+  string(REPLACE "\n" ";" cases "${cases}")   # a line each: the case's name, then what it holds
+  list(TRANSFORM cases REPLACE " .*$" "")
+  list(FILTER cases INCLUDE REGEX "^[a-z_]+$")
+  foreach(case IN LISTS cases)
+    add_test(NAME "learner: ./learn, case ${case}" COMMAND ${Python3_EXECUTABLE} ${driver} case ${case} ${suite})
+    set_tests_properties("learner: ./learn, case ${case}" PROPERTIES LABELS learner FIXTURES_REQUIRED learn_clone
+                         RESOURCE_LOCK learn_clone TIMEOUT 300 SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "\nPASS\n")
+  endforeach()
 endif()
