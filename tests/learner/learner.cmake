@@ -66,6 +66,18 @@ if(NOT (BUILD_TESTING AND SPH_LEARNER_TESTS))
   endforeach()
 endif()
 
+# The learner's own functions are compiled with -g, and GCC takes a
+# precompiled header only from a compile with the same debug information:
+# so theirs is a header of their own, compiled once with -g (without it every
+# learner's file would compile Eigen's headers again, seconds each save).
+if(SPH_PRECOMPILED_HEADERS)
+  add_library(sph_precompiled_learner OBJECT ${CMAKE_BINARY_DIR}/precompiled/precompiled.cpp)
+  target_link_libraries(sph_precompiled_learner PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX)
+  target_precompile_headers(sph_precompiled_learner PRIVATE ${CMAKE_SOURCE_DIR}/src/sph/precompiled.hpp)
+  target_compile_options(sph_precompiled_learner PRIVATE ${SPH_PRECOMPILED_FLAGS} -g)
+  set_target_properties(sph_precompiled_learner PROPERTIES EXCLUDE_FROM_ALL TRUE)
+endif()
+
 # sph_learner_copy(out_var number kind root): the object library of lesson
 # `number`'s functions compiled from the copies in root/NN_topic/yours/
 # (same file names as the lesson's own), built at -O1 (a learner's edit
@@ -95,6 +107,10 @@ function(sph_learner_copy out_var number kind root)
     if(kind STREQUAL "yours")   # the learner's work in progress: built only when asked for
       target_compile_options(${target} PRIVATE -g "-iquote${CMAKE_SOURCE_DIR}/lessons/${dir}/yours"
                              "-ffile-prefix-map=${root}=${CMAKE_SOURCE_DIR}/lessons")
+      if(SPH_PRECOMPILED_HEADERS)
+        set_target_properties(${target} PROPERTIES PRECOMPILE_HEADERS_REUSE_FROM sph_precompiled_learner)
+        add_dependencies(${target} sph_precompiled_learner)
+      endif()
       set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL TRUE)
     endif()
   endif()
