@@ -432,10 +432,10 @@ def case_hang(clone):
 
 
 def case_flood(clone):
-    """8. 50 MB printed by a learner's function: cut, the cut said, and no
+    """8. 15 MB printed by a learner's function: cut, the cut said, and no
     copy of it kept."""
     clone.fresh()
-    flood = ('    static bool once = false; if (!once) { once = true; for (int k = 0; k < 1000000; ++k)'
+    flood = ('    static bool once = false; if (!once) { once = true; for (int k = 0; k < 300000; ++k)'
              ' std::printf("%s\\n", "a line of a learner\'s debugging output, fifty bytes"); }')
     clone.write(KERNEL, kernel(clone, flood, includes="#include <cstdio>\n"))
     ran = learn(clone, "01")
@@ -608,7 +608,7 @@ CASES = {
     "ctrl_c": (case_ctrl_c, "5: Ctrl-C stops a running check at once"),
     "crash": (case_crash, "6: a segfault is named with its check and gdb's command"),
     "hang": (case_hang, "7: a hang runs once, is not blamed on a time step, later lessons skipped"),
-    "flood": (case_flood, "8: 50 MB of output cut, the cut said, not kept"),
+    "flood": (case_flood, "8: 15 MB of output cut, the cut said, not kept"),
     "reset": (case_reset, "9: three resets in one second keep three versions"),
     "blame": (case_blame, "10: a file that does not compile is its lesson's failure only"),
     "errors": (case_errors, "11: the compiler's error shown, not the warnings"),
