@@ -348,8 +348,8 @@ TEST_CASE("the reference line: Eulerian MUSCL-Hancock on a uniform grid (sph/fin
     CHECK(l1(exact) >= 0.8 * l1(hllc));
 }
 
-TEST_CASE("lesson 12's figure matches the expected one") {
-    sph::test::check_lesson_figures(sph::test::lesson_executable, "lesson12", {"lesson12_meshless.png"});
+TEST_CASE("figures match the committed expected figures") {
+    sph::test::check_lesson_figures();
 }
 
 }  // TEST_SUITE

@@ -18,7 +18,7 @@
 #   SPH_LEARNER_TESTS     the tests of the track itself (label learner).
 add_library(sph_judge STATIC tests/learner/judge.cpp tests/learner/common.cpp)
 target_include_directories(sph_judge PUBLIC tests/learner tests)   # (tests/: simpson.hpp)
-target_link_libraries(sph_judge PUBLIC sph_lesson01_headers sph_solver)
+target_link_libraries(sph_judge PUBLIC sph_lesson01_headers sph_solver PRIVATE sph_lesson_main)   # (src/course/learn_channel.hpp)
 sph_precompiled(sph_judge)
 foreach(n IN LISTS SPH_LEARNER_LESSONS)
   add_library(sph_judge${n} OBJECT tests/learner/check_${SPH_${n}_DIR}.cpp)
@@ -69,26 +69,66 @@ function(sph_learner_files out root from to overwrite)
   set(${out} ${files} PARENT_SCOPE)
 endfunction()
 
-set(SPH_LEARNER_FROM "" CACHE STRING "Build the learner's own targets, with their functions from this lesson on (./learn sets it)")
+# The learner's own build. Their files are lessons/NN_topic/yours/; the
+# build compiles the copies of them that ./learn stages before each build in
+# build/yours/staged/lessons/NN_topic/yours/, writing a copy only when its
+# bytes differ from the one there: so what is rebuilt follows what the files
+# hold, not their times (a backup put back with mv, a save made during a
+# compile, a link to an older file), and configuring never reads the
+# learner's files. A copy missing there is made blank here. Every .cpp of
+# theirs is built (a file of their own beside the lesson's too), with -g
+# (./learn gives the debugger's command for a crash), the staged paths
+# written as their files' (in the debugger and __FILE__), and an include
+# that climbs out of the folder found from their folder, as beside their file.
+# yours_uptoNN builds lesson NN's checks and program and those of the
+# lessons before it that the learner writes, and compare_figures: one target,
+# so that one ./learn asks make once.
+set(SPH_LEARNER_FROM "" CACHE STRING "Build the learner's own targets, with their functions from this lesson on (a lesson whose manifest says learner = true; ./learn sets it)")
 if(SPH_LEARNER_FROM)
   if(NOT SPH_LEARNER_FROM IN_LIST SPH_LEARNER_LESSONS)
     message(FATAL_ERROR "SPH_LEARNER_FROM=${SPH_LEARNER_FROM}: a lesson a learner writes, one of ${SPH_LEARNER_LESSONS}")
   endif()
+  set(staged ${CMAKE_BINARY_DIR}/yours/staged/lessons)
+  if(SPH_PRECOMPILED_HEADERS)   # (with -g: GCC will not take the course's header, compiled without it)
+    add_library(sph_precompiled_learner OBJECT EXCLUDE_FROM_ALL ${CMAKE_BINARY_DIR}/precompiled/precompiled.cpp)
+    target_link_libraries(sph_precompiled_learner PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX)
+    target_precompile_headers(sph_precompiled_learner PRIVATE ${CMAKE_SOURCE_DIR}/src/sph/precompiled.hpp)
+    target_compile_options(sph_precompiled_learner PRIVATE ${SPH_PRECOMPILED_FLAGS} -g)
+  endif()
+  set(upto "")
+  set(files "")
   foreach(n IN LISTS SPH_LEARNER_LESSONS)
-    sph_learner_files(files ${CMAKE_SOURCE_DIR}/lessons ${SPH_LEARNER_FROM} ${n} FALSE)
+    set(dir ${SPH_${n}_DIR})
+    sph_learner_files(blank ${staged} ${n} ${n} FALSE)   # (makes a missing copy blank)
+    file(GLOB mine CONFIGURE_DEPENDS ${staged}/${dir}/yours/*.cpp)
+    list(SORT mine)
+    list(APPEND files ${n} ${mine})
+    if(n LESS SPH_LEARNER_FROM)
+      set(files "")
+    endif()
     sph_function_set(functions yours ${files})
-    set(program yours_lesson${SPH_${n}_DIR})
+    if(TARGET sph_functions${n}_yours AND NOT n LESS SPH_LEARNER_FROM)
+      set(target sph_functions${n}_yours)
+      target_compile_options(${target} PRIVATE -g "-iquote${CMAKE_SOURCE_DIR}/lessons/${dir}/yours"
+                             "-ffile-prefix-map=${staged}=${CMAKE_SOURCE_DIR}/lessons")
+      set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+      if(SPH_PRECOMPILED_HEADERS)
+        set_target_properties(${target} PROPERTIES PRECOMPILE_HEADERS_REUSE_FROM sph_precompiled_learner)
+        add_dependencies(${target} sph_precompiled_learner)
+      endif()
+    endif()
+    set(program yours_lesson${dir})
     add_executable(yours_check${n} $<TARGET_OBJECTS:sph_judge${n}>)   # lesson n's checks, with them
     target_link_libraries(yours_check${n} PRIVATE sph_judge sph_judge${n} sph_plain_steps ${functions})
     sph_lesson(${program} ${n} "" ${functions})
     set_target_properties(yours_check${n} ${program} PROPERTIES EXCLUDE_FROM_ALL TRUE
       RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/yours/bin)
     set_target_properties(yours_check${n} PROPERTIES OUTPUT_NAME check${n})
-    set_target_properties(${program} PROPERTIES OUTPUT_NAME lesson${SPH_${n}_DIR})
-  endforeach()
-  foreach(n IN LISTS SPH_LEARNER_LESSONS)   # (the learner's work in progress: built only when asked for)
-    if(TARGET sph_functions${n}_yours)
-      set_target_properties(sph_functions${n}_yours PROPERTIES EXCLUDE_FROM_ALL TRUE)
+    set_target_properties(${program} PROPERTIES OUTPUT_NAME lesson${dir})
+    if(NOT n LESS SPH_LEARNER_FROM)
+      list(APPEND upto yours_check${n} ${program})
+      add_custom_target(yours_upto${n})
+      add_dependencies(yours_upto${n} ${upto} compare_figures)
     endif()
   endforeach()
 endif()
@@ -142,4 +182,27 @@ foreach(n IN LISTS SPH_LEARNER_LESSONS)
                      ${CMAKE_SOURCE_DIR}/tests/learner/variants/${name}/${SPH_${n}_variant_${k}_file})
     sph_learner_test("variant ${name}: lesson ${n}'s checks pass it" "lesson ${n}: all [0-9]+ checks pass" ${n} ${functions})
   endforeach()
+endforeach()
+
+# ./learn under hostile learner code (tests/learner/test_learn.py): a clone
+# of the course whose path has a space, configured and built once (the
+# fixture), then each case on it, one at a time.
+find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)
+set(suite ${CMAKE_BINARY_DIR}/learner/learn-suite)
+set(driver ${CMAKE_SOURCE_DIR}/tests/learner/test_learn.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${driver})
+set(test "learner: ./learn's clone, configured and built for the cases")
+add_test(NAME "${test}" COMMAND ${Python3_EXECUTABLE} ${driver} setup ${CMAKE_SOURCE_DIR} ${suite})
+set_tests_properties("${test}" PROPERTIES LABELS learner FIXTURES_SETUP learn_clone RESOURCE_LOCK learn_clone TIMEOUT 900)
+execute_process(COMMAND ${Python3_EXECUTABLE} ${driver} list OUTPUT_VARIABLE cases RESULT_VARIABLE status)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "tests/learner/test_learn.py list: status ${status}")
+endif()
+string(REPLACE "\n" ";" cases "${cases}")   # a line each: the case's name, then what it holds
+list(TRANSFORM cases REPLACE " .*$" "")
+list(FILTER cases INCLUDE REGEX "^[a-z_]+$")
+foreach(case IN LISTS cases)
+  add_test(NAME "learner: ./learn, case ${case}" COMMAND ${Python3_EXECUTABLE} ${driver} case ${case} ${suite})
+  set_tests_properties("learner: ./learn, case ${case}" PROPERTIES LABELS learner FIXTURES_REQUIRED learn_clone
+                       RESOURCE_LOCK learn_clone TIMEOUT 300 SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "\nPASS\n")
 endforeach()
