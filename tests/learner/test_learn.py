@@ -532,7 +532,8 @@ def case_configure_log(clone):
     clone.write(KERNEL, kernel(clone))
     cmake = "tests/learner/learner.cmake"
     original = clone.read(cmake)
-    clone.write(cmake, original + '\nmessage(FATAL_ERROR "a deliberate error of the test")\n')
+    # (At the file's start: its end is not read where the track's own tests are off.)
+    clone.write(cmake, 'message(FATAL_ERROR "a deliberate error of the test")\n' + original)
     try:
         ran = learn(clone, "start", "01")
         expect(ran.status != 0, "the configure that fails is not a failure:\n" + ran.show())
