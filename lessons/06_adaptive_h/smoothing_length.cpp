@@ -25,6 +25,9 @@ namespace sph::plain {
 
 DensityAt density_at(const Particles& p, Index i, double h, KernelFunction W, KernelFunction dW) {
     // BEGIN SOLUTION: density_at(p, i, h), rho and drho/dh at one particle
+    // HINT: the particle itself (j = i, r = 0), then walk out from i both ways while |x_i - x_j| < 2h (the particles are
+    // HINT: sorted by x), with the h given: each j adds m_j W(r, h) to rho and m_j dW/dh to drho_dh, where
+    // HINT: dW/dh = -(W(r, h) + r dW(r, h)) / h and r = x_i - x_j.
     DensityAt d;
     const auto add = [&](Index j) {   // one particle's share, with dW/dh = -(W + r dW/dr) / h
         const double r = p.x[i] - p.x[j], w = W(r, h);
@@ -41,6 +44,10 @@ DensityAt density_at(const Particles& p, Index i, double h, KernelFunction W, Ke
 
 SmoothingStats solve_smoothing_lengths(Particles& p, double eta, KernelFunction W, KernelFunction dW) {
     // BEGIN SOLUTION: solve_smoothing_lengths, h = eta m / rho by Newton-Raphson
+    // HINT: for each real particle, from its h: d = density_at(p, i, h, W, dW), f = eta m_i / h - d.rho; once |f| <
+    // HINT: h_tolerance eta m_i / h store h, rho = d.rho and Omega = 1 + h / d.rho * d.drho_dh; else a Newton step,
+    // HINT: h -= f / f' with f' = -eta m_i / h^2 - d.drho_dh, but halve the bracket [lo, hi] (f(lo) > 0 > f(hi)) where
+    // HINT: Newton would leave it; throw std::runtime_error after 100 steps; count sums, most iterations, halvings.
     constexpr int max_iterations = 100;   // halving alone narrows the interval 2^100 times: never reached
     SmoothingStats stats;
     for (Index i = p.first; i < p.last; ++i) {
@@ -79,6 +86,9 @@ SmoothingStats solve_smoothing_lengths(Particles& p, double eta, KernelFunction 
 void add_grad_h_pair_forces(Particles& p, Index i, Index j, double v_ij, double dW_i, double dW_j, double Pi_ij,
                             EnergyEquation energy) {
     // BEGIN SOLUTION: add_grad_h_pair_forces, eqs. (8) and (12) in the grad-h form
+    // HINT: A_k = P_k / (Omega_k rho_k^2); F_ij = A_i dW_i + A_j dW_j + Pi_ij dW_ij, dW_ij = (dW_i + dW_j)/2;
+    // HINT: a_i -= m_j F_ij, a_j += m_i F_ij; energy pdv: deps_i += m_j (A_i dW_i + Pi_ij dW_ij / 2) v_ij and j's
+    // HINT: mirror (m_i, A_j dW_j); symmetric: deps_i += m_j F_ij v_ij / 2 and deps_j += m_i F_ij v_ij / 2.
     const double A_i = p.P[i] / (p.Omega[i] * p.rho[i] * p.rho[i]);
     const double A_j = p.P[j] / (p.Omega[j] * p.rho[j] * p.rho[j]);
     const double dW_ij = 0.5 * (dW_i + dW_j);
