@@ -19,6 +19,9 @@ namespace sph::plain {
 
 void add_pair_conduction(Particles& p, Index i, Index j, double dW_ij, double alpha_u) {
     // BEGIN SOLUTION: add_pair_conduction, Price's conductivity
+    // HINT: rho_ij = (rho_i + rho_j)/2; v_sig = sqrt(|P_i - P_j| / rho_ij); (x_ij/|x_ij|) dW_ij, the sign of x_i - x_j
+    // HINT: times dW_ij (never positive); C_ij = alpha_u v_sig (eps_i - eps_j) / rho_ij (x_ij/|x_ij|) dW_ij;
+    // HINT: deps_i += m_j C_ij and deps_j -= m_i C_ij (what one gains, the other loses).
     const double rho_ij = 0.5 * (p.rho[i] + p.rho[j]);
     const double v_sig = std::sqrt(std::abs(p.P[i] - p.P[j]) / rho_ij);
     const double rhat_dW = std::copysign(1.0, p.x[i] - p.x[j]) * dW_ij;   // <= 0
