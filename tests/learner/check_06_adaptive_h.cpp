@@ -325,9 +325,10 @@ void check_solve(std::mt19937& rng, const SolveCase& c, bool far) {
         if (!far) {
             // (c) Omega_i = 1 + (h_i / rho_i) drho/dh at h_i. Taken at an h
             // within the solve's tolerance of h_i it moves by about that much
-            // (d Omega / d ln h is of order one here): 1e-5 allows for it ten
-            // times over, and the slips below move Omega by its whole
-            // departure from one, 1e-2 or more on these particles.
+            // (d Omega / d ln h is of order one for a kernel that reaches a few
+            // neighbours): 1e-5 allows for it ten times over, while the slips
+            // below move Omega by its whole departure from one, which the
+            // jittered spacing and the jump make far larger than that.
             const double want = 1.0 + h / d.rho * d.drho_dh;
             const double tol = 1e-5;
             if (std::abs(Omega - want) > tol) {
