@@ -126,6 +126,7 @@ void in_child(int seconds, const std::function<void()>& body, Wrong hung) {
         } catch (const std::exception& x) {
             kind = "error", a = x.what();
         }
+        std::fflush(stdout);   // (what the code checked printed, before _exit drops it)
         std::string out = figures(worst_margin, 17) + '\0' + kind + '\0' + a + '\0' + b + '\0' + c + '\0' + d + '\0' + e;
         for (std::size_t at = 0; at < out.size();) {
             const ssize_t n = write(fds[1], out.data() + at, out.size() - at);
