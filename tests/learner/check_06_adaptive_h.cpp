@@ -13,7 +13,7 @@
 // The hand-built particles are drawn afresh each run (irregular spacing,
 // masses unlike their neighbours', a 4:1 density jump), so that no fixed set
 // of points can be written to: every message that uses them prints the seed,
-// and SPH_LEARNER_SEED=N repeats a run.
+// and SPH_JUDGE_SEED=N repeats a run.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -56,15 +56,15 @@ namespace {
 // ---- What these checks share (kept here: tests/learner/common.hpp is not
 // this lesson's to change).
 
-// This run's seed: a new one each run, or SPH_LEARNER_SEED's.
+// This run's seed: a new one each run, or SPH_JUDGE_SEED's.
 unsigned seed() {
     static const unsigned s = [] {
-        const char* given = std::getenv("SPH_LEARNER_SEED");
+        const char* given = std::getenv("SPH_JUDGE_SEED");
         return given && *given ? unsigned(std::strtoul(given, nullptr, 10)) : unsigned(std::random_device{}());
     }();
     return s;
 }
-std::string seed_note() { return "seed " + std::to_string(seed()) + " (SPH_LEARNER_SEED=" + std::to_string(seed()) + " repeats it)"; }
+std::string seed_note() { return "seed " + std::to_string(seed()) + " (SPH_JUDGE_SEED=" + std::to_string(seed()) + " repeats it)"; }
 
 // show() gives 6 figures, which can hide the difference between what was
 // expected and what came: these give as many as tell the two apart.

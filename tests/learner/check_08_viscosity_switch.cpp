@@ -10,7 +10,7 @@
 // this implementation's numbers, are tests/test_08_viscosity_switch.cpp.)
 //
 // The random particles and states are drawn afresh each run: their messages
-// print the seed, and SPH_LEARNER_SEED=N repeats a run.
+// print the seed, and SPH_JUDGE_SEED=N repeats a run.
 #include <algorithm>
 #include <array>
 #include <functional>
@@ -45,15 +45,15 @@ namespace {
 // ---- What these checks share (kept here: tests/learner/common.hpp is not
 // this lesson's to change).
 
-// This run's seed: a new one each run, or SPH_LEARNER_SEED's.
+// This run's seed: a new one each run, or SPH_JUDGE_SEED's.
 unsigned seed() {
     static const unsigned s = [] {
-        const char* given = std::getenv("SPH_LEARNER_SEED");
+        const char* given = std::getenv("SPH_JUDGE_SEED");
         return given && *given ? unsigned(std::strtoul(given, nullptr, 10)) : unsigned(std::random_device{}());
     }();
     return s;
 }
-std::string seed_note() { return "seed " + std::to_string(seed()) + " (SPH_LEARNER_SEED=" + std::to_string(seed()) + " repeats it)"; }
+std::string seed_note() { return "seed " + std::to_string(seed()) + " (SPH_JUDGE_SEED=" + std::to_string(seed()) + " repeats it)"; }
 
 // show() gives 6 figures, which can hide the difference between what was
 // expected and what came: these give as many as tell the two apart.

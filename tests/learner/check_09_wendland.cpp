@@ -70,17 +70,17 @@ void expect(const std::string& name, double got, double want, double tolerance, 
 // size): how the checks recognise the form of a usual mistake.
 bool same(double a, double b) { return std::abs(a - b) <= 1e-11 * std::max(std::abs(a), std::abs(b)); }
 
-// The random points: a seed drawn each run unless SPH_CHECK_SEED gives one,
+// The random points: a seed drawn each run unless SPH_JUDGE_SEED gives one,
 // so that no set of points can be learned, and any failure repeated.
 unsigned long long the_seed() {
     static const unsigned long long seed = [] {
-        if (const char* s = std::getenv("SPH_CHECK_SEED")) return std::strtoull(s, nullptr, 10);
+        if (const char* s = std::getenv("SPH_JUDGE_SEED")) return std::strtoull(s, nullptr, 10);
         return (static_cast<unsigned long long>(std::random_device{}()) << 32) ^ std::random_device{}();
     }();
     return seed;
 }
 std::string seed_note() {
-    return "random points, seed " + std::to_string(the_seed()) + " (SPH_CHECK_SEED=" + std::to_string(the_seed()) +
+    return "random points, seed " + std::to_string(the_seed()) + " (SPH_JUDGE_SEED=" + std::to_string(the_seed()) +
            " draws them again)";
 }
 // n values of q uniform on [lo, hi), drawn from the seed (each check its own
